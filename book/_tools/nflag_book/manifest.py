@@ -10,6 +10,18 @@ three kinds::
     - page: verification       # book/verification.md, hand-written markdown
     - generated: figure-index  # written by the runner (figure-index, execution-report)
 
+Values are checked before anything runs, so a bad one is reported against its
+entry and key instead of surfacing as an error deep inside a chapter:
+
+* a key may appear only once in any mapping (YAML itself would keep the last one
+  silently);
+* a value must have the type of the notebook's default for it (an integer where
+  the parameters cell has ``n = 3``; an integer is fine where it has ``x = 1.0``);
+* a parameter named ``digits`` or ``*_digits`` is a number of significant digits,
+  an integer from 1 to 17;
+* ``limits: {name: [low, high]}`` in a chapter entry bounds a parameter (both
+  ends included; ``null`` leaves an end open), in the full and the quick build.
+
 Everything else derives from it: ``_toc.yml`` is generated, the runner executes
 exactly these chapters, and the tests read their quick parameters from here.
 """
@@ -33,8 +45,58 @@ _NUMBER_LIKE = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 GENERATED_KINDS = tuple(p.removesuffix(".md") for p in GENERATED_PAGES)
 
 
+# Significant digits a float can meaningfully be printed with (17 round-trips a double).
+_DIGITS_RANGE = (1, 17)
+
+
 class ManifestError(ValueError):
     """The manifest or a chapter notebook does not satisfy the rules above."""
+
+
+def _read_yaml(text: str, where: str) -> Any:
+    """Parse ``text``, refusing duplicate keys with the entry and lines named.
+
+    PyYAML keeps the last of two equal keys without a word, so a parameter pasted
+    twice with different values would run with whichever came last.
+    """
+    loader = yaml.SafeLoader(text)
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            return None
+        _check_duplicate_keys(node, where, "")
+        return loader.construct_document(node)
+    finally:
+        loader.dispose()
+
+
+def _check_duplicate_keys(node: yaml.Node, where: str, path: str) -> None:
+    if isinstance(node, yaml.SequenceNode):
+        for i, item in enumerate(node.value):
+            _check_duplicate_keys(item, where, f"{path}[{i}]")
+        return
+    if not isinstance(node, yaml.MappingNode):
+        return
+    # Name a chapter/page entry by its id, as the other manifest errors do.
+    label = path.lstrip(".")
+    for key, value in node.value:
+        if isinstance(key, yaml.ScalarNode) and key.value in ("chapter", "page", "generated"):
+            if isinstance(value, yaml.ScalarNode):
+                label = f"{label} ({key.value} {value.value})"
+            break
+    seen: dict[str, int] = {}
+    for key, value in node.value:
+        if not isinstance(key, yaml.ScalarNode) or key.tag == "tag:yaml.org,2002:merge":
+            continue
+        line = key.start_mark.line + 1
+        if key.value in seen:
+            inside = f"{label}: " if label else ""
+            raise ManifestError(
+                f"{where}: {inside}key {key.value!r} appears twice (lines {seen[key.value]} "
+                f"and {line}); keep one"
+            )
+        seen[key.value] = line
+        _check_duplicate_keys(value, where, f"{label}.{key.value}" if label else key.value)
 
 
 @dataclass(frozen=True)
@@ -132,7 +194,7 @@ def load(project: Project) -> Manifest:
     path = project.manifest
     where = project.rel(path)
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        data = _read_yaml(path.read_text(encoding="utf-8"), where)
     except FileNotFoundError:
         raise ManifestError(f"{where}: not found") from None
     except yaml.YAMLError as exc:
@@ -201,7 +263,7 @@ def _entry(project: Project, raw: Any, where: str) -> Entry:
             )
         return Generated(name)
 
-    _only_keys(raw, {"chapter", "parameters", "quick", "timeout"}, where)
+    _only_keys(raw, {"chapter", "parameters", "quick", "timeout", "limits"}, where)
     if not isinstance(name, str) or not _ID_RE.match(name):
         raise ManifestError(f"{where}: chapter id {name!r} must be a notebook stem like '01_rft'")
     where = f"{where} (chapter {name})"
@@ -226,10 +288,118 @@ def _entry(project: Project, raw: Any, where: str) -> Entry:
     stray = sorted(set(quick) - set(full))
     if stray:
         raise ManifestError(f"{where}: 'quick' overrides unknown parameters {stray}")
+    limits = _limits(raw.get("limits"), set(full), where)
+    for label, values in (("parameters", full), ("quick", quick)):
+        for key, value in values.items():
+            _check_against_notebook(value, declared[key], f"{where}: {label}.{key}")
+            if key in limits:
+                _check_range(value, limits[key], f"{where}: {label}.{key}", "set in 'limits'")
+            elif key == "digits" or key.endswith("_digits"):
+                _check_range(value, _DIGITS_RANGE, f"{where}: {label}.{key}", "significant digits")
     timeout = raw.get("timeout")
-    if timeout is not None and not (isinstance(timeout, int | float) and timeout > 0):
-        raise ManifestError(f"{where}: 'timeout' must be a positive number of seconds")
+    if timeout is not None and not (
+        isinstance(timeout, int | float) and not isinstance(timeout, bool) and timeout > 0
+    ):
+        raise ManifestError(f"{where}: 'timeout' is {timeout!r}; allowed: a number of seconds > 0")
     return Chapter(id=name, parameters=dict(full), quick=dict(quick), timeout=timeout)
+
+
+Bounds = tuple[float | None, float | None]
+
+
+def _limits(raw: Any, names: set[str], where: str) -> dict[str, Bounds]:
+    """The chapter's ``limits:`` mapping, validated: ``{name: (low, high)}``."""
+    if raw is None:
+        return {}
+    if not isinstance(raw, dict):
+        raise ManifestError(f"{where}: 'limits' must be a mapping of name: [low, high]")
+    out: dict[str, Bounds] = {}
+    for key, bounds in raw.items():
+        lwhere = f"{where}: limits.{key}"
+        if key not in names:
+            raise ManifestError(f"{lwhere}: not a parameter of the chapter ({sorted(names)})")
+        if not (isinstance(bounds, list) and len(bounds) == 2) or not all(
+            b is None or (isinstance(b, int | float) and not isinstance(b, bool)) for b in bounds
+        ):
+            raise ManifestError(
+                f"{lwhere}: expected [low, high] (numbers, or null for an open end); got {bounds!r}"
+            )
+        low, high = bounds
+        if low is not None and high is not None and low > high:
+            raise ManifestError(f"{lwhere}: low {low} is above high {high}")
+        out[key] = (low, high)
+    return out
+
+
+def _describe(bounds: Bounds) -> str:
+    low, high = bounds
+    if low is not None and high is not None:
+        return f"{low} to {high}"
+    if low is not None:
+        return f">= {low}"
+    return f"<= {high}" if high is not None else "any number"
+
+
+def _check_range(value: Any, bounds: Bounds, where: str, why: str) -> None:
+    """``value`` (a number, or a list of numbers) must lie in ``bounds``, ends included."""
+    items = value if isinstance(value, list) else [value]
+    for item in items:
+        if not isinstance(item, int | float) or isinstance(item, bool):
+            raise ManifestError(
+                f"{where}: {value!r} is not a number; allowed {_describe(bounds)} ({why})"
+            )
+        low, high = bounds
+        if (low is not None and item < low) or (high is not None and item > high):
+            raise ManifestError(
+                f"{where}: {value!r} is out of range; allowed {_describe(bounds)} ({why})"
+            )
+    if why == "significant digits" and not all(type(i) is int for i in items):
+        raise ManifestError(f"{where}: {value!r} must be a whole number of significant digits")
+
+
+def _kind(value: Any) -> str:
+    if isinstance(value, bool):
+        return "true/false"
+    if isinstance(value, int):
+        return "an integer"
+    if isinstance(value, float):
+        return "a number"
+    if isinstance(value, str):
+        return "a string"
+    if isinstance(value, list):
+        return "a list"
+    if isinstance(value, dict):
+        return "a mapping"
+    return type(value).__name__
+
+
+def _check_against_notebook(value: Any, default_source: str, where: str) -> None:
+    """``value`` must be of the kind the notebook's default is.
+
+    papermill injects whatever it is given, so ``n: 2.5`` for ``n = 3`` would only
+    fail later, as a ``TypeError`` or a format error somewhere inside the chapter.
+    Defaults that are expressions (not literals) or ``None`` are not checked.
+    """
+    try:
+        default = ast.literal_eval(default_source)
+    except (ValueError, SyntaxError, TypeError, MemoryError, RecursionError):
+        return
+    if default is None or value is None:
+        return
+    ok = {
+        bool: lambda v: isinstance(v, bool),
+        int: lambda v: type(v) is int,
+        float: lambda v: isinstance(v, int | float) and not isinstance(v, bool),
+        str: lambda v: isinstance(v, str),
+        list: lambda v: isinstance(v, list),
+        tuple: lambda v: isinstance(v, list),
+        dict: lambda v: isinstance(v, dict),
+    }.get(type(default))
+    if ok is not None and not ok(value):
+        raise ManifestError(
+            f"{where}: {value!r} is {_kind(value)}, but the notebook's default "
+            f"({default_source}) is {_kind(default)}; allowed: {_kind(default)}"
+        )
 
 
 def _only_keys(data: dict, allowed: set[str], where: str) -> None:
