@@ -79,35 +79,68 @@ def classify(
     return kind, axis
 
 
-def _align_degenerate(values: np.ndarray, vectors: np.ndarray, response: np.ndarray) -> np.ndarray:
-    """Rotate eigenvectors within each degenerate real eigenspace so that each one's
-    motion is as much about z, or as much in-plane, as possible.
+def _eigenspace_basis(J: np.ndarray, value: complex, rank: int, tol: float) -> np.ndarray | None:
+    """An orthonormal real basis of the eigenspace of the real eigenvalue ``value``.
+
+    Taken from the right singular vectors of :math:`J - \\lambda 1` (its numerical null
+    space), not from the eigenvectors LAPACK returns: those may be nearly parallel for a
+    repeated eigenvalue, and which near-parallel pair comes back depends on the BLAS
+    kernel.  ``None`` when the null space is smaller than ``rank`` (a defective
+    eigenvalue, whose eigenvectors do not span its algebraic multiplicity).
+    """
+    shifted = J - value.real * np.eye(J.shape[0])
+    _, sing, vt = np.linalg.svd(shifted)
+    if np.count_nonzero(sing <= tol) < rank:
+        return None
+    return vt[-rank:].T
+
+
+def _align_degenerate(
+    J: np.ndarray, values: np.ndarray, vectors: np.ndarray, response: np.ndarray
+) -> np.ndarray:
+    """Choose the basis of each degenerate real eigenspace by the motion it carries.
 
     LAPACK returns an arbitrary basis of a degenerate eigenspace (e.g. A_T and A_T3 for
-    N = 2, where a translation can point anywhere in the y-z plane, Section 3); the
-    basis that diagonalises the share of the motion along z is the one whose modes
-    have a definite axis.
+    N = 2, where a translation can point anywhere in the y-z plane, Section 3; or the
+    2N - 6 hook modes at kappa/k_F of Theorem 4.1).  Within an orthonormal basis Q of
+    the eigenspace, the singular value decomposition of its motion ``response @ Q``
+    separates the patterns that move the body from those that do not (singular values
+    below ``1e-9`` of the response norm, the threshold of :func:`classify`); among the
+    moving ones, the eigenvectors of the z-share of the (orthonormalised) motion give
+    modes of definite axis, z first.  No Gram matrix is inverted: the motion-free
+    directions, whose Gram matrix is zero in exact arithmetic, are set apart first.
     """
     out = vectors.copy()
-    scale = max(float(np.abs(values).max()), 1e-300)
+    spectral_radius = float(np.abs(values).max())
+    if spectral_radius == 0.0:
+        return out
+    cluster = 1e-9 * spectral_radius
+    # The numerical null space of J - lambda: round-off of order eps * ||J||.
+    null_tol = 1e-10 * float(np.linalg.norm(J, 2))
+    moving_tol = 1e-9 * float(np.linalg.norm(response, 2))
     n = len(values)
     start = 0
     while start < n:
         stop = start + 1
-        while stop < n and abs(values[stop] - values[start]) <= 1e-9 * scale:
+        while stop < n and abs(values[stop] - values[start]) <= cluster:
             stop += 1
-        if stop - start > 1 and np.all(np.abs(values[start:stop].imag) <= 1e-9 * scale):
-            block = out[:, start:stop]
-            rank = stop - start
-            # A real orthonormal basis of the (real) eigenspace spanned by the block.
-            u, _, _ = np.linalg.svd(np.hstack([block.real, block.imag]), full_matrices=False)
-            basis = u[:, :rank]
-            motion = response @ basis  # (6, rank), real
-            z = motion[[2, 5]]
-            gram = motion.T @ motion + 1e-300 * np.eye(rank)
-            # Generalised symmetric eigenproblem: z-share of the motion.
-            _, c = np.linalg.eigh(np.linalg.solve(gram, z.T @ z))
-            out[:, start:stop] = (basis @ np.real(c)[:, ::-1]).astype(out.dtype)
+        rank = stop - start
+        if rank > 1 and np.all(np.abs(values[start:stop].imag) <= cluster):
+            basis = _eigenspace_basis(J, complex(values[start:stop].mean()), rank, null_tol)
+            if basis is not None:
+                w, s, vt = np.linalg.svd(response @ basis, full_matrices=True)
+                moving = int(np.count_nonzero(s > moving_tol))
+                directions = vt.T  # (rank, rank): moving directions first
+                if moving > 1:
+                    # Orthonormal motions w[:, :moving]; their z-share (U_z, Omega_z).
+                    wz = w[[2, 5], :moving]
+                    _, c = np.linalg.eigh(wz.T @ wz)
+                    # Back from unit motions to angle patterns: divide by s > moving_tol.
+                    lifted = directions[:, :moving] @ (c[:, ::-1] / s[:moving, None])
+                    directions = np.hstack([lifted, directions[:, moving:]])
+                patterns = basis @ directions
+                patterns /= np.linalg.norm(patterns, axis=0)
+                out[:, start:stop] = patterns.astype(out.dtype)
         start = stop
     return out
 
@@ -140,7 +173,7 @@ def _modes(
 ) -> list[Mode]:
     values, vectors = np.linalg.eig(J)
     order = np.lexsort((-values.imag, -values.real))
-    values, vectors = values[order], _align_degenerate(values[order], vectors[:, order], response)
+    values, vectors = values[order], _align_degenerate(J, values[order], vectors[:, order], response)
     scale = float(np.linalg.norm(response, 2))
     out = []
     for k in range(len(values)):

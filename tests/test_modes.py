@@ -80,3 +80,32 @@ def test_two_flagella_degenerate_modes_have_definite_axes():
     pairs = {(m.label, m.kind, m.axis) for m in ms}
     assert pairs == {("A_T3", "translation", "z"), ("A_T", "translation", "in-plane"),
                      ("A_R", "rotation", "z"), ("A_R3", "rotation", "in-plane")}
+
+
+README_CONSTANTS = dict(k_C=-27.5, K_C=-19.5, k_T=-119.7, K_T=-1.08, k_D=0.54, k_F=-694.9,
+                        K_F=-1.04)
+
+
+@pytest.mark.parametrize("N", range(3, 21))
+@pytest.mark.parametrize("which", ["readme", "helix"])
+def test_theorem_4_1_mode_count_for_every_N(N, which):
+    """Theorem 4.1/5.1: six modes move the body, the 2N - 6 at kappa/k_F do not.  The
+    repeated hook eigenvalue is where LAPACK's eigenvectors depend on the BLAS kernel;
+    the split must not (it failed for N = 7, 10, 17, 18 before the eigenspaces were
+    taken from an orthonormal null-space basis)."""
+    from nflag.constants import FlagellumConstants
+
+    f = FlagellumConstants(**README_CONSTANTS) if which == "readme" else HELIX
+    ms = polygon_modes(N, f, kappa=1.0, omega0=100.0)
+    hooks = [m for m in ms if m.label == "kappa/k_F"]
+    assert len(hooks) == 2 * N - 6
+    assert all(m.kind == "none" and m.axis is None for m in hooks)
+    moving = [m for m in ms if m.kind != "none"]
+    assert len(moving) == 6
+    assert sorted(m.axis for m in moving) == ["in-plane"] * 4 + ["z"] * 2
+    # Each basis vector of the hook eigenspace is a unit eigenvector of J.
+    J = linear_system(Cell.polygon(N, f, 1.0, omega0=100.0)).jacobian()
+    radius = float(np.abs(np.linalg.eigvals(J)).max())
+    for m in hooks:
+        np.testing.assert_allclose(np.linalg.norm(m.vector), 1.0, rtol=1e-12)
+        assert np.linalg.norm(J @ m.vector - m.eigenvalue * m.vector) <= 1e-9 * radius

@@ -109,7 +109,18 @@ def test_the_shipped_sweep_matches_the_code():
     assert set(results) == set(OUTCOME_FIELDS)
     k = int(np.argmin(results["N"]))  # the cheapest cell
     row = outcome(population, int(results["N"][k]), int(results["index"][k]), meta["seed"])
+    # The end state is polished by a root solve to xtol 1e-12 (dynamics.steady_state), so
+    # the physical outcomes agree to far better than 1e-8 on any BLAS kernel.  Three
+    # fields are not outcomes of the physics: the residual is round-off (both must pass
+    # the steady-state criterion, < 1e-9), the adaptive integrator's evaluation count
+    # depends on round-off in its error estimates, and the wall time on the machine.
     for key in OUTCOME_FIELDS:
-        if key in ("wall_time",):
+        if key == "wall_time":
             continue
-        np.testing.assert_allclose(row[key], results[key][k], rtol=1e-9, err_msg=key)
+        if key == "residual":
+            assert row[key] < 1e-9 and results[key][k] < 1e-9, key
+        elif key == "nfev":
+            np.testing.assert_allclose(row[key], results[key][k], rtol=0.1, err_msg=key)
+        else:
+            np.testing.assert_allclose(row[key], results[key][k], rtol=1e-8, atol=1e-12,
+                                       err_msg=key)
