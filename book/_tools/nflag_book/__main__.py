@@ -72,4 +72,8 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    try:
+        sys.exit(main())
+    except KeyboardInterrupt:  # Ctrl-C before the build installed its own handling
+        print("INTERRUPTED by SIGINT", file=sys.stderr)
+        sys.exit(130)

@@ -14,12 +14,13 @@ import logging
 import os
 import re
 import shutil
-import tempfile
 import time
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+from nflag_book.cleanup import OWNER_ENV, kernel_dir
 
 _ANSI_RE = re.compile(r"\x1b\[[0-9;]*[A-Za-z]")
 
@@ -96,8 +97,11 @@ def run(job: Job) -> Outcome:
     nb = jupytext.reads(text, fmt="md:myst")
     # Talk to the kernel over Unix sockets, not TCP on localhost: nothing listens on a
     # port, and ipykernel has no reason to warn about unencrypted TCP.  A short
-    # directory under /tmp keeps socket paths below the 107-byte limit.
-    sockets = Path(tempfile.mkdtemp(prefix="nflag-kernel-"))
+    # directory under /tmp keeps socket paths below the 107-byte limit.  It is named
+    # after the runner, and holds the connection file too, so that the runner can
+    # remove everything the kernel leaves behind if this worker is killed.
+    sockets = kernel_dir(int(job.env.get(OWNER_ENV) or os.getppid()))
+    os.environ["JUPYTER_RUNTIME_DIR"] = str(sockets)
     config = Config()
     config.KernelManager.transport = "ipc"
     config.KernelManager.ip = str(sockets / "k")

@@ -3,6 +3,11 @@
 :func:`build_book` is what ``make book`` (profile ``full``) and ``make test``
 (profile ``quick``) run.  It prints, chapter by chapter, whether the chapter was
 executed or reused and why, and returns the process exit status.
+
+Ctrl-C (SIGINT) or SIGTERM stops it within a second or two, workers and kernels
+included (see :mod:`nflag_book.cleanup`): a chapter is recorded as done only once
+its outputs are in place, so an interrupted build leaves the cache and the site as
+a consistent earlier state, and the next build runs what did not finish.
 """
 
 from __future__ import annotations
@@ -22,7 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from nflag.figures import FIGURES_DIR_ENV, FORMATS, GIT_COMMIT_ENV, nflag_version, params_hash
-from nflag_book import cachekey, execute, manifest, pages, site
+from nflag_book import cachekey, cleanup, execute, manifest, pages, site
 from nflag_book.project import GENERATED_INCLUDES_DIR, Project, Tree
 
 
@@ -100,19 +105,50 @@ def build_book(
     site_build: bool = True,
     project: Project | None = None,
 ) -> int:
-    """Build ``profile``'s tree; returns the exit status (0 ok, 1 failed, 2 bad manifest)."""
+    """Build ``profile``'s tree and return the exit status.
+
+    Returns
+    -------
+    int
+        0 done; 1 a chapter or the site build failed; 2 the manifest is invalid;
+        130 or 143 interrupted by SIGINT or SIGTERM (128 + the signal number).
+    """
     project = project or Project.locate()
     tree = project.tree(profile)
-    tree.build.mkdir(parents=True, exist_ok=True)
-    # Two builds of the same tree at once (two terminals, an editor's hook) would
-    # delete each other's staging and scratch directories: the second one waits.
-    with open(tree.build / ".build.lock", "w") as lock:
+    owner = os.getpid()
+    with cleanup.Signals() as signals:
         try:
-            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            say(f"waiting for another build of {project.rel(tree.build)} to finish...")
-            fcntl.flock(lock, fcntl.LOCK_EX)
-        return _build_locked(project, tree, profile, jobs, force, verbose, site_build)
+            stale = cleanup.sweep_stale_dirs()
+            if stale:
+                say(
+                    f"  removed {len(stale)} kernel director(ies) left in "
+                    f"{stale[0].parent} by a build that was killed"
+                )
+            tree.build.mkdir(parents=True, exist_ok=True)
+            # Two builds of the same tree at once (two terminals, an editor's hook) would
+            # delete each other's staging and scratch directories: the second one waits.
+            with open(tree.build / ".build.lock", "w") as lock:
+                try:
+                    fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                except BlockingIOError:
+                    say(f"waiting for another build of {project.rel(tree.build)} to finish...")
+                    fcntl.flock(lock, fcntl.LOCK_EX)
+                return _build_locked(
+                    project, tree, profile, jobs, force, verbose, site_build, signals
+                )
+        except cleanup.BuildInterrupted as exc:
+            signals.hold()
+            say(
+                f"INTERRUPTED by {exc.name}: build stopped. Chapters that did not finish "
+                "are not recorded and run again next time; the cache and the site at "
+                f"{project.rel(tree.html)} are as the last finished step left them."
+            )
+            return exc.exit_status
+        finally:
+            # Every exit path: no kernel of this build may outlive it, nor its files.
+            signals.hold()
+            cleanup.kill(cleanup.owned_processes(owner))
+            cleanup.remove_owned_dirs(owner)
 
 
 def _build_locked(
@@ -123,6 +159,7 @@ def _build_locked(
     force: bool,
     verbose: bool,
     site_build: bool,
+    signals: cleanup.Signals,
 ) -> int:
     t0 = time.perf_counter()
     try:
@@ -187,9 +224,16 @@ def _build_locked(
             [str(project.root), str(project.tools)]
             + ([base_env["PYTHONPATH"]] if base_env.get("PYTHONPATH") else [])
         )
-        pending = {}
+        base_env[cleanup.OWNER_ENV] = str(os.getpid())
+        pending: dict[cf.Future, tuple[manifest.Chapter, cachekey.CacheKey, str]] = {}
         ctx = multiprocessing.get_context("fork")
-        with cf.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        pool = cf.ProcessPoolExecutor(
+            max_workers=workers,
+            mp_context=ctx,
+            initializer=cleanup.worker_init,
+            initargs=(os.getpid(),),
+        )
+        try:
             for ch, key, why in jobs_to_run:
                 work = tree.work / ch.id
                 shutil.rmtree(work, ignore_errors=True)
@@ -222,9 +266,13 @@ def _build_locked(
                     say(f"ERROR: chapter {ch.id}: its worker process failed: {exc!r}")
                     continue
                 if outcome.ok:
-                    problem = _accept(
-                        project, tree, ch, profile, key, outcome, records, git, version
-                    )
+                    # Moving outputs and writing the record finish even if a signal
+                    # arrives: a record is written last and always describes files
+                    # that are in place.
+                    with signals.critical():
+                        problem = _accept(
+                            project, tree, ch, profile, key, outcome, records, git, version
+                        )
                     if problem is None:
                         records[ch.id] = read_json(tree.record(ch.id))
                         statuses[ch.id] = ("executed", why)
@@ -235,6 +283,17 @@ def _build_locked(
                     message = execute.format_failure(outcome, project.rel)
                 failures.append(ch.id)
                 say(message)
+        except BaseException:
+            signals.hold()
+            _stop_pool(pool)
+            finished = set(statuses) | set(failures)
+            unfinished = sorted(ch.id for ch, _, _ in pending.values() if ch.id not in finished)
+            for ch_id in unfinished:
+                shutil.rmtree(tree.work / ch_id, ignore_errors=True)
+            if unfinished:
+                say(f"  stopped {len(unfinished)} unfinished chapter(s): {', '.join(unfinished)}")
+            raise
+        pool.shutdown(wait=True)
 
     if failures:
         say(
@@ -292,7 +351,9 @@ def _build_locked(
     )
 
     say("  building the site with Jupyter Book (-W)...")
-    result = site.build(project, tree, content_fp, config_fp, verbose=verbose)
+    result = site.build(
+        project, tree, content_fp, config_fp, verbose=verbose, critical=signals.critical
+    )
     if not result.ok:
         say("ERROR: the Jupyter Book build failed (warnings count as errors):")
         say(site.sphinx_errors(result.output))
@@ -353,6 +414,9 @@ def _accept(
         new_figs[label] = files
 
     old = read_json(tree.record(ch.id)) or {}
+    # The old record goes first: from here until the new one is written, the chapter
+    # has no record, so a crash in between means "run again", never "reuse".
+    tree.record(ch.id).unlink(missing_ok=True)
     for label, files in old.get("figures", {}).items():
         for fmt in files:
             (tree.figures / f"{label}.{fmt}").unlink(missing_ok=True)
@@ -372,11 +436,20 @@ def _accept(
         "notebook_sha256": sha256(target),
         "figures": new_figs,
     }
-    tree.record(ch.id).write_text(
-        json.dumps(record, indent=2, sort_keys=True) + "\n", encoding="utf-8"
-    )
+    # Atomically (temporary file, then rename): a record is complete or absent.
+    site.write_if_changed(tree.record(ch.id), json.dumps(record, indent=2, sort_keys=True) + "\n")
     shutil.rmtree(outcome.notebook.parent, ignore_errors=True)
     return None
+
+
+def _stop_pool(pool: cf.ProcessPoolExecutor) -> None:
+    """Cancel queued chapters and kill the running ones: workers, kernels and all."""
+    workers = list(getattr(pool, "_processes", None) or {})
+    pool.shutdown(wait=False, cancel_futures=True)
+    left = cleanup.kill(workers + cleanup.owned_processes(os.getpid()))
+    if left:
+        pids = " ".join(map(str, left))
+        say(f"  WARNING: processes {pids} did not stop; stop them with: kill -9 {pids}")
 
 
 def _figures_in_order(tree: Tree, book: manifest.Manifest, records: dict[str, dict]) -> list[dict]:

@@ -9,12 +9,15 @@ the site; when it is unchanged the build is skipped altogether.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import shutil
 import subprocess
 import sys
 import time
+from collections.abc import Callable
+from contextlib import AbstractContextManager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -145,9 +148,22 @@ class BuildResult:
 
 
 def build(
-    project: Project, tree: Tree, content_fp: str, config_fp: str, *, verbose: bool = False
+    project: Project,
+    tree: Tree,
+    content_fp: str,
+    config_fp: str,
+    *,
+    verbose: bool = False,
+    critical: Callable[[], AbstractContextManager] = contextlib.nullcontext,
 ) -> BuildResult:
-    """``jupyter-book build -W`` into staging; swap into place on success."""
+    """``jupyter-book build -W`` into staging; swap into place on success.
+
+    Parameters
+    ----------
+    critical
+        Context manager that holds off interruptions while the new site is swapped in
+        and its state recorded (:meth:`nflag_book.cleanup.Signals.critical`).
+    """
     state = load_state(tree)
     staging_build = tree.staging / BUILD_DIR
     shutil.rmtree(tree.staging, ignore_errors=True)
@@ -180,11 +196,13 @@ def build(
     output = "" if verbose else (proc.stdout + proc.stderr)
     if proc.returncode != 0 or not (staging_build / "html" / "index.html").is_file():
         return BuildResult(False, seconds, fresh, output)
-    _swap(tree, staging_build)
-    tree.site_state.write_text(
-        json.dumps({"fingerprint": content_fp, "config_fingerprint": config_fp}, indent=2) + "\n",
-        encoding="utf-8",
-    )
+    with critical():
+        _swap(tree, staging_build)
+        write_if_changed(
+            tree.site_state,
+            json.dumps({"fingerprint": content_fp, "config_fingerprint": config_fp}, indent=2)
+            + "\n",
+        )
     return BuildResult(True, seconds, fresh, output)
 
 
