@@ -360,6 +360,45 @@ def test_build_executes_then_reuses(tiny_project):
 
 
 @pytest.mark.slow
+def test_a_damaged_site_is_detected_and_rebuilt(tiny_project, tmp_path):
+    src_root, _ = tiny_project
+    root = tmp_path / "p"
+    shutil.copytree(src_root, root)
+    html = quick_html(root)
+    page = html / "chapters" / "t1.html"
+    originals = {p: p.read_bytes() for p in (page, html / "index.html", html / "genindex.html")}
+    page.unlink()  # deleted
+    with (html / "index.html").open("r+b") as fh:  # truncated
+        fh.truncate(100)
+    with (html / "genindex.html").open("ab") as fh:  # garbage appended
+        fh.write(b"\0garbage")
+    (html / "stray.html").write_text("not built by Sphinx")  # garbage added
+
+    result = run_book(root)
+    assert result.returncode == 0, result.stdout + result.stderr
+    out = result.stdout
+    assert "site damaged:" in out and "rebuilding it from scratch" in out, out
+    rel = "book/_build/quick/_build/html"
+    for name, why in [
+        ("chapters/t1.html", "missing"),
+        ("index.html", "changed since it was built"),
+        ("genindex.html", "changed since it was built"),
+        ("stray.html", "not part of the built site"),
+    ]:
+        assert f"{rel}/{name} ({why})" in out, (name, out)
+    assert "(full build)" in out, out
+    for path, data in originals.items():
+        assert path.read_bytes() == data, f"{path.name} not restored"
+    assert not (html / "stray.html").exists()
+
+    start = time.perf_counter()
+    again = run_book(root)
+    elapsed = time.perf_counter() - start
+    assert "site up to date" in again.stdout and "site damaged" not in again.stdout, again.stdout
+    assert elapsed < 10, f"a no-op build took {elapsed:.1f} s"
+
+
+@pytest.mark.slow
 def test_quick_build_never_touches_the_full_tree(tiny_project):
     root, _ = tiny_project
     for name in ("chapters", "figures", "_toc.yml", "figure-index.md"):

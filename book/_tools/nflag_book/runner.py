@@ -326,10 +326,15 @@ def _build_locked(
         return 0
     content_fp, config_fp = site.fingerprint(project, tree, extra)
     index = tree.html / "index.html"
-    if site.is_current(tree, content_fp):
+    # The built files themselves are checked, not only the inputs: a site someone
+    # edited, truncated or half-deleted must not be reported as up to date.
+    damaged = site.damage(project, tree)
+    if damaged is None and site.is_current(tree, content_fp):
         say("  site up to date (nothing changed since it was built) -- not rebuilt")
         say(f"done in {time.perf_counter() - t0:.1f} s; site: {index}")
         return 0
+    if damaged is not None:
+        say(f"  site damaged: {damaged} -- rebuilding it from scratch")
 
     rows = []
     for ch in book.chapters:
@@ -352,7 +357,13 @@ def _build_locked(
 
     say("  building the site with Jupyter Book (-W)...")
     result = site.build(
-        project, tree, content_fp, config_fp, verbose=verbose, critical=signals.critical
+        project,
+        tree,
+        content_fp,
+        config_fp,
+        verbose=verbose,
+        fresh=damaged is not None,
+        critical=signals.critical,
     )
     if not result.ok:
         say("ERROR: the Jupyter Book build failed (warnings count as errors):")

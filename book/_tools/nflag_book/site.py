@@ -4,7 +4,10 @@ A new site is built in ``_build/.staging`` (seeded with the last good site and
 doctrees, so Sphinx only re-reads what changed) and replaces ``_build/html`` only
 when ``jupyter-book build -W`` succeeds: a failed build leaves the published site
 exactly as it was.  A fingerprint of every input of the build is stored next to
-the site; when it is unchanged the build is skipped altogether.
+the site, with the sha256 of every file of the built site; when the inputs are
+unchanged *and* the site's files are exactly the ones built, the build is skipped
+altogether.  A damaged site (a file deleted, truncated, edited or added) is
+rebuilt from scratch: an incremental build would copy the damage into the new site.
 """
 
 from __future__ import annotations
@@ -135,8 +138,60 @@ def load_state(tree: Tree) -> dict:
 
 
 def is_current(tree: Tree, content_fp: str) -> bool:
+    """True when the site was built from inputs with fingerprint ``content_fp``.
+
+    Says nothing about the built files themselves; see :func:`damage`.
+    """
     state = load_state(tree)
     return state.get("fingerprint") == content_fp and (tree.html / "index.html").is_file()
+
+
+def site_files(html: Path) -> dict[str, str]:
+    """sha256 of every file of the site at ``html``, by path relative to it."""
+    out = {}
+    for path in sorted(html.rglob("*")):
+        if path.is_file() or path.is_symlink():
+            out[path.relative_to(html).as_posix()] = hashlib.sha256(path.read_bytes()).hexdigest()
+    return out
+
+
+def damage(project: Project, tree: Tree, limit: int = 5) -> str | None:
+    """What differs between the built site on disk and the files recorded for it.
+
+    None when every recorded file is there with its recorded content and nothing else
+    is; otherwise a description naming up to ``limit`` paths.  A site without a
+    recorded file list (none built yet, or built before the list was kept) counts as
+    damaged only if it exists.
+    """
+    if not tree.html.is_dir():
+        return None
+    recorded = load_state(tree).get("files")
+    if not isinstance(recorded, dict):
+        return f"{project.rel(tree.html)} has no record of its files"
+    problems = []
+    on_disk = set()
+    for path in sorted(tree.html.rglob("*")):
+        if not (path.is_file() or path.is_symlink()):
+            continue
+        rel = path.relative_to(tree.html).as_posix()
+        on_disk.add(rel)
+        if rel not in recorded:
+            problems.append(f"{project.rel(path)} (not part of the built site)")
+            continue
+        try:
+            digest = hashlib.sha256(path.read_bytes()).hexdigest()
+        except OSError as exc:
+            problems.append(f"{project.rel(path)} (unreadable: {exc.strerror})")
+            continue
+        if digest != recorded[rel]:
+            problems.append(f"{project.rel(path)} (changed since it was built)")
+    problems += [
+        f"{project.rel(tree.html / rel)} (missing)" for rel in sorted(set(recorded) - on_disk)
+    ]
+    if not problems:
+        return None
+    more = f" and {len(problems) - limit} more" if len(problems) > limit else ""
+    return "; ".join(problems[:limit]) + more
 
 
 @dataclass
@@ -154,12 +209,16 @@ def build(
     config_fp: str,
     *,
     verbose: bool = False,
+    fresh: bool = False,
     critical: Callable[[], AbstractContextManager] = contextlib.nullcontext,
 ) -> BuildResult:
     """``jupyter-book build -W`` into staging; swap into place on success.
 
     Parameters
     ----------
+    fresh
+        Build from scratch even if the last site could seed an incremental build
+        (it is damaged).
     critical
         Context manager that holds off interruptions while the new site is swapped in
         and its state recorded (:meth:`nflag_book.cleanup.Signals.critical`).
@@ -170,7 +229,7 @@ def build(
     staging_build.mkdir(parents=True)
     # Incremental only when the configuration is the one the last good site was
     # built with; Sphinx would otherwise keep stale pages around the new config.
-    fresh = not (
+    fresh = fresh or not (
         state.get("config_fingerprint") == config_fp
         and tree.html.is_dir()
         and tree.doctrees.is_dir()
@@ -198,11 +257,12 @@ def build(
         return BuildResult(False, seconds, fresh, output)
     with critical():
         _swap(tree, staging_build)
-        write_if_changed(
-            tree.site_state,
-            json.dumps({"fingerprint": content_fp, "config_fingerprint": config_fp}, indent=2)
-            + "\n",
-        )
+        state = {
+            "fingerprint": content_fp,
+            "config_fingerprint": config_fp,
+            "files": site_files(tree.html),
+        }
+        write_if_changed(tree.site_state, json.dumps(state, indent=2, sort_keys=True) + "\n")
     return BuildResult(True, seconds, fresh, output)
 
 
