@@ -41,7 +41,16 @@ from nflag.symmetry import (
     eig2,
     reduced_matrices,
 )
-from nflag.validation import ParameterError, require_positive
+from nflag.validation import (
+    ParameterError,
+    require_broadcast,
+    require_finite_result,
+    require_integer,
+    require_nonzero,
+    require_positive,
+    require_real,
+    require_real_scalar,
+)
 
 __all__ = [
     "RATE_NAMES",
@@ -75,11 +84,18 @@ def growth_rates(
     ``Delta_T3``, ``Delta_R``.  For N = 2, ``A_T == A_T3`` and ``A_R == A_R3``.
     """
     f = as_arrays(flagellum)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    omega0 = require_real("omega0", omega0)
+    require_broadcast(N=_polygon_N(N), kappa=kappa, omega0=omega0, **f)
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = _growth_rates(N, f, kappa, omega0, body)
+    return require_finite_result("the growth rates", out, kappa=kappa, omega0=omega0)
+
+
+def _growth_rates(N, f, kappa, omega0, body):
     d = drag_sums(N, f, body)
     Nf = _polygon_N(N)
     _, S = _sums(Nf)  # in-plane on the y axis: sum of cos^2
-    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
-    omega0 = np.asarray(omega0, dtype=float)
     kT, kF, KT, KF = f["k_T"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     Delta_T = d["C_D2"] * kF - S * kT**2
@@ -119,33 +135,47 @@ def critical_rates(
     """
     f = as_arrays(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
-    if model == "paper":
-        d = drag_sums(N, f, body)
-        Nf = _polygon_N(N)
-        _, S = _sums(Nf)
-        kT, kf, KT = f["k_T"], f["k_T"] + f["k_F"], f["K_T"]
-        if np.any(KT == 0):
-            raise ParameterError("K_T must be nonzero: without propulsion there is no critical rate")
-        return {
-            "omega0T": -kappa * d["C_D2"] / (S * KT * kT),
-            "omega0T3": -kappa * d["C_D3"] / (Nf * KT * kT),
-            "omega0R": -kappa * d["C_R3"] / (Nf * KT * kf),
-            "omega0R3": -kappa * d["C_R2"] / (S * KT * kf),
-        }
-    if model != "exact":
+    require_broadcast(N=_polygon_N(N), kappa=kappa, **f)
+    if model not in ("paper", "exact"):
         raise ParameterError(f"model must be 'paper' or 'exact', got {model!r}")
-    if np.any(f["K_T"] == 0):
-        raise ParameterError("K_T must be nonzero: without propulsion there is no critical rate")
+    _nonzero(f, "K_T", f["K_T"], "without propulsion there is no critical rate")
+    if model == "paper":
+        # eq:153a divides by K_T k_T, eq:153b by K_T (k_T + k_F).
+        _nonzero(f, "k_T", f["k_T"], "eq:153a (eq:81e1) divides by K_T k_T")
+        _nonzero(f, "k_T + k_F", f["k_T"] + f["k_F"],
+                         "eq:153b (eq:81e2) divides by K_T (k_T + k_F)")
+        with np.errstate(over="ignore", invalid="ignore"):
+            d = drag_sums(N, f, body)
+            Nf = _polygon_N(N)
+            _, S = _sums(Nf)
+            kT, kf, KT = f["k_T"], f["k_T"] + f["k_F"], f["K_T"]
+            rates = {
+                "omega0T": -kappa * d["C_D2"] / (S * KT * kT),
+                "omega0T3": -kappa * d["C_D3"] / (Nf * KT * kT),
+                "omega0R": -kappa * d["C_R3"] / (Nf * KT * kf),
+                "omega0R3": -kappa * d["C_R2"] / (S * KT * kf),
+            }
+        return require_finite_result("the critical rates", rates, kappa=kappa)
     # The blocks at omega0 = 1 give G' directly (G is affine in omega0).
     blocks = block_systems(N, f, kappa, 1.0, body)
     out: dict[str, np.ndarray] = {}
     for axis, names in (("y", ("omega0T", "omega0R3")), ("z", ("omega0R", "omega0T3"))):
         A, G = blocks[axis]
         M, L, Gp = A[..., :2, :2], A[..., 2:, :2], G[..., :2, :]
-        K = np.asarray(kappa)[..., None, None] * np.linalg.solve(Gp, M @ np.linalg.inv(L))
-        first, second = eig2(K)
+        # The hook rows' coupling L has determinant -S^2 (k_T (k_T + k_F) + k_D^2) (times N^2
+        # on z): without it no static tilt balances the hook and there is no crossing.
+        _nonzero(f, "k_T (k_T + k_F) + k_D^2", np.linalg.det(L),
+                         "the exact critical rates invert the hook-row coupling")
+        with np.errstate(over="ignore", invalid="ignore"):
+            K = np.asarray(kappa)[..., None, None] * np.linalg.solve(Gp, M @ np.linalg.inv(L))
+            first, second = eig2(K)
         out[names[0]], out[names[1]] = first, second
-    return {name: out[name] for name in RATE_NAMES}
+    return require_finite_result("the critical rates", {name: out[name] for name in RATE_NAMES},
+                                 kappa=kappa)
+
+
+def _nonzero(f: Mapping[str, np.ndarray], name: str, value: Any, why: str) -> None:
+    require_nonzero(name, value, why, **{k: f[k] for k in ("k_T", "K_T", "k_D", "k_F")})
 
 
 def onset_rates(
@@ -199,8 +229,15 @@ def most_unstable(rates: Mapping[str, Any]) -> np.ndarray:
     sign (the pushing direction is the sign of :math:`-K_T`).  Where no rate is real,
     the result is ``""``.
     """
+    if not isinstance(rates, Mapping) or set(RATE_NAMES) - set(rates):
+        missing = sorted(set(RATE_NAMES) - set(rates)) if isinstance(rates, Mapping) else RATE_NAMES
+        raise ParameterError(f"rates must be a mapping with the keys {RATE_NAMES} (as returned by "
+                             f"critical_rates); missing {list(missing)}")
     names = np.array([*RATE_NAMES, ""])
     values = [np.asarray(rates[n], dtype=complex) for n in RATE_NAMES]
+    for n, v in zip(RATE_NAMES, values, strict=True):
+        if not np.all(np.isfinite(v) | np.isinf(v.real)):
+            raise ParameterError(f"rates[{n!r}] must not be NaN, got {rates[n]!r}")
     stack = np.stack(np.broadcast_arrays(*values))
     real = np.abs(stack.imag) <= 1e-12 * np.maximum(np.abs(stack.real), 1e-300)
     magnitude = np.where(real & (stack.real != 0), np.abs(stack.real), np.inf)
@@ -222,7 +259,7 @@ def rod_arrays(c: Any, L: Any, K_T: Any = -1.0, gamma: Any = 0.5) -> dict[str, n
     gamma = np.asarray(require_positive("gamma", gamma), dtype=float)
     return {
         "k_C": Cn * L, "K_C": gamma * Cn * L, "k_T": 0.5 * Cn * L**2,
-        "K_T": np.asarray(K_T, dtype=float) + 0.0 * L, "k_D": 0.0 * L,
+        "K_T": require_real("K_T", K_T) + 0.0 * L, "k_D": 0.0 * L,
         "k_F": Cn * L**3 / 3.0, "K_F": 0.0 * L,
     }
 
@@ -278,8 +315,8 @@ def rotation_window(c: float, N: int = 2) -> tuple[float, float] | None:
     :math:`c' = (N/2)c`, that bracket :math:`L^*`; ``None`` when :math:`c' \ge c^*(L^*)`
     (no window: translation always wins).
     """
-    require_positive("c", c)
-    c_eff = float(c) * float(_polygon_N(N)) / 2.0
+    c = require_positive("c", require_real_scalar("c", c))
+    c_eff = c * float(require_integer("N", N, 2)) / 2.0
     if c_eff >= UNITY_CONTOUR_PEAK["c"]:
         return None
     roots = np.roots([4.0 * c_eff, 4.0 * c_eff, -6.0, 3.0])

@@ -33,7 +33,18 @@ import numpy as np
 
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.frames import polygon_angles
-from nflag.validation import ParameterError, require_finite, require_integer, require_negative
+from nflag.validation import (
+    ParameterError,
+    require_body,
+    require_broadcast,
+    require_constants,
+    require_finite_result,
+    require_flagellum,
+    require_integer,
+    require_positive,
+    require_real,
+    require_real_scalar,
+)
 
 __all__ = [
     "AXES",
@@ -51,36 +62,18 @@ __all__ = [
 ]
 
 AXES = ("x", "y", "z")
-_NAMES = ("k_C", "K_C", "k_T", "K_T", "k_D", "k_F", "K_F")
 
 
 def as_arrays(flagellum: FlagellumConstants | Mapping[str, Any]) -> dict[str, np.ndarray]:
     """The seven constants as broadcastable float arrays, validated entrywise.
 
     Accepts a :class:`FlagellumConstants` or a mapping of arrays (for grids); a missing
-    ``k_D`` means zero chirality.
+    ``k_D`` means zero chirality.  A mapping obeys the rules of
+    :class:`FlagellumConstants` entry by entry (signs, finiteness, negative definite
+    resistance): :func:`nflag.validation.require_constants`, the one choke point for a
+    constants argument.
     """
-    if isinstance(flagellum, FlagellumConstants):
-        return {k: np.asarray(v) for k, v in flagellum.as_dict().items()}
-    values = dict(flagellum)
-    values.setdefault("k_D", 0.0)
-    unknown = set(values) - set(_NAMES)
-    missing = set(_NAMES) - set(values)
-    if unknown or missing:
-        raise ParameterError(
-            f"flagellum constants need exactly {_NAMES}; missing {sorted(missing)}, "
-            f"unknown {sorted(unknown)}"
-        )
-    out = {k: np.asarray(require_finite(k, values[k]), dtype=float) for k in _NAMES}
-    for k in ("k_C", "K_C", "k_F"):
-        require_negative(k, out[k])
-    if np.any(out["K_F"] > 0):
-        raise ParameterError(f"K_F must be <= 0 (allowed range (-inf, 0]), got {values['K_F']!r}")
-    if np.any(out["k_T"] ** 2 + out["k_D"] ** 2 >= out["k_C"] * out["k_F"]):
-        raise ParameterError(
-            "the transverse resistance must be negative definite: k_T^2 + k_D^2 < k_C*k_F"
-        )
-    return out
+    return require_constants(flagellum)
 
 
 def polygon_sums(N: int) -> tuple[float, float]:
@@ -95,12 +88,15 @@ def polygon_sums(N: int) -> tuple[float, float]:
 
 
 def _polygon_N(N: Any) -> np.ndarray:
-    N_arr = np.asarray(N)
-    if N_arr.ndim == 0:
-        return np.asarray(require_integer("N", N, 2), dtype=float)
-    if not np.all(np.isfinite(N_arr)) or np.any(N_arr != np.round(N_arr)) or np.any(N_arr < 2):
-        raise ParameterError("N must be integers >= 2")
-    return N_arr.astype(float)
+    """``N`` (an integer >= 2, or an array of them) as a float array."""
+    if (isinstance(N, np.ndarray) and N.ndim > 0) or isinstance(N, list | tuple):
+        N_arr = np.asarray(N)
+        if N_arr.dtype.kind not in "iuf":
+            raise ParameterError(f"N must be integers >= 2, got an array of dtype {N_arr.dtype}")
+        if not np.all(np.isfinite(N_arr)) or np.any(N_arr != np.round(N_arr)) or np.any(N_arr < 2):
+            raise ParameterError(f"N must be integers >= 2, got {N_arr!r}")
+        return N_arr.astype(float)
+    return np.asarray(require_integer("N", N, 2), dtype=float)
 
 
 def _sums(N: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -115,8 +111,9 @@ def drag_sums(
     """The summed coefficients :math:`C_{D1..3}` (eq:76a-eq:76b), :math:`C_{R1..3}`
     (eq:76c-eq:76d) and :math:`C_{C1..3}` (Eq:ch03a) of the regular polygon."""
     f = as_arrays(flagellum)
-    body = body if body is not None else BodyDrag()
+    body = require_body(body)
     Nf = _polygon_N(N)
+    require_broadcast(N=Nf, **f)
     Ss, Sc = _sums(Nf)
     CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
     CR = np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))
@@ -151,11 +148,20 @@ def block_systems(
     Shapes ``(..., 4, 4)`` and ``(..., 4, 2)``.
     """
     f = as_arrays(flagellum)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    omega0 = require_real("omega0", omega0)
+    require_broadcast(N=_polygon_N(N), kappa=kappa, omega0=omega0, **f)
+    with np.errstate(over="ignore", invalid="ignore"):
+        blocks = _blocks(N, f, kappa, omega0, body, couplings)
+    require_finite_result("the block systems", [m for pair in blocks.values() for m in pair],
+                          kappa=kappa, omega0=omega0)
+    return blocks
+
+
+def _blocks(N, f, kappa, omega0, body, couplings):
     d = drag_sums(N, f, body)
     Nf = _polygon_N(N)
     Ss, Sc = _sums(Nf)
-    kappa = np.asarray(kappa, dtype=float)
-    omega0 = np.asarray(omega0, dtype=float)
     kT, kD, kF, KT, KF = f["k_T"], f["k_D"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     on = 1.0 if couplings else 0.0
@@ -199,7 +205,13 @@ def reduced_matrices(
     eq:151a-eq:151b; with :math:`k_D \\ne 0` it is the matrix of eq:5.9.
     """
     blocks = block_systems(N, flagellum, kappa, omega0, body, couplings=couplings)
-    return {axis: np.linalg.solve(A, G)[..., 2:, :] for axis, (A, G) in blocks.items()}
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = {axis: np.linalg.solve(A, G)[..., 2:, :] for axis, (A, G) in blocks.items()}
+    return require_finite_result("the reduced matrices", out, kappa=kappa, omega0=omega0)
+
+
+#: Beyond these magnitudes :func:`eig2` rescales its argument (see there).
+_SCALE_ABOVE, _SCALE_BELOW = 2.0**500, 2.0**-500
 
 
 def eig2(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -209,6 +221,20 @@ def eig2(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     triangular matrix it *is* ``M[..., 0, 0]``).  Complex when the discriminant is
     negative.
     """
+    M = np.asarray(M)
+    if M.ndim < 2 or M.shape[-2:] != (2, 2):
+        raise ParameterError(f"M must have shape (..., 2, 2), got shape {M.shape}")
+    if M.dtype.kind not in "iufc":
+        raise ParameterError(f"M must be a numeric array, got dtype {M.dtype}")
+    big = float(np.abs(M).max(initial=0.0)) if M.size else 0.0
+    if big > _SCALE_ABOVE or 0.0 < big < _SCALE_BELOW:
+        # Extreme magnitudes: the squares below would overflow (or underflow).  Scale each
+        # matrix by a power of two (exact) and scale the eigenvalues back.
+        m = np.abs(M).max(axis=(-2, -1))
+        e = np.frexp(np.where(m > 0, m, 1.0))[1] - 1
+        first, second = eig2(M * np.ldexp(1.0, -e)[..., None, None])
+        back = np.ldexp(1.0, e)
+        return first * back, second * back
     a, b, c, d = M[..., 0, 0], M[..., 0, 1], M[..., 1, 0], M[..., 1, 1]
     half_tr = 0.5 * (a + d)
     root = np.sqrt((0.5 * (a - d)) ** 2 + b * c + 0j)
@@ -244,6 +270,9 @@ def labelled_spectrum(
     blocks (Theorem 4.1, Theorem 5.1).
     """
     N = require_integer("N", N, 2)
+    flagellum = require_flagellum(flagellum)
+    kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
+    omega0 = require_real_scalar("omega0", omega0)
     J = reduced_matrices(N, flagellum, kappa, omega0, body)
     axes = ("y", "z") if N == 2 else AXES
     out: list[tuple[complex, str, str | None]] = []
@@ -251,6 +280,7 @@ def labelled_spectrum(
         l1, l2 = eig2(J[axis])
         out += [(complex(l1), BRANCHES[axis][0], axis), (complex(l2), BRANCHES[axis][1], axis)]
     out += [(complex(kappa / flagellum.k_F), HOOK, None)] * max(0, 2 * N - 6)
+    require_finite_result("the spectrum", [v for v, _, _ in out], kappa=kappa, omega0=omega0)
     out.sort(key=lambda item: (-item[0].real, -item[0].imag))
     return out
 
