@@ -13,6 +13,7 @@ a consistent earlier state, and the next build runs what did not finish.
 from __future__ import annotations
 
 import concurrent.futures as cf
+import errno
 import fcntl
 import hashlib
 import json
@@ -110,7 +111,8 @@ def build_book(
     Returns
     -------
     int
-        0 done; 1 a chapter or the site build failed; 2 the manifest is invalid;
+        0 done; 1 a chapter or the site build failed, or a file could not be
+        written (read-only, permission, a file in the way); 2 the manifest is invalid;
         130 or 143 interrupted by SIGINT or SIGTERM (128 + the signal number).
     """
     project = project or Project.locate()
@@ -144,11 +146,51 @@ def build_book(
                 f"{project.rel(tree.html)} are as the last finished step left them."
             )
             return exc.exit_status
+        except OSError as exc:
+            message = file_system_error(project, exc)
+            if message is None:
+                raise
+            say(message)
+            return 1
         finally:
             # Every exit path: no kernel of this build may outlive it, nor its files.
             signals.hold()
             cleanup.kill(cleanup.owned_processes(owner))
             cleanup.remove_owned_dirs(owner)
+
+
+# What to do about the file-system errors a user can fix; anything else is a bug
+# and keeps its traceback.
+_FS_ADVICE = {
+    errno.EROFS: "the file system is read-only; build in a writable copy of the project",
+    errno.EACCES: "permission denied; make it writable for you (see ls -ld) or build as its owner",
+    errno.EPERM: "not permitted; make it writable for you (see ls -ld) or build as its owner",
+    errno.ENOSPC: "the disk is full; free some space and build again",
+    errno.EDQUOT: "the disk quota is exceeded; free some space and build again",
+    errno.EISDIR: "a directory is where the build writes a file; remove the directory",
+}
+_IN_THE_WAY = (errno.ENOTDIR, errno.EEXIST)
+
+
+def file_system_error(project: Project, exc: OSError) -> str | None:
+    """One line naming the path and what to do, or None if ``exc`` is not such an error."""
+    if exc.filename is None or exc.errno not in (*_FS_ADVICE, *_IN_THE_WAY):
+        return None
+    path = Path(os.fsdecode(exc.filename))
+    if exc.errno in _IN_THE_WAY:
+        # The error names the path being created; the culprit is the first part of it
+        # that exists and is not a directory.
+        culprit = next(
+            (p for p in [*reversed(path.parents), path] if p.exists() and not p.is_dir()), None
+        )
+        if culprit is None:
+            return None
+        return (
+            f"ERROR: cannot create {project.rel(path)}: {project.rel(culprit)} is a file where "
+            f"the build needs a directory; move or delete it (make clean removes all "
+            f"build output) and build again"
+        )
+    return f"ERROR: cannot write {project.rel(path)}: {_FS_ADVICE[exc.errno]} ({exc.strerror})"
 
 
 def _build_locked(
