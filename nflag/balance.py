@@ -37,7 +37,13 @@ import numpy as np
 
 from nflag.cell import Cell, RotationDrive, check_rotations
 from nflag.frames import skew
-from nflag.validation import ParameterError
+from nflag.validation import (
+    ParameterError,
+    require_cell,
+    require_finite_result,
+    require_positive,
+    require_shape,
+)
 
 __all__ = [
     "BalanceSystem",
@@ -123,6 +129,14 @@ class BalanceSystem:
 
 def elastic_torque(rest_axes: np.ndarray, axes: np.ndarray, kappa: np.ndarray) -> np.ndarray:
     """Hook torques :math:`-\\kappa\\vartheta e_\\perp` on the flagella, shape (N, 3)."""
+    rest_axes = require_shape("rest_axes", rest_axes, (None, 3))
+    N = rest_axes.shape[0]
+    axes = require_shape("axes", axes, (N, 3))
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    if kappa.shape not in ((), (N,)):
+        raise ParameterError(
+            f"kappa must be a scalar or have shape ({N},), got shape {kappa.shape}"
+        )
     c = np.cross(rest_axes, axes)
     s = np.linalg.norm(c, axis=1)
     cos = np.einsum("ni,ni->n", rest_axes, axes)
@@ -136,6 +150,8 @@ def elastic_torque(rest_axes: np.ndarray, axes: np.ndarray, kappa: np.ndarray) -
 
 def motor_torque(cell: Cell, frames: np.ndarray) -> np.ndarray:
     """Motor torques of a torque drive (Appendix B models (i) and (ii)), shape (N, 3)."""
+    cell = require_cell(cell)
+    frames = require_shape("frames", frames, (cell.N, 3, 3), complex_ok=True)
     if isinstance(cell.drive, RotationDrive):
         return np.zeros((cell.N, 3))
     direction = frames[:, :, 2] if cell.drive.model == "axis" else cell.normals
@@ -165,9 +181,8 @@ def _coefficients(cell: Cell, frames: np.ndarray):
 
 
 def _check_frames(cell: Cell, frames: np.ndarray) -> np.ndarray:
-    frames = np.asarray(frames, dtype=float)
-    if frames.shape != (cell.N, 3, 3):
-        raise ParameterError(f"frames must have shape ({cell.N}, 3, 3), got {frames.shape}")
+    require_cell(cell)
+    frames = require_shape("frames", frames, (cell.N, 3, 3))
     check_rotations("frames", frames, tol=1e-8)
     return frames
 
@@ -229,6 +244,8 @@ def solve(
     if m == 2:
         w[:, 2] = cell.drive_values
     omega = np.einsum("nij,nj->ni", np.asarray(frames, dtype=float), w)
+    require_finite_result("the velocities", [y_g, omega], drive=cell.drive_values,
+                          kappa=cell.kappa)
     return Motion(U=y_g[:3], Omega=y_g[3:], w=w, omega=omega)
 
 
@@ -258,6 +275,12 @@ def contributions(
     hook), which is analytic and so lets ``frames`` be complex for complex-step
     differentiation.
     """
+    cell = require_cell(cell)
+    N = cell.N
+    frames = require_shape("frames", frames, (N, 3, 3), complex_ok=True)
+    U = require_shape("U", U, (3,))
+    Omega = require_shape("Omega", Omega, (3,))
+    w = require_shape("w", w, (N, 3))
     (F_U, F_O, F_w), (M_U, M_O, M_w), (T_U, T_O, T_w) = _coefficients(cell, frames)
     O = Omega
     om = np.einsum("nij,nj->ni", frames, w)

@@ -16,10 +16,17 @@ from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.frames import polygon_angles, polygon_frames
 from nflag.validation import (
     ParameterError,
+    require_body,
     require_finite,
+    require_flagellum,
     require_integer,
     require_positive,
+    require_real,
+    require_real_scalar,
 )
+
+#: How far an attachment point may lie off the unit sphere (lengths in cell radii).
+SPHERE_TOL = 1e-9
 
 __all__ = ["Cell", "RotationDrive", "TorqueDrive"]
 
@@ -75,7 +82,8 @@ class Cell:
     Parameters
     ----------
     attachments : (N, 3) array
-        Attachment points :math:`x^{(i)}` on the body surface (body frame).
+        Attachment points :math:`x^{(i)}` on the body surface (body frame): the unit
+        sphere, :math:`|x^{(i)}| = 1` within ``SPHERE_TOL`` (lengths in cell radii).
     rest_frames : (N, 3, 3) array
         Rest frames of the flagella (columns :math:`e_x, e_y, e`); the hooks are
         unbent when a flagellum's axis is the third column.
@@ -99,6 +107,14 @@ class Cell:
         if x.ndim != 2 or x.shape[1] != 3 or x.shape[0] < 1:
             raise ParameterError(f"attachments must have shape (N, 3) with N >= 1, got {x.shape}")
         N = x.shape[0]
+        radius = np.linalg.norm(x, axis=1)
+        off = np.abs(radius - 1.0) > SPHERE_TOL
+        if np.any(off):
+            i = int(np.argmax(off))
+            raise ParameterError(
+                f"attachments[{i}] must lie on the unit sphere (|x| = 1 within {SPHERE_TOL:g}, "
+                f"lengths in cell radii), got |x| = {float(radius[i])!r}"
+            )
         frames = np.asarray(require_finite("rest_frames", self.rest_frames), dtype=float)
         if frames.shape != (N, 3, 3):
             raise ParameterError(f"rest_frames must have shape ({N}, 3, 3), got {frames.shape}")
@@ -106,7 +122,13 @@ class Cell:
         flagella = tuple(self.flagella)
         if len(flagella) != N or not all(isinstance(f, FlagellumConstants) for f in flagella):
             raise ParameterError(f"flagella must be {N} FlagellumConstants, got {len(flagella)}")
-        kappa = np.broadcast_to(np.asarray(require_positive("kappa", self.kappa), dtype=float), (N,))
+        kappa = np.asarray(require_positive("kappa", self.kappa), dtype=float)
+        if kappa.shape not in ((), (1,), (N,)):
+            raise ParameterError(
+                f"kappa must be a scalar or have shape ({N},), got shape {kappa.shape}"
+            )
+        kappa = np.broadcast_to(kappa, (N,))
+        require_body(self.body)
         if not isinstance(self.drive, RotationDrive | TorqueDrive):
             raise ParameterError(f"drive must be a RotationDrive or TorqueDrive, got {self.drive!r}")
         values = self.drive.rates if isinstance(self.drive, RotationDrive) else self.drive.torques
@@ -160,9 +182,14 @@ class Cell:
         (torque drive, Appendix B).
         """
         N = require_integer("N", N, 2)
-        require_positive("kappa", kappa)
+        flagellum = require_flagellum(flagellum)
+        kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
         if (omega0 is None) == (M0 is None):
             raise ParameterError("give exactly one of omega0 (rotation drive) or M0 (torque drive)")
+        if omega0 is not None:
+            omega0 = require_real_scalar("omega0", omega0)
+        else:
+            M0 = require_real_scalar("M0", M0)
         Theta = polygon_angles(N)
         x = np.stack([np.cos(Theta), np.sin(Theta), np.zeros(N)], axis=1)
         drive: Drive
@@ -181,7 +208,10 @@ class Cell:
 
 
 def check_rotations(name: str, frames: np.ndarray, tol: float = 1e-9) -> None:
-    """Raise unless every ``frames[i]`` is a proper rotation matrix."""
+    """Raise unless every ``frames[i]`` is a proper rotation matrix (finite, real)."""
+    frames = require_real(name, frames)
+    if frames.ndim < 2 or frames.shape[-2:] != (3, 3):
+        raise ParameterError(f"{name} must have shape (..., 3, 3), got shape {frames.shape}")
     err = np.abs(np.swapaxes(frames, -1, -2) @ frames - np.eye(3)).max(initial=0.0)
     if err > tol or np.any(np.linalg.det(frames) < 0):
         raise ParameterError(f"{name} must be proper rotation matrices (R^T R = 1, det R = +1)")

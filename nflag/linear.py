@@ -37,7 +37,17 @@ from nflag.balance import assemble, contributions, solve
 from nflag.cell import Cell, RotationDrive
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.frames import polygon_angles, rotation
-from nflag.validation import ParameterError, require_integer, require_positive
+from nflag.validation import (
+    ParameterError,
+    require_body,
+    require_cell,
+    require_finite_result,
+    require_flagellum,
+    require_integer,
+    require_positive,
+    require_real_scalar,
+    require_shape,
+)
 
 __all__ = [
     "LinearSystem",
@@ -67,17 +77,16 @@ def angle_frames(cell: Cell, q: np.ndarray) -> np.ndarray:
 
     Complex ``q`` gives the analytic continuation (used for complex-step derivatives).
     """
-    q = np.asarray(q)
-    q = q.astype(complex if np.iscomplexobj(q) else float)
-    if q.shape != (cell.N, 2):
-        raise ParameterError(f"q must have shape ({cell.N}, 2), got {q.shape}")
+    cell = require_cell(cell)
+    q = require_shape("q", q, (cell.N, 2), complex_ok=True)
     R0 = cell.rest_frames
     return rotation(R0[:, :, 0], q[:, 0]) @ R0 @ rotation(_EY, q[:, 1])
 
 
 def angle_rates(cell: Cell, q: np.ndarray, method: str = "schur") -> np.ndarray:
     """:math:`(\\dot\\theta_i, \\dot\\phi_i)` of the nonlinear model at angles ``q``, shape (N, 2)."""
-    q = np.asarray(q, dtype=float)
+    cell = require_cell(cell)
+    q = require_shape("q", q, (cell.N, 2))
     motion = solve(cell, angle_frames(cell, q), method=method)  # type: ignore[arg-type]
     cos_phi = np.cos(q[:, 1])
     if np.any(np.abs(cos_phi) < 1e-12):
@@ -92,7 +101,8 @@ def jacobian_bruteforce(cell: Cell, step: float = 1e-2, method: str = "dense") -
     :math:`(2N+6)` system, so the cost is :math:`O(N^4)` with dense solves: a reference
     for small N, deliberately sharing nothing with :func:`jacobian` but the balance.
     """
-    require_positive("step", step)
+    cell = require_cell(cell)
+    require_positive("step", require_real_scalar("step", step))
     N = cell.N
     J = np.zeros((2 * N, 2 * N))
     for col in range(2 * N):
@@ -118,6 +128,7 @@ def _residual_derivatives(cell: Cell):
     subtracted; the hook torque enters through its first-order form, which has the same
     derivative at an unbent hook.
     """
+    cell = require_cell(cell)
     rest = cell.rest_frames
     system = assemble(cell, rest)
     y_g, y_f = system.solve()
@@ -203,11 +214,17 @@ class LinearSystem:
 
 def jacobian_from_system(A: np.ndarray, B: np.ndarray) -> np.ndarray:
     """Angle-rate block of :math:`\\mathcal{A}^{-1}\\mathsf{B}` for a (2N+6) system."""
+    A = require_shape("A", A, (None, None))
+    n = A.shape[0]
+    if A.shape != (n, n) or n < 10 or n % 2:
+        raise ParameterError(f"A must be square of size 2N + 6 with N >= 2, got shape {A.shape}")
+    B = require_shape("B", B, (n, n - 6))
     return np.linalg.solve(A, B)[6:]
 
 
 def linear_system(cell: Cell) -> LinearSystem:
     """The first-principles linearised system in the paper's ordering (rotation drive)."""
+    cell = require_cell(cell)
     if not isinstance(cell.drive, RotationDrive):
         raise ParameterError(
             "linear_system is the rotation-driven system of eq:90c; for a torque drive the "
@@ -245,8 +262,8 @@ def printed_matrix(
     the :math:`C_{RF}` of eq:75.
     """
     N = require_integer("N", N, 2)
-    body = body if body is not None else BodyDrag()
-    f = flagellum
+    body = require_body(body)
+    f = require_flagellum(flagellum)
     Th = polygon_angles(N)
     s, c = np.sin(Th), np.cos(Th)
     CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
@@ -291,9 +308,13 @@ def printed_matrix(
 def printed_rhs(N: int, flagellum: FlagellumConstants, kappa: float, omega0: float) -> np.ndarray:
     """The map :math:`q \\mapsto b` of eq:90c2 with :math:`F_{prop}`, :math:`M_{prop}` of eq:90a, eq:90b1."""
     N = require_integer("N", N, 2)
+    flagellum = require_flagellum(flagellum)
+    kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
+    omega0 = require_real_scalar("omega0", omega0)
     Th = polygon_angles(N)
     s, c = np.sin(Th), np.cos(Th)
-    KT, KF = omega0 * flagellum.K_T, omega0 * flagellum.K_F
+    with np.errstate(over="ignore"):
+        KT, KF = omega0 * flagellum.K_T, omega0 * flagellum.K_F
     th = slice(0, N)
     ph = slice(N, 2 * N)
     F = np.zeros((3, 2 * N))
@@ -306,4 +327,4 @@ def printed_rhs(N: int, flagellum: FlagellumConstants, kappa: float, omega0: flo
     B = np.zeros((2 * N + 6, 2 * N))
     B[:3], B[3:6] = -F, -M
     B[6:] = kappa * np.eye(2 * N)
-    return B
+    return require_finite_result("the right-hand side b", B, kappa=kappa, omega0=omega0)

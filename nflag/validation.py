@@ -84,8 +84,7 @@ def _first_bad(name: str, arr: np.ndarray, ok: np.ndarray) -> str:
     if arr.ndim == 0:
         return f"{name} = {arr.item()!r}"
     idx = _first_failure(ok, arr.shape)
-    where = idx[0] if len(idx) == 1 else idx
-    return f"{name}[{where}] = {arr[idx].item()!r}"
+    return f"{name}[{', '.join(map(str, idx))}] = {arr[idx].item()!r}"
 
 
 def _as_array(name: str, value: Any) -> np.ndarray:
