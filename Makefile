@@ -1,6 +1,7 @@
 # nflag: two commands on a fresh machine -- `make book` and `make test`.
-# Both first make .venv from environment.lock (when missing or older than the lock
-# or pyproject.toml).  `make help` lists the rest.
+# Both first check .venv (cheaply, every time) and make or repair it from
+# environment.lock when it is missing, broken or older than the lock or
+# pyproject.toml.  `make help` lists the rest.
 
 SHELL := /bin/bash
 .SHELLFLAGS := -eu -o pipefail -c
@@ -14,6 +15,9 @@ STAMP       := $(VENV)/.nflag-env
 LOCK        := environment.lock
 LOCK_PYTHON := 3.11.7
 JOBS        ?= 2
+# What must import for .venv to count as whole (a package deleted behind uv's back
+# leaves its metadata, so neither the stamp nor `uv pip sync` would notice).
+ENV_IMPORTS ?= nflag, nflag_book, numpy
 
 # Byte-compile at install time: this machine sets PYTHONDONTWRITEBYTECODE=1, so
 # nothing would ever be cached and every import would be 2-3x slower.
@@ -24,36 +28,68 @@ export UV_PYTHON_DOWNLOADS := never
 # uv from PATH, else as a module of $(PYTHON) (installed with pip on first use).
 UV = $(shell command -v uv 2>/dev/null || echo "$(PYTHON) -m uv")
 
-.PHONY: help env book test test-package test-quick-book test-site lock clean
+.PHONY: help env env-locked book test test-package test-quick-book test-site lock clean
 
 help:
 	@echo "make book   execute the chapters (cached) and build the site -> book/_build/html"
 	@echo "make test   package tests, quick build of every chapter, browser checks of that site"
-	@echo "make env    create/refresh .venv from $(LOCK) (both targets above do this)"
+	@echo "make env    create, refresh or repair .venv from $(LOCK) (both targets above do this)"
 	@echo "make lock   re-resolve $(LOCK) from pyproject.toml (needs network to PyPI)"
 	@echo "make clean  remove everything the builds generated (keeps .venv)"
 
-env: $(STAMP)
+# The check every target runs first: the interpreter is there, the stamp is newer
+# than what it was made from, and the packages import (~0.2 s in all).
+ENV_OK = [ -x $(PY) ] && [ $(STAMP) -nt $(LOCK) ] && [ $(STAMP) -nt pyproject.toml ] \
+  && $(PY) -c 'import $(ENV_IMPORTS)' >/dev/null 2>&1
 
-$(STAMP): $(LOCK) pyproject.toml
-	@start=$$(date +%s); \
+# Making the environment is serialised with flock(1) on the project directory (a
+# lock file would be one more untracked file), so that two makes started together
+# do not both delete and re-create .venv; the second waits, then finds it made.
+env:
+	@if ! { $(ENV_OK); }; then \
+	  if command -v flock >/dev/null 2>&1; then \
+	    flock -n "$(CURDIR)" true || echo "env: waiting for another make to finish $(VENV)..."; \
+	    flock "$(CURDIR)" $(MAKE) env-locked; \
+	  else \
+	    $(MAKE) env-locked; \
+	  fi; \
+	fi
+
+# Only under the lock (via `make env`).
+env-locked:
+	@if $(ENV_OK); then exit 0; fi; \
+	start=$$(date +%s); \
 	if ! command -v uv >/dev/null 2>&1 && ! $(PYTHON) -m uv --version >/dev/null 2>&1; then \
 	  echo "env: uv not found; installing it with pip"; \
 	  $(PYTHON) -m pip install --quiet uv; \
 	fi; \
 	uv_cmd="$$(command -v uv 2>/dev/null || echo '$(PYTHON) -m uv')"; \
 	if ! $(PY) -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' 2>/dev/null; then \
+	  if [ -e $(VENV) ]; then echo "env: $(VENV) has no working Python 3.11 ($(PY)); re-creating it"; fi; \
 	  rm -rf $(VENV); \
 	  echo "env: creating $(VENV) with Python $(LOCK_PYTHON) (else $(PYTHON), which must be 3.11)"; \
 	  $$uv_cmd venv --quiet --python $(LOCK_PYTHON) $(VENV) 2>/dev/null \
 	    || $$uv_cmd venv --quiet --python "$$(command -v $(PYTHON) || echo $(PYTHON))" $(VENV); \
 	  $(PY) -c 'import sys; print("env: Python", sys.version.split()[0])'; \
+	elif [ $(STAMP) -nt $(LOCK) ] && [ $(STAMP) -nt pyproject.toml ]; then \
+	  echo "env: 'import $(ENV_IMPORTS)' fails in $(VENV); repairing it"; \
 	fi; \
+	install() { \
+	  $$uv_cmd pip sync --quiet "$$@" --python $(PY) $(LOCK); \
+	  $$uv_cmd pip install --quiet --python $(PY) --no-deps -e .; \
+	  site=$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])'); \
+	  echo "$(CURDIR)/book/_tools" > "$$site/nflag_book_tools.pth"; \
+	}; \
 	echo "env: syncing $(VENV) with $(LOCK)"; \
-	$$uv_cmd pip sync --quiet --python $(PY) $(LOCK); \
-	$$uv_cmd pip install --quiet --python $(PY) --no-deps -e .; \
-	site=$$($(PY) -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])'); \
-	echo "$(CURDIR)/book/_tools" > "$$site/nflag_book_tools.pth"; \
+	install; \
+	if ! $(PY) -c 'import $(ENV_IMPORTS)' >/dev/null 2>&1; then \
+	  echo "env: a package is damaged (its files gone, its metadata left); reinstalling all"; \
+	  install --reinstall; \
+	fi; \
+	if ! $(PY) -c 'import $(ENV_IMPORTS)'; then \
+	  echo "env: FAILED: 'import $(ENV_IMPORTS)' still fails; delete $(VENV) and run make again"; \
+	  exit 1; \
+	fi; \
 	touch $(STAMP); \
 	echo "env: ready in $$(( $$(date +%s) - start )) s"
 
