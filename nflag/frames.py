@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from nflag.validation import require_integer
+from nflag.validation import ParameterError, require_integer, require_real
 
 __all__ = [
     "POLYGON_BASE",
@@ -41,7 +41,9 @@ POLYGON_BASE = np.array([[0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]])
 
 def skew(v: np.ndarray) -> np.ndarray:
     """Batched cross-product matrix: ``skew(v) @ w == np.cross(v, w)``."""
-    v = np.asarray(v, dtype=float)
+    v = require_real("v", v)
+    if v.ndim < 1 or v.shape[-1] != 3:
+        raise ParameterError(f"v must have shape (..., 3), got shape {v.shape}")
     out = np.zeros((*v.shape[:-1], 3, 3))
     out[..., 0, 1], out[..., 0, 2] = -v[..., 2], v[..., 1]
     out[..., 1, 0], out[..., 1, 2] = v[..., 2], -v[..., 0]
@@ -54,10 +56,23 @@ def rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
 
     ``angle`` may be complex (the result is then the analytic continuation).
     """
-    axis = np.asarray(axis, dtype=float)
+    axis = require_real("axis", axis)
+    if axis.ndim < 1 or axis.shape[-1] != 3:
+        raise ParameterError(f"axis must have shape (..., 3), got shape {axis.shape}")
+    norm = np.linalg.norm(axis, axis=-1)
+    if np.any(np.abs(norm - 1.0) > 1e-9):
+        raise ParameterError(f"axis must be a unit vector (|axis| = 1 within 1e-9), "
+                             f"got |axis| = {norm.ravel()[np.argmax(np.abs(norm - 1.0))]!r}")
     # Complex angles are allowed so that derivatives can be taken by the complex step.
     angle = np.asarray(angle)
+    if angle.dtype.kind not in "iufc" or not np.all(np.isfinite(angle)):
+        raise ParameterError(f"angle must be finite numbers (complex allowed), got {angle!r}")
     angle = angle.astype(complex if np.iscomplexobj(angle) else float)
+    try:
+        np.broadcast_shapes(axis.shape, (*angle.shape, 1))
+    except ValueError as exc:
+        raise ParameterError(f"axis (shape {axis.shape}) and angle (shape {angle.shape}) must "
+                             "broadcast (axis (..., 3) against angle (...))") from exc
     axis, angle = np.broadcast_arrays(axis, angle[..., None])
     angle = angle[..., 0]
     K = skew(axis)
@@ -71,13 +86,24 @@ def polygon_angles(N: int) -> np.ndarray:
     return 2.0 * np.pi * np.arange(N) / N
 
 
+def _angles(N: int, theta, phi) -> tuple[np.ndarray, np.ndarray]:
+    """``theta`` and ``phi`` as finite real arrays of shape (N,) (scalars broadcast)."""
+    out = []
+    for name, value in (("theta", theta), ("phi", phi)):
+        arr = require_real(name, value)
+        if arr.shape not in ((), (1,), (N,)):
+            raise ParameterError(f"{name} must be a scalar or have shape ({N},), "
+                                 f"got shape {arr.shape}")
+        out.append(np.broadcast_to(arr, (N,)))
+    return out[0], out[1]
+
+
 def polygon_frames(
     N: int, theta: np.ndarray | float = 0.0, phi: np.ndarray | float = 0.0
 ) -> np.ndarray:
     """Frames :math:`R_i = R(\\Theta_i+\\theta_i; e_z)\\,B\\,R(\\phi_i; e_y)`, shape ``(N, 3, 3)``."""
     Theta = polygon_angles(N)
-    theta = np.broadcast_to(np.asarray(theta, dtype=float), (len(Theta),))
-    phi = np.broadcast_to(np.asarray(phi, dtype=float), (len(Theta),))
+    theta, phi = _angles(len(Theta), theta, phi)
     ez = np.array([0.0, 0.0, 1.0])
     ey = np.array([0.0, 1.0, 0.0])
     return rotation(ez, Theta + theta) @ POLYGON_BASE @ rotation(ey, phi)
@@ -94,8 +120,7 @@ def printed_polygon_frames(
     is that of :func:`polygon_frames`.
     """
     Theta = polygon_angles(N)
-    theta = np.broadcast_to(np.asarray(theta, dtype=float), (len(Theta),))
-    phi = np.broadcast_to(np.asarray(phi, dtype=float), (len(Theta),))
+    theta, phi = _angles(len(Theta), theta, phi)
     ex = np.array([1.0, 0.0, 0.0])
     ey = np.array([0.0, 1.0, 0.0])
     return rotation(ey, phi) @ rotation(ex, Theta + theta) @ POLYGON_BASE

@@ -77,7 +77,15 @@ from nflag.symmetry import (
     drag_sums,
     eig2,
 )
-from nflag.validation import ParameterError, require_integer
+from nflag.validation import (
+    ParameterError,
+    require_broadcast,
+    require_finite_result,
+    require_integer,
+    require_positive,
+    require_real,
+    require_real_scalar,
+)
 
 __all__ = [
     "FirstOrder",
@@ -142,7 +150,8 @@ def chiral_blocks(
     :math:`k_D` term.  The constants' own :math:`k_D` is ignored.
     """
     f = _base(flagellum)
-    delta = np.asarray(delta, dtype=float)
+    delta = require_real("delta", delta)
+    require_broadcast(delta=delta, **f)
     f["k_D"] = delta * f["k_F"]
     blocks = block_systems(N, f, kappa, omega0, body)
     if kt_couplings:
@@ -186,6 +195,11 @@ def track(exact: np.ndarray, predicted: np.ndarray) -> np.ndarray:
     """
     exact = np.asarray(exact)
     predicted = np.asarray(predicted)
+    for name, arr in (("exact", exact), ("predicted", predicted)):
+        if arr.ndim < 1 or arr.shape[-1] != 2 or arr.dtype.kind not in "iufc":
+            raise ParameterError(f"{name} must be a numeric array of shape (..., 2), "
+                                 f"got shape {arr.shape} (dtype {arr.dtype})")
+    require_broadcast(exact=exact, predicted=predicted)
     same = np.abs(exact[..., 0] - predicted[..., 0]) + np.abs(exact[..., 1] - predicted[..., 1])
     swap = np.abs(exact[..., 1] - predicted[..., 0]) + np.abs(exact[..., 0] - predicted[..., 1])
     return np.where((swap < same)[..., None], exact[..., ::-1], exact)
@@ -249,6 +263,8 @@ def first_order(
     f = _base(flagellum)
     if any(np.ndim(v) for v in f.values()):
         raise ParameterError("first_order takes one set of constants, not arrays")
+    kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
+    omega0 = require_real_scalar("omega0", omega0)
     blocks = chiral_blocks(N, f, kappa, omega0, 0.0, body, kt_couplings=kt_couplings)
     derivs = chirality_derivative(N)
     kF = float(f["k_F"])
@@ -314,10 +330,18 @@ def normal_block_first_order(
     :math:`|\\delta\\cdot` ``translation_slope`` :math:`|` at first order.
     """
     f = _base(flagellum)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    omega0 = require_real("omega0", omega0)
+    require_broadcast(N=_polygon_N(N), kappa=kappa, omega0=omega0, **f)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        out = _normal_block_first_order(N, f, kappa, omega0, body)
+    return require_finite_result("the normal-block first-order terms", out,
+                                 kappa=kappa, omega0=omega0)
+
+
+def _normal_block_first_order(N, f, kappa, omega0, body):
     d = drag_sums(N, f, body)
     Nf = _polygon_N(N)
-    kappa = np.asarray(kappa, dtype=float)
-    omega0 = np.asarray(omega0, dtype=float)
     kT, kF, KT, KF = f["k_T"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     CD3, CR3 = d["C_D3"], d["C_R3"]

@@ -46,7 +46,14 @@ from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.frames import polygon_angles
 from nflag.linear import LinearSystem
 from nflag.symmetry import drag_sums, eig2
-from nflag.validation import ParameterError, require_integer
+from nflag.validation import (
+    ParameterError,
+    require_flagellum,
+    require_integer,
+    require_positive,
+    require_real_scalar,
+    require_shape,
+)
 
 __all__ = [
     "PAIRS",
@@ -132,10 +139,11 @@ def transform(system: LinearSystem, V: np.ndarray) -> LinearSystem:
     angles, as the paper does: :math:`\\tilde{\\mathcal A} = P\\mathcal A P^{-1}`,
     :math:`\\tilde{\\mathsf B} = P\\mathsf B W^{-1}` with :math:`P = \\operatorname{diag}(1_6, W)`.
     """
-    V = np.asarray(V, dtype=float)
+    if not isinstance(system, LinearSystem):
+        raise ParameterError(f"system must be a LinearSystem, got {type(system).__name__}")
+    n = (system.A.shape[0] - 6) // 2
+    V = require_shape("V", V, (n, n))
     N = V.shape[0]
-    if system.A.shape != (2 * N + 6, 2 * N + 6) or V.shape != (N, N):
-        raise ParameterError(f"V must be ({(system.A.shape[0] - 6) // 2},)*2 for this system")
     W = np.zeros((2 * N, 2 * N))
     W[:N, :N] = V
     W[N:, N:] = V
@@ -167,6 +175,8 @@ def pair(system: LinearSystem, name: str) -> Pair:
     """Read pair ``name`` (a key of :data:`PAIRS`) off a :func:`transform` ed system."""
     if name not in PAIRS:
         raise ParameterError(f"pair must be one of {sorted(PAIRS)}, got {name!r}")
+    if not isinstance(system, LinearSystem):
+        raise ParameterError(f"system must be a LinearSystem, got {type(system).__name__}")
     row, family, k = PAIRS[name]
     N = (system.A.shape[0] - 6) // 2
     col = 6 + (k - 1) + (N if family == "phi" else 0)
@@ -200,6 +210,11 @@ def reverse_phi(p: Pair, name: str) -> Pair:
 
 def _coefficients(N: int, f: FlagellumConstants, kappa: float, omega0: float,
                   body: BodyDrag | None) -> dict[str, float]:
+    """The coefficients of the printed pairs: the one place their inputs are checked."""
+    N = require_integer("N", N, 2)
+    f = require_flagellum(f, "f")
+    kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
+    omega0 = require_real_scalar("omega0", omega0)
     d = {k: float(v) for k, v in drag_sums(N, f, body).items()}
     d.update(kT=f.k_T, kF=f.k_F, kf=f.k_T + f.k_F, wT=omega0 * f.K_T, wF=omega0 * f.K_F,
              kappa=float(kappa))
@@ -307,6 +322,7 @@ def printed_reduced(N: int, f: FlagellumConstants, kappa: float, omega0: float,
     :math:`\\Delta_R^{-1}(N|K_T(k_T+k_F)|\\omega_0 - |C_{R1}|\\kappa)`.
     """
     N = require_integer("N", N, 3)
+    f = require_flagellum(f, "f")
     c = _coefficients(N, f, kappa, omega0, body)
     S = N / 2
     kT, kF, kf, KT, KF = c["kT"], c["kF"], c["kf"], f.K_T, f.K_F
@@ -341,9 +357,9 @@ def block_modes(A: np.ndarray, G: np.ndarray, J: np.ndarray | None = None
     phi~), U, Omega)`` in :func:`nflag.symmetry.eig2` order, with each vector scaled so
     that its largest component is +1.
     """
-    A = np.asarray(A, dtype=float)
-    G = np.asarray(G, dtype=float)
-    J = np.linalg.solve(A, G)[2:, :] if J is None else np.asarray(J, dtype=float)
+    A = require_shape("A", A, (4, 4))
+    G = require_shape("G", G, (4, 2))
+    J = np.linalg.solve(A, G)[2:, :] if J is None else require_shape("J", J, (2, 2))
     out = []
     for value in _real_eigenvalues(J):
         v = _null_vector(J, value)
@@ -374,6 +390,8 @@ def printed_threshold(N: int, f: FlagellumConstants, kappa: float, name: str,
     right-hand side depends on it), so two evaluations give its root.  For a correct
     pair this is the critical rate of eq:153a-eq:153b.
     """
+    if name not in PAIRS:
+        raise ParameterError(f"name must be one of {sorted(PAIRS)}, got {name!r}")
     idx = 1 if PAIRS[name][1] == "phi" else 0
     r0 = pair_rates(printed_pairs(N, f, kappa, 0.0, body)[name])[idx]
     r1 = pair_rates(printed_pairs(N, f, kappa, 1.0, body)[name])[idx] - r0
@@ -410,6 +428,7 @@ def pair_modes(J: np.ndarray, translation: Pair, rotation: Pair
     ``v`` scaled so that its largest component is +1.  The ratio ``Omega / U`` does not
     depend on that scaling: its sign is the sense of the screw motion of the mode.
     """
+    J = require_shape("J", J, (2, 2))
     out = []
     for value in _real_eigenvalues(J):
         v = _null_vector(np.asarray(J, dtype=float), value)

@@ -81,7 +81,16 @@ from nflag.cell import Cell
 from nflag.closed_form import critical_rates
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.symmetry import AXES, _polygon_N, _sums, as_arrays, block_systems, drag_sums
-from nflag.validation import ParameterError, require_integer, require_positive
+from nflag.validation import (
+    ParameterError,
+    require_broadcast,
+    require_finite_result,
+    require_flagellum,
+    require_integer,
+    require_positive,
+    require_real,
+    require_real_scalar,
+)
 
 __all__ = [
     "MODELS",
@@ -135,8 +144,12 @@ def torque_blocks(
     """
     _check_model(model)
     f = _constants(flagellum)
-    M0 = np.asarray(M0, dtype=float)
-    omega0 = -M0 / f["K_F"]  # eq:T09
+    M0 = require_real("M0", M0)
+    require_broadcast(M0=M0, **f)
+    with np.errstate(over="ignore"):
+        omega0 = -M0 / f["K_F"]  # eq:T09
+    if not np.all(np.isfinite(omega0)):
+        raise ParameterError(f"the spin rate omega0 = M0/|K_F| overflows for M0 = {M0!r}")
     blocks = block_systems(N, f, kappa, omega0, body)
     Ss, Sc = _sums(_polygon_N(N))
     weights = {"x": Sc, "y": Ss, "z": 0.0 * Sc}
@@ -169,7 +182,9 @@ def torque_reduced_matrices(
 ) -> dict[str, np.ndarray]:
     """:math:`d(\\tilde\\theta_j, \\tilde\\phi_j)/dt = J_j(\\tilde\\theta_j, \\tilde\\phi_j)`, shape ``(..., 2, 2)``."""
     blocks = torque_blocks(N, flagellum, kappa, M0, body, model=model)
-    return {axis: np.linalg.solve(A, G)[..., 2:, :] for axis, (A, G) in blocks.items()}
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = {axis: np.linalg.solve(A, G)[..., 2:, :] for axis, (A, G) in blocks.items()}
+    return require_finite_result("the reduced matrices", out, kappa=kappa, M0=M0)
 
 
 def torque_spectrum(
@@ -187,6 +202,9 @@ def torque_spectrum(
     :math:`\\kappa/k_F` (model (i)) or the pairs :math:`(\\kappa \\pm iM_0)/k_F` (model (ii)).
     """
     N = require_integer("N", N, 2)
+    flagellum = require_flagellum(flagellum)
+    kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
+    M0 = require_real_scalar("M0", M0)
     J = torque_reduced_matrices(N, flagellum, kappa, M0, body, model=model)
     values = [np.linalg.eigvals(J[a].astype(complex)) for a in (("y", "z") if N == 2 else AXES)]
     out = list(np.concatenate(values))
@@ -196,7 +214,7 @@ def torque_spectrum(
     else:
         pair = complex(kappa, M0) / k_F
         out += [pair, pair.conjugate()] * max(0, N - 3)
-    arr = np.array(out)
+    arr = require_finite_result("the spectrum", np.array(out), kappa=kappa, M0=M0)
     arr = arr[np.lexsort((-arr.imag, -arr.real))]
     return arr.real if np.all(arr.imag == 0) else arr
 
@@ -299,7 +317,14 @@ def critical_torque(
 
     from nflag.linear import jacobian
 
-    require_positive("M_max", M_max)
+    N = require_integer("N", N, 2)
+    flagellum = require_flagellum(flagellum)
+    require_positive("kappa", require_real_scalar("kappa", kappa))
+    _check_model(model)
+    if direction not in ("push", "pull"):
+        raise ParameterError(f"direction must be 'push' or 'pull', got {direction!r}")
+    M_max = require_positive("M_max", require_real_scalar("M_max", M_max))
+    n_scan = require_integer("n_scan", n_scan, 1)
     sign = -np.sign(flagellum.K_T) * (1.0 if direction == "push" else -1.0)
 
     def top(M: float) -> complex:
@@ -353,8 +378,9 @@ def appendix_b_systems(
     """
     f = _constants(flagellum)
     p = _primes(f, body)
-    kappa = np.asarray(kappa, dtype=float)
-    M0 = np.asarray(M0, dtype=float)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    M0 = require_real("M0", M0)
+    require_broadcast(kappa=kappa, M0=M0, **f)
     w = M0 / np.abs(f["K_F"])  # eq:T09
     kT, kF, KT, KF = f["k_T"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
@@ -398,8 +424,15 @@ def appendix_b_matrix(
     """
     f = _constants(flagellum)
     p = _primes(f, body)
-    kappa = np.asarray(kappa, dtype=float)
-    M0 = np.asarray(M0, dtype=float)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    M0 = require_real("M0", M0)
+    require_broadcast(kappa=kappa, M0=M0, **f)
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = _appendix_b_matrix(f, p, kappa, M0, printed)
+    return require_finite_result("the entries of eq:T11b", out, kappa=kappa, M0=M0)
+
+
+def _appendix_b_matrix(f, p, kappa, M0, printed):
     w = M0 / np.abs(f["K_F"])
     kT, kF, KT, KF = f["k_T"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF

@@ -61,7 +61,17 @@ from nflag.cell import Cell
 from nflag.closed_form import unity_contour
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.linear import LinearSystem, linear_system
-from nflag.validation import ParameterError, require_positive
+from nflag.validation import (
+    ParameterError,
+    require_body,
+    require_cell,
+    require_finite_result,
+    require_flagellum,
+    require_integer,
+    require_positive,
+    require_real,
+    require_real_scalar,
+)
 
 __all__ = [
     "BLOCKS",
@@ -97,6 +107,7 @@ BLOCKS: dict[str, tuple[int, int, tuple[int, ...]]] = {
 
 
 def _check_two(cell: Cell) -> None:
+    require_cell(cell)
     if cell.N != 2:
         raise ParameterError(f"Section 3 is the cell with N = 2 flagella, got N = {cell.N}")
 
@@ -150,7 +161,7 @@ def first_principles_blocks(cell: Cell) -> _Blocks:
 
 
 def _primes(f: FlagellumConstants, body: BodyDrag | None) -> tuple[float, float]:
-    body = body if body is not None else BodyDrag()
+    body = require_body(body)
     CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
     CR = np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))
     if CD[1] != CD[2] or CR[1] != CR[2]:
@@ -164,7 +175,9 @@ def printed_blocks(
     """eq:81d01-eq:81d04 as printed: ``{name: (M, G)}`` in the layout of
     :func:`first_principles_blocks` (right-hand-side columns in the order of
     :data:`BLOCKS`)."""
-    f = flagellum
+    f = require_flagellum(flagellum)
+    kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
+    omega0 = require_real_scalar("omega0", omega0)
     CDp, CRp = _primes(f, body)
     kT, kF, kf = f.k_T, f.k_F, f.k_T + f.k_F
     wT, wF = omega0 * f.K_T, omega0 * f.K_F
@@ -197,10 +210,10 @@ def growth_rates_printed(
     other sign use :func:`nflag.closed_form.growth_rates`.  Broadcasts over ``kappa`` and
     ``omega0``.
     """
-    f = flagellum
+    f = require_flagellum(flagellum)
     CDp, CRp = _primes(f, body)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
-    omega0 = np.asarray(omega0, dtype=float)
+    omega0 = require_real("omega0", omega0)
     kf = f.k_T + f.k_F
     if determinant == "printed":
         Delta_D = CDp * f.k_F - 2 * f.k_F**2
@@ -209,13 +222,15 @@ def growth_rates_printed(
     else:
         raise ParameterError(f"determinant must be 'printed' or 'corrected', got {determinant!r}")
     Delta_R = CRp * f.k_F - 2 * kf**2
-    return {
-        "A_T": (2 * omega0 * abs(f.K_T * f.k_T) - kappa * abs(CDp)) / Delta_D,
-        "A_R": (2 * omega0 * abs(f.K_T * kf) - kappa * abs(CRp)) / Delta_R,
-        "A_RT": 2 * omega0 * abs(f.K_F * kf) / Delta_R,
-        "Delta_D": np.asarray(Delta_D),
-        "Delta_R": np.asarray(Delta_R),
-    }
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        out = {
+            "A_T": (2 * omega0 * abs(f.K_T * f.k_T) - kappa * abs(CDp)) / Delta_D,
+            "A_R": (2 * omega0 * abs(f.K_T * kf) - kappa * abs(CRp)) / Delta_R,
+            "A_RT": 2 * omega0 * abs(f.K_F * kf) / Delta_R,
+            "Delta_D": np.asarray(Delta_D),
+            "Delta_R": np.asarray(Delta_R),
+        }
+    return require_finite_result("the printed growth rates", out, kappa=kappa, omega0=omega0)
 
 
 def pm_jacobian(cell: Cell) -> np.ndarray:
@@ -303,6 +318,8 @@ def jacobian_critical_rates(make_cell: Callable[[float], Cell]) -> np.ndarray:
     finite roots are returned sorted, with multiplicity.  This uses no closed form: it
     is the check of eq:81e1, eq:81e2 (and of eq:153a, eq:153b for any N).
     """
+    if not callable(make_cell):
+        raise ParameterError(f"make_cell must be a callable omega0 -> Cell, got {make_cell!r}")
     J0 = linear_system(make_cell(0.0)).jacobian()
     J1 = linear_system(make_cell(1.0)).jacobian() - J0
     # J1 (the propulsive part) is invertible when every rigid-body block is driven; then
@@ -357,7 +374,8 @@ def radius_window(d: float, N: int = 2) -> tuple[float, float] | None:
     """The interval of :math:`L` in which rotation goes unstable first at flagellar
     radius ``d`` (the roots of :math:`d^*(L) = d`, bracketing the maximum of
     :math:`d^*`), or ``None`` if ``d`` exceeds that maximum."""
-    require_positive("d", d)
+    d = require_positive("d", require_real_scalar("d", d))
+    N = require_integer("N", N, 2)
 
     def log_ratio(x: float) -> float:
         # ln(d*(x)/d) = ln(2x/d) + 1/2 - 1/c*(x), finite for every x > 1/2.

@@ -253,8 +253,9 @@ def require_finite_result(quantity: str, value: Any, **inputs: Any) -> Any:
             shown = ", ".join(f"{k} = {_show(v)}" for k, v in inputs.items())
             raise ParameterError(
                 f"{quantity} overflow (are not finite in double precision) for {shown}: "
-                "the result would be inf or NaN; rescale the problem (the spectrum scales "
-                "linearly in kappa and omega0 jointly) or use smaller values"
+                "the result would be inf or NaN (an overflow, or a vanishing denominator); "
+                "rescale the problem (the spectrum scales linearly in kappa and omega0 "
+                "jointly) or use smaller values"
             )
     return value
 
