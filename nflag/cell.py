@@ -128,7 +128,10 @@ class Cell:
                 f"kappa must be a scalar or have shape ({N},), got shape {kappa.shape}"
             )
         kappa = np.broadcast_to(kappa, (N,))
-        require_body(self.body)
+        if not isinstance(self.body, BodyDrag):
+            require_body(None if self.body is None else self.body)  # names a wrong type
+            raise ParameterError("body must be a BodyDrag (use BodyDrag() for the unit sphere), "
+                                 "got None")
         if not isinstance(self.drive, RotationDrive | TorqueDrive):
             raise ParameterError(f"drive must be a RotationDrive or TorqueDrive, got {self.drive!r}")
         values = self.drive.rates if isinstance(self.drive, RotationDrive) else self.drive.torques

@@ -313,8 +313,13 @@ def printed_rhs(N: int, flagellum: FlagellumConstants, kappa: float, omega0: flo
     omega0 = require_real_scalar("omega0", omega0)
     Th = polygon_angles(N)
     s, c = np.sin(Th), np.cos(Th)
-    with np.errstate(over="ignore"):
-        KT, KF = omega0 * flagellum.K_T, omega0 * flagellum.K_F
+    with np.errstate(over="ignore", invalid="ignore"):
+        B = _printed_rhs(N, s, c, omega0 * flagellum.K_T, omega0 * flagellum.K_F, kappa)
+    return require_finite_result("the right-hand side b", B, kappa=kappa, omega0=omega0)
+
+
+def _printed_rhs(N: int, s: np.ndarray, c: np.ndarray, KT: float, KF: float,
+                 kappa: float) -> np.ndarray:
     th = slice(0, N)
     ph = slice(N, 2 * N)
     F = np.zeros((3, 2 * N))
@@ -327,4 +332,4 @@ def printed_rhs(N: int, flagellum: FlagellumConstants, kappa: float, omega0: flo
     B = np.zeros((2 * N + 6, 2 * N))
     B[:3], B[3:6] = -F, -M
     B[6:] = kappa * np.eye(2 * N)
-    return require_finite_result("the right-hand side b", B, kappa=kappa, omega0=omega0)
+    return B

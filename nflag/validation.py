@@ -58,9 +58,12 @@ class ParameterError(ValueError):
 
 
 def _show(value: Any) -> str:
-    """A short ``repr`` of a received value (arrays summarised)."""
+    """A short ``repr`` of a received value (arrays summarised, real scalars as floats)."""
     if isinstance(value, np.ndarray) and value.size > 6:
         return f"array of shape {value.shape}"
+    if (isinstance(value, np.ndarray | np.generic) and value.ndim == 0
+            and value.dtype.kind in "iuf"):
+        return repr(float(value))
     text = repr(value)
     return text if len(text) <= 120 else text[:117] + "..."
 
