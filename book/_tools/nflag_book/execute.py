@@ -98,13 +98,14 @@ def run(job: Job) -> Outcome:
     # Talk to the kernel over Unix sockets, not TCP on localhost: nothing listens on a
     # port, and ipykernel has no reason to warn about unencrypted TCP.  A short
     # directory under /tmp keeps socket paths below the 107-byte limit.  It is named
-    # after the runner, and holds the connection file too, so that the runner can
-    # remove everything the kernel leaves behind if this worker is killed.
+    # after the runner, and holds the connection file too (else a mkstemp file in
+    # /tmp), so that the runner can remove everything the kernel leaves behind if
+    # this worker is killed.
     sockets = kernel_dir(int(job.env.get(OWNER_ENV) or os.getppid()))
-    os.environ["JUPYTER_RUNTIME_DIR"] = str(sockets)
     config = Config()
     config.KernelManager.transport = "ipc"
     config.KernelManager.ip = str(sockets / "k")
+    config.KernelManager.connection_file = str(sockets / "kernel.json")
     start = time.perf_counter()
     try:
         executed = papermill.execute_notebook(
