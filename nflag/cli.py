@@ -38,7 +38,7 @@ from typing import Any
 
 import numpy as np
 
-from nflag import __version__, closed_form, linear, modes, presets, symmetry
+from nflag import __version__, closed_form, linear, modes, onset, presets, symmetry
 from nflag.balance import solve
 from nflag.cell import Cell
 from nflag.constants import BodyDrag, FlagellumConstants
@@ -49,6 +49,15 @@ __all__ = ["build_parser", "main"]
 
 PROG = "nflag"
 EXIT_USAGE = 2
+#: Exit status when stdout is closed early (``nflag ... | head``): 128 + SIGPIPE, as the
+#: shell reports for any program killed by a broken pipe.
+EXIT_BROKEN_PIPE = 141
+
+#: Largest N linearised densely.  The dense Jacobian is (2N+6)^2 and its eigenvectors
+#: cost O(N^3): measured on a 2-core machine, 4 s at N = 400, 39 s at N = 800, 145 s at
+#: N = 1200 (and N = 10^6 would need ~64 TB).  Larger regular polygons go through the
+#: O(N) symmetry blocks, ``--method structured``.
+DENSE_MAX_N = 500
 
 # Option -> FlagellumConstants field (eq:90a1).
 _CONSTANTS = {"kC": "k_C", "KC": "K_C", "kT": "k_T", "KT": "K_T",
@@ -198,6 +207,15 @@ def _cmd_eigen(args: argparse.Namespace) -> Result:
         raise _UsageError("--method structured is the rotation-driven spectrum; a torque "
                           "drive (--M0) is linearised densely")
     N, f, kappa, body = inputs.N, inputs.flagellum, inputs.kappa, inputs.body
+    if N > DENSE_MAX_N and (args.M0 is not None or args.method == "dense"):
+        alternative = ("a torque drive (--M0) has no structured method; give N <= "
+                       f"{DENSE_MAX_N}" if args.M0 is not None else
+                       "use --method structured (the O(N) symmetry blocks of eq:150a-b, "
+                       "the same eigenvalues)")
+        raise _UsageError(
+            f"--N {N} is too large for the dense linearisation (allowed N <= {DENSE_MAX_N}: "
+            f"its {2 * N}x{2 * N} eigenproblem is O(N^3), about 40 s at N = 800 and growing "
+            f"as N^3 on a 2-core machine); {alternative}")
     drive: dict[str, Any]
     entries: list[dict[str, Any]] = []
     if args.M0 is None:
@@ -272,7 +290,7 @@ def _eigen_text(p: dict[str, Any]) -> str:
 
 def _cmd_critical(args: argparse.Namespace) -> Result:
     inputs = _resolve(args)
-    f = inputs.flagellum
+    f, kappa = inputs.flagellum, inputs.kappa
     # eq:153a divides by K_T k_T and eq:153b by K_T (k_T + k_F); the exact crossings
     # invert the same hook-row couplings (closed_form module docstring).
     if f.k_T == 0.0:
@@ -281,13 +299,17 @@ def _cmd_critical(args: argparse.Namespace) -> Result:
     if f.k_T + f.k_F == 0.0:
         raise ParameterError("k_T + k_F must be nonzero for a critical rate (eq:153b divides "
                              "by K_T (k_T + k_F))")
-    rates = closed_form.critical_rates(inputs.N, inputs.flagellum, inputs.kappa, inputs.body,
-                                       model=args.model)
+    if f.K_T == 0.0:
+        raise ParameterError("K_T must be nonzero for a critical rate: without propulsion "
+                             "there is no instability (allowed range K_T != 0)")
+    # Every rate is linear in kappa (J(kappa, omega0) = kappa J(1, omega0/kappa), nflag.onset),
+    # so the rates are computed at kappa = 1 and scaled: exact for any representable kappa.
+    unit = closed_form.critical_rates(inputs.N, f, 1.0, inputs.body, model=args.model)
     payload: dict[str, Any] = {"command": "critical", **inputs.describe(), "model": args.model}
     warnings = []
     real: dict[str, float] = {}
     for name in closed_form.RATE_NAMES:
-        value = complex(np.asarray(rates[name]))
+        value = complex(np.asarray(unit[name]))
         if not (math.isfinite(value.real) and math.isfinite(value.imag)):
             raise ParameterError(
                 f"{name} is not finite ({value}): check k_T != 0 and k_T + k_F != 0"
@@ -295,26 +317,53 @@ def _cmd_critical(args: argparse.Namespace) -> Result:
         if value.imag != 0.0:
             payload[name] = None
             warnings.append(f"{name}: no real critical rate in model {args.model!r} (the "
-                            f"block's crossing rates are complex, {value:.6g})")
+                            f"block's crossing rates are complex, {kappa * value:.6g}); "
+                            "see onset_kind")
         else:
-            payload[name] = real[name] = value.real
-    # The smallest positive rate is the first threshold crossed (Section 3B).  Decided
-    # here rather than by closed_form.most_unstable, which names "omega0T" when no rate
-    # is positive and reads complex rates by their real part.
-    positive = {k: v for k, v in real.items() if v > 0}
-    payload["most_unstable"] = min(positive, key=positive.__getitem__) if positive else None
-    if not positive:
-        warnings.append("no positive real critical rate: no instability for omega0 > 0 "
-                        "(with K_T k_T < 0 the flagella push at omega0 < 0)")
+            payload[name] = real[name] = _scaled(name, value.real, kappa)
+    if args.model == "exact":
+        first = onset.first_onset(inputs.N, f, kappa, inputs.body)
+    else:
+        # The paper's blocks are triangular (eq:131a, eq:133): every onset is a real
+        # crossing, the smallest positive closed-form rate.
+        positive = {k: v for k, v in real.items() if v > 0}
+        name = min(positive, key=positive.__getitem__) if positive else None
+        block = None if name is None else next(
+            b for b, names in onset.BLOCK_RATES.items() if name in names)
+        first = onset.Onset(None if name is None else positive[name],
+                            None if name is None else "real", None if name is None else 0.0,
+                            block, name, None if name is None else "A_" + name[6:],
+                            search="every omega0 > 0: the four closed forms eq:153a-b")
+    payload.update(first.as_dict())
+    payload["most_unstable"] = first.branch
+    if first.omega0 is None:
+        warnings.append("no instability for any omega0 > 0 "
+                        f"({first.search}); with K_T k_T < 0 the flagella push at omega0 < 0")
+    elif first.kind == "oscillatory":
+        warnings.append(f"the first onset is oscillatory: a complex pair of the {first.block} "
+                        f"block crosses at omega0 = {first.omega0:.6g} with frequency "
+                        f"{first.frequency:.6g}, before any real critical rate")
     if inputs.preset is not None:
         for name in closed_form.RATE_NAMES:
             nu = "nu" + name.removeprefix("omega")
             payload[nu] = (None if payload[name] is None
                            else frequency_from_rate(payload[name], inputs.scales))
+        for key, hz in (("onset_omega0", "onset_nu0_Hz"), ("onset_frequency", "onset_frequency_Hz")):
+            payload[hz] = (None if payload[key] is None
+                           else frequency_from_rate(payload[key], inputs.scales))
         if inputs.preset.printed and inputs.N == inputs.preset.N:
             payload["printed_frequencies_Hz"] = dict(inputs.preset.printed)
     payload["warnings"] = warnings
     return payload, _critical_text(payload)
+
+
+def _scaled(name: str, unit_rate: float, kappa: float) -> float:
+    with np.errstate(over="ignore", under="ignore"):
+        value = kappa * unit_rate
+    if not math.isfinite(value):
+        raise ParameterError(f"{name} = kappa * {unit_rate:.6g} overflows a float for "
+                             f"kappa = {kappa!r}; give a smaller kappa (rates below 1.8e308)")
+    return value
 
 
 def _critical_text(p: dict[str, Any]) -> str:
@@ -332,6 +381,16 @@ def _critical_text(p: dict[str, Any]) -> str:
             line += f" rad/s   {nu:<6} = {p[nu]:.6f} Hz"
             if nu in printed:
                 line += f"   (printed {printed[nu]})"
+        lines.append(line)
+    if p["onset_omega0"] is None:
+        lines.append("first onset: none for omega0 > 0")
+    else:
+        line = f"first onset: omega0 = {p['onset_omega0']:.10g}, {p['onset_kind']}"
+        if p["onset_kind"] == "oscillatory":
+            line += f" (frequency {p['onset_frequency']:.6g})"
+        line += f", {p['onset_block']} block"
+        if p["preset"]:
+            line += f"; nu0 = {p['onset_nu0_Hz']:.6f} Hz"
         lines.append(line)
     lines.append(f"most unstable: {p['most_unstable'] or 'none'}")
     lines += [f"warning: {w}" for w in p["warnings"]]
