@@ -31,6 +31,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -185,8 +186,60 @@ def _resolve(args: argparse.Namespace, *, kappa: bool = True) -> _Inputs:
 
 def _complex_entry(value: complex) -> dict[str, float]:
     if not (math.isfinite(value.real) and math.isfinite(value.imag)):
-        raise ParameterError(f"an eigenvalue is not finite ({value}); the problem is singular")
+        raise ParameterError(f"an eigenvalue overflows a float ({value}): give a smaller "
+                             "--kappa and drive (the eigenvalues scale with both)")
     return {"real": float(value.real), "imag": float(value.imag)}
+
+
+def _homogeneous_scale(kappa: float, option: str, drive: float) -> tuple[float, tuple[float, float]]:
+    """``s`` and ``(kappa/s, drive/s)`` with ``s = max(kappa, |drive|)``.
+
+    The rates of change are linear in the hook torques and the drive together (the
+    balance is linear in the velocities, forced by kappa * angle and by omega0 or M0), so
+    the Jacobian is homogeneous of degree one: J(kappa, drive) = s J(kappa/s, drive/s).
+    Solving at unit scale keeps kappa = 1e300 or omega0 = 1e160 exact instead of
+    overflowing inside the balance.
+    """
+    s = max(kappa, abs(drive))
+    if kappa / s < 1e-290:
+        raise ParameterError(
+            f"{option} = {drive:g} is more than 1e290 times kappa = {kappa:g}: the hook "
+            "torques vanish against the drive in double precision (allowed range "
+            f"|{option.lstrip('-')}| / kappa < 1e290)")
+    return s, (kappa / s, drive / s)
+
+
+#: Largest relative difference accepted between a dense eigenvalue and the same
+#: eigenvalue from the symmetry blocks (they agree to ~1e-11 in well-scaled problems).
+RESOLVED_RTOL = 1e-6
+
+
+def _check_resolved(dense: np.ndarray, structured: np.ndarray, kappa: float, omega0: float) -> None:
+    """Refuse a dense spectrum whose small eigenvalues are round-off.
+
+    A dense eigensolver is accurate to ~1e-16 of the spectral radius in absolute terms;
+    when kappa and omega0 are decades apart, the hook eigenvalues kappa/k_F fall below
+    that and come out as noise (e.g. kappa = 1, omega0 = 1e160).  The symmetry blocks
+    give every eigenvalue to full relative precision, so each dense eigenvalue is held to
+    its nearest structured one.
+    """
+    gap = np.abs(dense[:, None] - structured[None, :]).min(axis=1)
+    worst = int(np.argmax(gap / np.abs(dense)))
+    if gap[worst] > RESOLVED_RTOL * abs(dense[worst]):
+        raise ParameterError(
+            f"the dense spectrum cannot resolve the eigenvalues at kappa = {kappa:g}, "
+            f"omega0 = {omega0:g}: the smallest are below the round-off of the largest "
+            f"(an eigenvalue is off by {gap[worst] / abs(dense[worst]):.1e} of itself); use "
+            "--method structured, exact for every eigenvalue")
+
+
+def _drive_value(option: str, value: float, given: float, unit: str) -> float:
+    """A dimensional drive converted to the engine's units, refused by name if that
+    overflows a float."""
+    if not math.isfinite(value):
+        raise ParameterError(f"{option} = {given:g} {unit} is beyond double precision in the "
+                             f"engine's units (mu R^3 per second); give a smaller {option}")
+    return value
 
 
 # --------------------------------------------------------------------------------------
@@ -220,33 +273,38 @@ def _cmd_eigen(args: argparse.Namespace) -> Result:
     entries: list[dict[str, Any]] = []
     if args.M0 is None:
         # With a preset the time unit is 1 s, so a rate in rad/s is the engine's rate.
-        omega0 = (rate_from_frequency(args.nu0, inputs.scales) if args.nu0 is not None
-                  else args.omega0)
+        omega0 = (_drive_value("--nu0", rate_from_frequency(args.nu0, inputs.scales), args.nu0,
+                               "Hz") if args.nu0 is not None else args.omega0)
         drive = {"type": "rotation", "omega0": omega0}
-        labels = symmetry.labelled_spectrum(N, f, kappa, omega0, body)
+        scale, (kappa_s, omega0_s) = _homogeneous_scale(kappa, "--omega0", omega0)
+        labels = symmetry.labelled_spectrum(N, f, kappa_s, omega0_s, body)
         if args.method == "structured":
             for value, label, axis in labels:
-                entries.append({**_complex_entry(value), "label": label,
+                entries.append({**_complex_entry(scale * value), "label": label,
                                 "kind": "none" if label == symmetry.HOOK else None,
                                 "axis": None if axis is None else
                                 ("z" if axis == "z" else "in-plane")})
         else:
-            cell = Cell.polygon(N, f, kappa, omega0=omega0, body=body)
-            for mode in modes.modes(linear.linear_system(cell), labels=labels):
-                entries.append({**_complex_entry(mode.eigenvalue), "label": mode.label,
+            cell = Cell.polygon(N, f, kappa_s, omega0=omega0_s, body=body)
+            found = modes.modes(linear.linear_system(cell), labels=labels)
+            _check_resolved(np.array([m.eigenvalue for m in found]),
+                            np.array([value for value, _, _ in labels]), kappa, omega0)
+            for mode in found:
+                entries.append({**_complex_entry(scale * mode.eigenvalue), "label": mode.label,
                                 "kind": mode.kind, "axis": mode.axis})
     else:
-        M0 = (to_nondimensional("M0", args.M0, inputs.scales) if inputs.preset is not None
-              else args.M0)
+        M0 = (_drive_value("--M0", to_nondimensional("M0", args.M0, inputs.scales), args.M0,
+                           "N m") if inputs.preset is not None else args.M0)
         model = args.torque_model or "axis"
-        cell = Cell.polygon(N, f, kappa, M0=M0, torque_model=model, body=body)
-        spin = float(solve(cell, cell.rest_frames).w[0, 2])
+        scale, (kappa_s, M0_s) = _homogeneous_scale(kappa, "--M0", M0)
+        cell = Cell.polygon(N, f, kappa_s, M0=M0_s, torque_model=model, body=body)
+        spin = scale * float(solve(cell, cell.rest_frames).w[0, 2])
         drive = {"type": "torque", "M0": M0, "torque_model": model,
                  "equilibrium_spin": spin}
         # The paper's branch names belong to the rotation drive (labelled_spectrum); a
         # torque-driven mode is named by the motion it carries only.
         for mode in modes.cell_modes(cell):
-            entries.append({**_complex_entry(mode.eigenvalue), "label": None,
+            entries.append({**_complex_entry(scale * mode.eigenvalue), "label": None,
                             "kind": mode.kind, "axis": mode.axis})
     entries.sort(key=lambda e: (-e["real"], -e["imag"]))
     max_real = entries[0]["real"]
@@ -401,9 +459,20 @@ def _critical_text(p: dict[str, Any]) -> str:
 # ratio
 
 
+#: Where the rod constants k_C = C_n L, k_T = C_n L^2/2, k_F = C_n L^3/3 (C_n = -4 pi c,
+#: Section 3A) and their products stay well inside double precision.
+RATIO_RANGE = (1e-50, 1e50)
+
+
 def _cmd_ratio(args: argparse.Namespace) -> Result:
-    require_positive("c", args.c)
-    require_positive("L", args.L)
+    lo, hi = RATIO_RANGE
+    for name in ("c", "L"):
+        value = require_positive(name, getattr(args, name))
+        if not lo <= value <= hi:
+            raise ParameterError(
+                f"{name} = {value:g} is outside [{lo:g}, {hi:g}]: the rod constants k_C = "
+                "C_n L, k_T = C_n L^2/2, k_F = C_n L^3/3 (C_n = -4 pi c) would underflow or "
+                f"overflow a float; allowed range {lo:g} <= {name} <= {hi:g}")
     r = float(np.asarray(closed_form.ratio_r(args.c, args.L, args.N)))
     if not math.isfinite(r):
         raise ParameterError(f"r is not finite for c = {args.c!r}, L = {args.L!r}")
@@ -560,10 +629,20 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(f"{prog}: error: {exc}", file=sys.stderr)
         return EXIT_USAGE
     except (FloatingPointError, np.linalg.LinAlgError) as exc:
-        print(f"{prog}: error: numerical failure ({exc}): the parameters make the "
-              "linearised problem singular", file=sys.stderr)
+        given = ", ".join(f"--{k} {v:g}" for k, v in sorted(vars(args).items())
+                          if isinstance(v, float))
+        print(f"{prog}: error: numerical failure ({exc}) for {given or 'these inputs'}: a "
+              "quantity left the range of double precision; bring the extreme values "
+              "closer to 1 (rates scale with kappa and the drive together)", file=sys.stderr)
         return EXIT_USAGE
-    for warning in payload.get("warnings", []):
-        print(f"{prog}: warning: {warning}", file=sys.stderr)
-    print(output)
+    try:
+        for warning in payload.get("warnings", []):
+            print(f"{prog}: warning: {warning}", file=sys.stderr)
+        print(output, flush=True)
+    except BrokenPipeError:
+        # The reader went away (``nflag ... | head``): stop quietly, as other Unix tools do.
+        # Point stdout at /dev/null so the interpreter's final flush cannot raise again.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return EXIT_BROKEN_PIPE
     return 0

@@ -283,6 +283,14 @@ BAD_INPUT = [
     (["ratio", "--c", "0", "--L", "10"], r"c must be > 0"),
     (["ratio", "--c", "0.1", "--L", "-2"], r"L must be > 0"),
     (["bogus"], r"invalid choice: 'bogus'"),
+    # Valid but beyond what the method or double precision can do: refused by name.
+    (["eigen", "--N", "501", *GOOD, "--omega0", "3"], r"--N 501 is too large.*--method structured"),
+    (["eigen", "--N", "1000000", *GOOD, "--M0", "1"], r"too large.*no structured method"),
+    (["eigen", "--N", "4", *GOOD, "--omega0", "1e160"], r"cannot resolve.*--method structured"),
+    (["eigen", "--N", "4", *GOOD, "--omega0", "1e300"], r"--omega0 = 1e\+300 is more than 1e290"),
+    (["eigen", "--preset", "ecoli-complete", "--M0", "1e300"], r"--M0 = 1e\+300 N m is beyond"),
+    (["ratio", "--c", "0.1", "--L", "1e-300"], r"L = 1e-300 is outside \[1e-50, 1e\+50\]"),
+    (["ratio", "--c", "1e60", "--L", "10"], r"c = 1e\+60 is outside"),
 ]
 
 
@@ -295,3 +303,79 @@ def test_bad_input_is_rejected_with_a_message(args: list[str], message: str) -> 
         assert proc.stdout == ""
         assert "Traceback" not in proc.stderr
         assert __import__("re").search(message, proc.stderr), proc.stderr
+
+
+# Found by a random search over admissible constants: the normal block loses stability
+# through a complex pair before any real critical rate (nflag.onset).
+OSCILLATORY_ARGS = ["--kC", "-166.0425263495577", "--KC", "-715.6216836045744",
+                    "--kT", "-2.9116884116991497", "--KT", "-388.3683697317312",
+                    "--kD", "-1.8350604995250623", "--kF", "-0.40003622623758595",
+                    "--KF", "-233.50445626352473"]
+
+
+def test_critical_exact_reports_an_oscillatory_onset() -> None:
+    """The first onset is a complex pair: onset_* says so, most_unstable names the pair's
+    block, and the dense spectrum of `nflag eigen` just above it has a growing pair."""
+    out = nflag_json("critical", "--N", "5", *OSCILLATORY_ARGS, "--kappa", "2",
+                     "--model", "exact")
+    assert out["onset_kind"] == "oscillatory" and out["onset_block"] == "normal"
+    assert out["most_unstable"] == out["onset_branch"] == "omega0R/omega0T3"
+    assert out["onset_frequency"] > 0 and out["onset_omega0"] > 0
+    real = [out[n] for n in closed_form.RATE_NAMES if out[n] is not None and out[n] > 0]
+    assert all(out["onset_omega0"] < r for r in real)
+    assert any("oscillatory" in w for w in out["warnings"])
+    assert not any("no instability" in w for w in out["warnings"])
+    for factor, growing in ((0.999, 0), (1.001, 2)):
+        spec = nflag_json("eigen", "--N", "5", *OSCILLATORY_ARGS, "--kappa", "2",
+                          "--omega0", repr(factor * out["onset_omega0"]))
+        assert spec["unstable_count"] == growing
+        if growing:
+            top = spec["eigenvalues"][0]
+            assert abs(top["imag"]) == pytest.approx(out["onset_frequency"], rel=1e-2)
+
+
+def test_critical_onset_fields_for_both_models() -> None:
+    for model in ("paper", "exact"):
+        out = nflag_json("critical", "--preset", "ecoli-paper", "--model", model)
+        assert out["onset_kind"] == "real" and out["onset_frequency"] == 0.0
+        assert out["most_unstable"] == out["onset_branch"] == "omega0T3"
+        assert out["onset_omega0"] == pytest.approx(out["omega0T3"], rel=1e-12)
+        assert out["onset_nu0_Hz"] == pytest.approx(out["nu0T3"], rel=1e-12)
+        assert "no upper bound" in out["onset_search"] or "closed forms" in out["onset_search"]
+    rod = [a if a != "-0.7" else "0.7" for a in ROD_ARGS]  # pullers at omega0 > 0
+    out = nflag_json("critical", "--N", "4", *rod, "--kappa", "5", "--model", "exact")
+    assert out["onset_omega0"] is None and out["most_unstable"] is None
+    assert any("no instability for any omega0 > 0" in w for w in out["warnings"])
+
+
+@pytest.mark.parametrize("scale", [1e-200, 1e-30, 1e30, 1e300])
+def test_extreme_kappa_and_drive_scale_exactly(scale: float) -> None:
+    """Rates are linear in kappa, eigenvalues homogeneous in (kappa, omega0): extreme but
+    valid values give the scaled answer, not a collapse (kappa = 1e-200 used to give
+    omega0T3 = omega0R) or a 'singular' refusal (kappa = 1e300)."""
+    args = ["--N", "4", *HELIX_ARGS]
+    base = nflag_json("critical", *args, "--kappa", "1", "--model", "exact")
+    far = nflag_json("critical", *args, "--kappa", repr(scale), "--model", "exact")
+    for name in (*closed_form.RATE_NAMES, "onset_omega0"):
+        assert far[name] == pytest.approx(scale * base[name], rel=1e-12, abs=0.0), name
+    assert abs(far["omega0T3"] - far["omega0R"]) > 0.5 * far["omega0T3"]
+    spec = nflag_json("eigen", *args, "--kappa", "1", "--omega0", "100")
+    spec_far = nflag_json("eigen", *args, "--kappa", repr(scale), "--omega0", repr(100 * scale))
+    a = np.array([complex(e["real"], e["imag"]) for e in spec["eigenvalues"]])
+    b = np.array([complex(e["real"], e["imag"]) for e in spec_far["eigenvalues"]])
+    assert match(b / scale, a) <= 1e-9
+
+
+def test_closed_pipe_exits_quietly() -> None:
+    """`nflag ... --json | head -c 10`: no BrokenPipeError traceback, status 141."""
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    proc = subprocess.Popen([sys.executable, "-m", "nflag", "eigen", "--N", "400", *GOOD,
+                             "--omega0", "3", "--method", "structured", "--json"],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env)
+    assert proc.stdout is not None and proc.stderr is not None
+    assert proc.stdout.read(10) == b'{"command"'
+    proc.stdout.close()  # the reader goes away with ~100 kB still to come
+    err = proc.stderr.read().decode()
+    proc.stderr.close()
+    assert proc.wait(timeout=120) == 141
+    assert err == ""
