@@ -12,7 +12,9 @@ Commands (``nflag COMMAND --help`` for each):
 ``critical``
     The critical rotation rates :math:`\\omega_{0T}, \\omega_{0T3}, \\omega_{0R},
     \\omega_{0R3}` (eq:153a, eq:153b; ``--model exact`` for the first-principles
-    crossings) and the most unstable mode; with ``--preset`` also the frequencies
+    crossings) and the first onset of instability for :math:`\\omega_0 > 0`, real or
+    oscillatory (``onset_*``, :func:`nflag.onset.first_onset`), whose branch is the
+    ``most_unstable`` mode; with ``--preset`` also the frequencies
     :math:`\\nu = \\omega/2\\pi` in Hz.
 ``ratio``
     :math:`r = \\omega_{0T}/\\omega_{0R}` for rod-like flagella (Section 3A, eq:153c).
@@ -23,7 +25,8 @@ Input is either nondimensional (``--kC ... --KF``, ``--kappa``, optional ``--CD`
 ``--CR``; units :math:`R = \\mu = 1`) or a dimensional ``--preset``; mixing the two is
 an error.  Plain text goes to stdout by default; ``--json`` prints exactly one JSON
 object on stdout instead.  Errors name the parameter and its allowed range, go to
-stderr and exit with status 2; there is no traceback for bad input.
+stderr and exit with status 2; there is no traceback for bad input.  Output to a pipe
+that closes early ends quietly with status 141.
 """
 
 from __future__ import annotations
@@ -191,7 +194,9 @@ def _complex_entry(value: complex) -> dict[str, float]:
     return {"real": float(value.real), "imag": float(value.imag)}
 
 
-def _homogeneous_scale(kappa: float, option: str, drive: float) -> tuple[float, tuple[float, float]]:
+def _homogeneous_scale(
+    kappa: float, option: str, drive: float
+) -> tuple[float, tuple[float, float]]:
     """``s`` and ``(kappa/s, drive/s)`` with ``s = max(kappa, |drive|)``.
 
     The rates of change are linear in the hook torques and the drive together (the
@@ -406,7 +411,8 @@ def _cmd_critical(args: argparse.Namespace) -> Result:
             nu = "nu" + name.removeprefix("omega")
             payload[nu] = (None if payload[name] is None
                            else frequency_from_rate(payload[name], inputs.scales))
-        for key, hz in (("onset_omega0", "onset_nu0_Hz"), ("onset_frequency", "onset_frequency_Hz")):
+        for key, hz in (("onset_omega0", "onset_nu0_Hz"),
+                        ("onset_frequency", "onset_frequency_Hz")):
             payload[hz] = (None if payload[key] is None
                            else frequency_from_rate(payload[key], inputs.scales))
         if inputs.preset.printed and inputs.N == inputs.preset.N:
@@ -557,8 +563,9 @@ def build_parser() -> argparse.ArgumentParser:
     critical = sub.add_parser(
         "critical", allow_abbrev=False, help="critical rotation rates and the most unstable mode",
         description="Critical rotation rates omega0T, omega0T3, omega0R, omega0R3 (eq:153a, "
-                    "eq:153b) and the most unstable mode; with --preset also nu = omega/2pi "
-                    "in Hz.")
+                    "eq:153b), the first onset of instability for omega0 > 0 (real or "
+                    "oscillatory: onset_omega0, onset_kind, onset_frequency) and the most "
+                    "unstable mode; with --preset also nu = omega/2pi in Hz.")
     _add_constants(critical)
     critical.add_argument("--model", choices=("paper", "exact"), default="paper",
                           help="paper: the closed forms eq:153a-b (default); exact: the zero "

@@ -173,7 +173,8 @@ def _modes(
 ) -> list[Mode]:
     values, vectors = np.linalg.eig(J)
     order = np.lexsort((-values.imag, -values.real))
-    values, vectors = values[order], _align_degenerate(J, values[order], vectors[:, order], response)
+    values = values[order]
+    vectors = _align_degenerate(J, values, vectors[:, order], response)
     scale = float(np.linalg.norm(response, 2))
     out = []
     for k in range(len(values)):

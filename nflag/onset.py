@@ -41,8 +41,8 @@ from typing import Any, Literal
 
 import numpy as np
 
-from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.closed_form import critical_rates
+from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.symmetry import eig2, reduced_matrices
 from nflag.validation import ParameterError, require_integer, require_positive
 

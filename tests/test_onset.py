@@ -154,7 +154,7 @@ def test_onset_refuses_an_undriven_instability():
     f = FlagellumConstants(k_C=-16.8, K_C=-4.93, k_T=9.8, K_T=-45.9, k_D=16.96,
                            k_F=-467.7, K_F=0.0)
     assert dense_spectrum(4, f, 1.0, 1e-9).real.max() > 0
-    with pytest.raises(ParameterError, match="already unstable at omega0 = 0.*K_T"):
+    with pytest.raises(ParameterError, match=r"already unstable at omega0 = 0.*K_T"):
         first_onset(4, f, 1.0)
 
 
