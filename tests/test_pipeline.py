@@ -449,12 +449,109 @@ def test_changes_re_execute_with_the_reason(tmp_path):
     with (root / "nflag" / "constants.py").open("a") as fh:
         fh.write("\n# touched by a test\n")
     out = run_book(root, "quick", "--no-site").stdout
-    assert re.search(r"\[t1\] executed .*nflag changed \(nflag/constants\.py\)", out), out
-    assert re.search(r"\[t2\] executed .*nflag changed", out), out
+    # nflag/__init__.py imports nflag.constants, so every chapter used it.
+    assert re.search(r"\[t1\] executed .*nflag/constants\.py changed", out), out
+    assert re.search(r"\[t2\] executed .*nflag/constants\.py changed", out), out
 
     (root / "book" / "_build" / "quick" / "src" / "figures" / "t1-line.png").unlink()
     out = run_book(root, "quick", "--no-site").stdout
     assert re.search(r"\[t1\] executed .*figure file t1-line\.png missing", out), out
+
+
+_HELPER_BODY = textwrap.dedent("""
+    ```{code-cell} ipython3
+    from nflag import tiny_helper
+    assert tiny_helper.VALUE == 1
+    ```
+    """)
+
+
+def test_used_files_are_the_imported_modules_and_their_packages_data():
+    from nflag_book import cachekey
+
+    files = {
+        name: "h"
+        for name in (
+            "nflag/__init__.py",
+            "nflag/rft.py",
+            "nflag/cli.py",
+            "nflag/data/random_cells.json",
+            "nflag/ledger/__init__.py",
+            "nflag/ledger/snapshot.py",
+            "nflag/ledger/snapshot.json",
+        )
+    }
+    used = cachekey.used_files(["nflag/__init__.py", "nflag/rft.py"], files)
+    assert used == ["nflag/__init__.py", "nflag/data/random_cells.json", "nflag/rft.py"]
+    used = cachekey.used_files(["nflag/__init__.py", "nflag/ledger/__init__.py"], files)
+    assert "nflag/ledger/snapshot.json" in used and "nflag/ledger/snapshot.py" not in used
+
+
+@pytest.mark.slow
+def test_only_the_nflag_modules_a_chapter_imported_re_execute_it(tmp_path):
+    import json
+
+    root = copy_project(tmp_path / "p")
+    for stale in (root / "notebooks").glob("*.md"):
+        stale.unlink()
+    (root / "nflag" / "tiny_helper.py").write_text("VALUE = 1\n")
+    (root / "notebooks" / "t1.md").write_text(tiny_chapter("t1", body=_HELPER_BODY))
+    (root / "notebooks" / "t2.md").write_text(tiny_chapter("t2"))
+    entries = [{"chapter": "t1", "parameters": {"n": 3}}, {"chapter": "t2", "parameters": {"n": 3}}]
+    write_manifest(root, entries)
+    first = run_book(root, "quick", "--no-site")
+    assert first.returncode == 0, first.stdout + first.stderr
+
+    tree = Project(root).tree("quick")
+    modules = json.loads(tree.record("t1").read_text())["cache_key"]["nflag_modules"]
+    for name in ("nflag/__init__.py", "nflag/tiny_helper.py", "nflag/data/random_cells.json"):
+        assert name in modules, (name, sorted(modules))
+    assert "nflag/cli.py" not in modules, sorted(modules)
+    t2_modules = json.loads(tree.record("t2").read_text())["cache_key"]["nflag_modules"]
+    assert "nflag/tiny_helper.py" not in t2_modules
+
+    # A module no chapter imported, and a module that is new: nothing runs.
+    with (root / "nflag" / "cli.py").open("a") as fh:
+        fh.write("\n# touched by a test\n")
+    (root / "nflag" / "brand_new.py").write_text("X = 1\n")
+    out = run_book(root, "quick", "--no-site").stdout
+    assert "[t1] reused" in out and "[t2] reused" in out, out
+
+    # A module only t1 imported: t1 runs, named by the module; t2 is reused.
+    (root / "nflag" / "tiny_helper.py").write_text("VALUE = 1  # edited\n")
+    out = run_book(root, "quick", "--no-site").stdout
+    assert re.search(r"\[t1\] executed .* -- nflag/tiny_helper\.py changed", out), out
+    assert "[t2] reused" in out, out
+
+    # A data file of the package: every chapter that imported nflag runs again.
+    data = root / "nflag" / "data" / "random_cells.json"
+    data.write_text(data.read_text() + "\n")
+    out = run_book(root, "quick", "--no-site").stdout
+    for cid in ("t1", "t2"):
+        assert re.search(rf"\[{cid}\] executed .*nflag/data/random_cells\.json changed", out), out
+
+
+@pytest.mark.slow
+def test_a_run_record_of_the_old_format_is_stale_once(tiny_project, tmp_path):
+    import json
+
+    src_root, _ = tiny_project
+    root = tmp_path / "p"
+    shutil.copytree(src_root, root)
+    record_path = Project(root).tree("quick").record("t1")
+    record = json.loads(record_path.read_text())
+    key = record["cache_key"]
+    # What the previous runner wrote: the whole package hashed, no module list.
+    record["cache_key"] = {
+        "digest": key["digest"],
+        "components": {**key["components"], "nflag": "0" * 64},
+        "nflag_files": {"nflag/__init__.py": "0" * 64},
+    }
+    record_path.write_text(json.dumps(record, indent=2, sort_keys=True) + "\n")
+    out = run_book(root, "quick", "--no-site").stdout
+    assert re.search(r"\[t1\] executed .*older runner", out), out
+    out = run_book(root, "quick", "--no-site").stdout
+    assert "[t1] reused" in out, out
 
 
 @pytest.mark.slow

@@ -1,45 +1,49 @@
 """Cache keys: when must a chapter run again?
 
-A chapter's key hashes everything its executed notebook and figures depend on:
+A chapter is reused only when everything its executed notebook and figures
+depend on is unchanged:
 
 * ``source``  -- the notebook text (``notebooks/<id>.md``);
 * ``params``  -- the parameters it runs with in this profile;
-* ``nflag``   -- every file of the ``nflag`` package (one hash per file, so the
-  reason for a re-run can name the file);
 * ``lock``    -- ``environment.lock`` (the versions of everything else);
 * ``tooling`` -- the parts of this package that run inside the kernel or shape the
-  saved notebook (:mod:`nflag_book.chapter`, :mod:`nflag_book.execute`).
+  saved notebook (:mod:`nflag_book.chapter`, :mod:`nflag_book.execute`);
+* ``nflag_modules`` -- the files of the ``nflag`` package the chapter's kernel
+  actually used when it last ran, each with its sha256: every module in
+  ``sys.modules`` whose file lies in the package (listed by the kernel after the
+  last cell, see :mod:`nflag_book.execute`), plus, conservatively, every data file
+  (anything but Python source) of a package it imported -- ``nflag/data/*.json``
+  belongs to ``nflag`` itself, so it counts for every chapter.
 
-The components are stored in the chapter's run record, so a later build can say
-which of them changed.
+The first four are known before a run (:func:`chapter_key`); the module list only
+after it, so it is stored in the run record (:func:`record_key`) and checked
+against the files on disk on the next build (:func:`stale_reasons`).  Editing a
+module a chapter never imported, or adding a new one, leaves the chapter alone.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+from collections.abc import Iterable
 from dataclasses import dataclass
-from pathlib import Path
+from pathlib import Path, PurePosixPath
 from typing import Any
 
 from nflag.figures import params_hash
 from nflag_book.project import Project
 
 _TOOLING = ("chapter.py", "execute.py")
+# The record format: a record without it (older runners hashed the whole package)
+# is stale and runs again once.
+FORMAT = 2
 
 
 @dataclass(frozen=True)
 class CacheKey:
-    digest: str
-    components: dict[str, str]
-    nflag_files: dict[str, str]
+    """The part of a chapter's key that is known before it runs."""
 
-    def as_record(self) -> dict[str, Any]:
-        return {
-            "digest": self.digest,
-            "components": self.components,
-            "nflag_files": self.nflag_files,
-        }
+    components: dict[str, str]
 
 
 def sha256_file(path: Path) -> str:
@@ -62,18 +66,53 @@ def package_files(package: Path) -> dict[str, str]:
     return out
 
 
-def chapter_key(
-    project: Project, chapter_id: str, params: dict[str, Any], nflag_files: dict[str, str]
-) -> CacheKey:
+def chapter_key(project: Project, chapter_id: str, params: dict[str, Any]) -> CacheKey:
     tools = project.tools / "nflag_book"
     components = {
         "source": sha256_file(project.notebook(chapter_id)),
         "params": params_hash(params),
-        "nflag": _digest(nflag_files),
         "lock": sha256_file(project.lock),
         "tooling": _digest({name: sha256_file(tools / name) for name in _TOOLING}),
     }
-    return CacheKey(_digest(components), components, dict(nflag_files))
+    return CacheKey(components)
+
+
+def used_files(imported: Iterable[str], files: dict[str, str]) -> list[str]:
+    """The package files a run depends on, given the module files it imported.
+
+    ``imported`` are module files relative to the package's parent (as in ``files``,
+    the :func:`package_files` of the package).  A data file (not ``.py``) counts when
+    the package it belongs to -- the nearest directory above it with an
+    ``__init__.py`` -- was imported.
+    """
+    used = set(imported)
+    packages = {str(PurePosixPath(p).parent) for p in used if p.endswith("/__init__.py")}
+    for name in files:
+        if name.endswith(".py") or name in used:
+            continue
+        parent = PurePosixPath(name).parent
+        while str(parent) not in (".", "") and f"{parent}/__init__.py" not in files:
+            parent = parent.parent
+        if str(parent) in packages:
+            used.add(name)
+    return sorted(used)
+
+
+def record_key(key: CacheKey, imported: Iterable[str], files: dict[str, str]) -> dict[str, Any]:
+    """The ``cache_key`` of a run record: the key plus the files the run used.
+
+    Hashes come from ``files``, taken when the build started, before the kernel
+    imported anything: a module edited during the run is then seen as changed by
+    the next build.  A file the run used that did not exist then gets no hash, so
+    the next build runs the chapter again.
+    """
+    modules = {name: files.get(name, "") for name in used_files(imported, files)}
+    return {
+        "format": FORMAT,
+        "digest": _digest({**key.components, "nflag_modules": _digest(modules)}),
+        "components": key.components,
+        "nflag_modules": modules,
+    }
 
 
 def _digest(mapping: dict[str, str]) -> str:
@@ -81,31 +120,42 @@ def _digest(mapping: dict[str, str]) -> str:
     return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
-def explain_change(
-    project: Project, chapter_id: str, old: dict[str, Any] | None, new: CacheKey
+def stale_reasons(
+    project: Project,
+    chapter_id: str,
+    old: dict[str, Any] | None,
+    new: CacheKey,
+    files: dict[str, str],
 ) -> list[str]:
-    """Human-readable reasons why ``new`` differs from the recorded key ``old``."""
+    """Why the recorded key ``old`` no longer holds; empty when the chapter can be reused.
+
+    ``files`` is :func:`package_files` of the package now.
+    """
     if not old:
         return ["no previous run"]
+    if old.get("format") != FORMAT or not isinstance(old.get("nflag_modules"), dict):
+        return ["run record from an older runner (no list of the nflag modules it imported)"]
     reasons = []
     oc = old.get("components", {})
     if oc.get("source") != new.components["source"]:
         reasons.append(f"{project.rel(project.notebook(chapter_id))} changed")
     if oc.get("params") != new.components["params"]:
         reasons.append("parameters changed")
-    if oc.get("nflag") != new.components["nflag"]:
-        of = old.get("nflag_files", {})
-        changed = sorted(
-            name
-            for name in set(of) | set(new.nflag_files)
-            if of.get(name) != new.nflag_files.get(name)
+    changed = []
+    for name, digest in sorted(old["nflag_modules"].items()):
+        now = files.get(name)
+        if now is None:
+            changed.append(f"{name} removed")
+        elif now != digest:
+            changed.append(f"{name} changed")
+    if changed:
+        reasons.append(
+            ", ".join(changed[:4]) + (f" and {len(changed) - 4} more" if len(changed) > 4 else "")
         )
-        shown = ", ".join(changed[:4]) + (
-            f" and {len(changed) - 4} more" if len(changed) > 4 else ""
-        )
-        reasons.append(f"nflag changed ({shown})" if changed else "nflag changed")
     if oc.get("lock") != new.components["lock"]:
         reasons.append("environment.lock changed")
     if oc.get("tooling") != new.components["tooling"]:
         reasons.append("book tooling changed (nflag_book.chapter/execute)")
-    return reasons or ["cache key changed"]
+    if not reasons and set(oc) != set(new.components):
+        reasons.append("cache key changed")
+    return reasons

@@ -6,10 +6,15 @@ parameters in a fresh kernel, strips what differs from run to run (papermill's
 timings, random cell ids), and writes the notebook and the chapter's figures into
 a scratch directory.  Only the runner moves them into the book, and only if the
 run succeeded.
+
+After the chapter's last cell, one more cell (removed again before the notebook is
+saved) lists the files of the ``nflag`` package among the kernel's ``sys.modules``:
+the modules the chapter's cache key covers (see :mod:`nflag_book.cachekey`).
 """
 
 from __future__ import annotations
 
+import json
 import logging
 import os
 import re
@@ -24,6 +29,24 @@ from nflag_book.cleanup import OWNER_ENV, kernel_dir
 
 _ANSI_RE = re.compile(r"\x1b\[[0-9;]*[A-Za-z]")
 
+_MODULES_MARK = "nflag-book-imported-modules:"
+# Runs in the chapter's kernel after its last cell; leaves no name behind.
+_MODULES_CELL = """\
+def _nflag_book_modules(package):
+    import json, os, sys
+    package = os.path.realpath(package)
+    found = set()
+    for module in list(sys.modules.values()):
+        path = getattr(module, "__file__", None)
+        if isinstance(path, str):
+            path = os.path.realpath(path)
+            if path.startswith(package + os.sep):
+                found.add(os.path.relpath(path, os.path.dirname(package)).replace(os.sep, "/"))
+    print(@MARK@ + json.dumps(sorted(found)))
+_nflag_book_modules(@PACKAGE@)
+del _nflag_book_modules
+"""
+
 
 @dataclass(frozen=True)
 class Job:
@@ -34,6 +57,8 @@ class Job:
     cwd: Path
     env: dict[str, str]
     timeout: float | None = None
+    # The nflag package whose imported modules are listed after the run.
+    package: Path | None = None
 
 
 @dataclass
@@ -57,6 +82,8 @@ class Outcome:
     figures: Path
     failure: Failure | None = None
     log: list[str] = field(default_factory=list)
+    # Files of the package the kernel had imported, relative to the package's parent.
+    modules: list[str] = field(default_factory=list)
 
 
 def kernel_environment(base: dict[str, str], extra: dict[str, str]) -> dict[str, str]:
@@ -95,6 +122,11 @@ def run(job: Job) -> Outcome:
     os.environ.update(job.env)
     text = job.notebook.read_text(encoding="utf-8")
     nb = jupytext.reads(text, fmt="md:myst")
+    if job.package is not None:
+        source = _MODULES_CELL.replace("@MARK@", repr(_MODULES_MARK)).replace(
+            "@PACKAGE@", repr(str(job.package))
+        )
+        nb.cells.append(nbformat.v4.new_code_cell(source, metadata={"tags": ["remove-cell"]}))
     # Talk to the kernel over Unix sockets, not TCP on localhost: nothing listens on a
     # port, and ipykernel has no reason to warn about unencrypted TCP.  A short
     # directory under /tmp keeps socket paths below the 107-byte limit.  It is named
@@ -142,9 +174,34 @@ def run(job: Job) -> Outcome:
     finally:
         shutil.rmtree(sockets, ignore_errors=True)
     seconds = time.perf_counter() - start
+    modules: list[str] = []
+    if job.package is not None:
+        listed = _imported_modules(executed.cells.pop())
+        if listed is None:
+            failure = Failure(
+                summary="the kernel did not list the nflag modules it imported "
+                "(the chapter's last cell changed sys.stdout or sys.modules?)"
+            )
+            return Outcome(job.chapter_id, False, seconds, out_nb, figures, failure)
+        modules = listed
     normalize(executed, job.chapter_id)
     nbformat.write(executed, str(out_nb))
-    return Outcome(job.chapter_id, True, seconds, out_nb, figures)
+    return Outcome(job.chapter_id, True, seconds, out_nb, figures, modules=modules)
+
+
+def _imported_modules(cell: Any) -> list[str] | None:
+    """The module list the appended cell printed, or None if it is not there."""
+    for output in cell.get("outputs", []):
+        if output.get("output_type") == "stream" and output.get("name") == "stdout":
+            for line in output.get("text", "").splitlines():
+                if line.startswith(_MODULES_MARK):
+                    try:
+                        names = json.loads(line[len(_MODULES_MARK) :])
+                    except json.JSONDecodeError:
+                        return None
+                    if isinstance(names, list) and all(isinstance(n, str) for n in names):
+                        return names
+    return None
 
 
 def normalize(nb: Any, chapter_id: str) -> None:

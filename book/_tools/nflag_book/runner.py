@@ -217,6 +217,8 @@ def _build_locked(
 
     git = git_info(project.root)
     version = nflag_version()
+    # Hashed before any chapter runs: a module edited during the build is recorded
+    # with its old hash, so the next build sees the change.
     nflag_files = cachekey.package_files(project.package)
     say(
         f"nflag book [{profile}]: {len(book.chapters)} chapter(s); nflag {version}, "
@@ -230,26 +232,27 @@ def _build_locked(
     last_seconds: dict[str, float] = {}
     for ch in book.chapters:
         params = ch.params(profile)
-        key = cachekey.chapter_key(project, ch.id, params, nflag_files)
+        key = cachekey.chapter_key(project, ch.id, params)
         record = read_json(tree.record(ch.id))
         if force:
             reasons = ["--force"]
-        elif record and record.get("cache_key", {}).get("digest") == key.digest:
-            broken = outputs_intact(tree, record)
-            if broken is None:
-                records[ch.id] = record
-                statuses[ch.id] = ("reused", "")
-                ran = pages.short_commit(record["git_commit"])
-                say(
-                    f"  [{ch.id}] reused   -- cache key {key.digest[:12]} unchanged "
-                    f"(ran {record['seconds']:.1f} s at commit {ran})"
-                )
-                continue
-            reasons = [broken]
         else:
-            reasons = cachekey.explain_change(
-                project, ch.id, record and record.get("cache_key"), key
+            reasons = cachekey.stale_reasons(
+                project, ch.id, record and record.get("cache_key"), key, nflag_files
             )
+            if not reasons:
+                broken = outputs_intact(tree, record)
+                if broken is None:
+                    records[ch.id] = record
+                    statuses[ch.id] = ("reused", "")
+                    ran = pages.short_commit(record["git_commit"])
+                    digest = record["cache_key"]["digest"]
+                    say(
+                        f"  [{ch.id}] reused   -- cache key {digest[:12]} unchanged "
+                        f"(ran {record['seconds']:.1f} s at commit {ran})"
+                    )
+                    continue
+                reasons = [broken]
         jobs_to_run.append((ch, key, "; ".join(reasons)))
         last_seconds[ch.id] = float(record["seconds"]) if record else math.inf
 
@@ -297,6 +300,7 @@ def _build_locked(
                     cwd=project.notebooks,
                     env=env,
                     timeout=ch.timeout or 600,
+                    package=project.package,
                 )
                 pending[pool.submit(execute.run, job)] = (ch, key, why)
             for fut in cf.as_completed(pending):
@@ -313,7 +317,15 @@ def _build_locked(
                     # that are in place.
                     with signals.critical():
                         problem = _accept(
-                            project, tree, ch, profile, key, outcome, records, git, version
+                            project,
+                            tree,
+                            ch,
+                            profile,
+                            cachekey.record_key(key, outcome.modules, nflag_files),
+                            outcome,
+                            records,
+                            git,
+                            version,
                         )
                     if problem is None:
                         records[ch.id] = read_json(tree.record(ch.id))
@@ -425,7 +437,7 @@ def _accept(
     tree: Tree,
     ch: manifest.Chapter,
     profile: str,
-    key: cachekey.CacheKey,
+    cache_key: dict[str, Any],
     outcome: execute.Outcome,
     records: dict[str, dict],
     git: GitInfo,
@@ -482,7 +494,7 @@ def _accept(
         "chapter": ch.id,
         "profile": profile,
         "params": params,
-        "cache_key": key.as_record(),
+        "cache_key": cache_key,
         "seconds": round(outcome.seconds, 3),
         "nflag_version": version,
         "git_commit": git.commit,
