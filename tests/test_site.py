@@ -15,6 +15,7 @@ import contextlib
 import functools
 import html.parser
 import http.server
+import json
 import os
 import re
 import socketserver
@@ -67,6 +68,28 @@ def site_dir() -> Path:
     )
     assert result.returncode == 0, result.stdout + result.stderr
     return QUICK_SITE
+
+
+def test_glued_numbers_match_the_snapshot(site_dir) -> None:
+    """Every number the chapters glue equals the stored snapshot to 1e-12 (the proof that a
+    refactoring changed no result; scripts/glue_snapshot.py writes it after an intended
+    change).  The quick site is checked against the quick profile's snapshot, the book
+    (NFLAG_SITE_DIR=book/_build/html) against the full one."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("glue_snapshot",
+                                                  ROOT / "scripts" / "glue_snapshot.py")
+    assert spec is not None and spec.loader is not None
+    snap = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(snap)
+    quick = site_dir == QUICK_SITE
+    chapters = (ROOT / "book" / "_build" / "quick" / "src" / "chapters" if quick
+                else ROOT / "book" / "chapters")
+    stored = json.loads((ROOT / "tests" / "data" /
+                         f"glue-{'quick' if quick else 'full'}.json").read_text())
+    now = snap.snapshot(chapters)
+    assert sum(map(len, stored.values())) > 300
+    assert snap.differences(now, stored) == []
 
 
 @pytest.fixture(scope="session")
