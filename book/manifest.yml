@@ -157,7 +157,7 @@ parts:
           saturation_efoldings: 24.0
           seed: 1
           n_snapshots: 6
-          n_verify: 0             # cells of nflag/data/random_cells.json to recompute
+          n_verify: 0             # cells of nflag/population/data/random_cells.json to recompute
         quick:
           rtol: 1.0e-5
           decay_efoldings: 1.0

@@ -3,7 +3,7 @@
 from importlib.metadata import PackageNotFoundError, version
 
 from nflag.constants import BodyDrag, FlagellumConstants
-from nflag.rft import DragCoefficients, flagellum_constants, helix, rod, rod_constants
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix, rod, rod_constants
 from nflag.validation import ParameterError
 
 try:

@@ -4,22 +4,22 @@ Commands (``nflag COMMAND --help`` for each):
 
 ``eigen``
     The :math:`2N` eigenvalues of the first-principles linearisation of the regular
-    polygon (:func:`nflag.linear.linear_system`, eq:90c), each with the paper's branch
+    polygon (:func:`nflag.model.linear.linear_system`, eq:90c), each with the paper's branch
     name (``A_T``, ``A_T3``, ``A_R``, ``A_R3`` or ``kappa/k_F``, from
-    :func:`nflag.symmetry.labelled_spectrum`) and the rigid-body motion it carries
-    (:mod:`nflag.modes`).  A torque drive (Appendix B, ``--M0``) is linearised by
-    :func:`nflag.modes.cell_modes`; its modes carry no branch name.
+    :func:`nflag.polygon.symmetry.labelled_spectrum`) and the rigid-body motion it carries
+    (:mod:`nflag.model.modes`).  A torque drive (Appendix B, ``--M0``) is linearised by
+    :func:`nflag.model.modes.cell_modes`; its modes carry no branch name.
 ``critical``
     The critical rotation rates :math:`\\omega_{0T}, \\omega_{0T3}, \\omega_{0R},
     \\omega_{0R3}` (eq:153a, eq:153b; ``--model exact`` for the first-principles
     crossings) and the first onset of instability for :math:`\\omega_0 > 0`, real or
-    oscillatory (``onset_*``, :func:`nflag.onset.first_onset`), whose branch is the
+    oscillatory (``onset_*``, :func:`nflag.polygon.onset.first_onset`), whose branch is the
     ``most_unstable`` mode; with ``--preset`` also the frequencies
     :math:`\\nu = \\omega/2\\pi` in Hz.
 ``ratio``
     :math:`r = \\omega_{0T}/\\omega_{0R}` for rod-like flagella (Section 3A, eq:153c).
 ``presets``
-    The named parameter sets of :mod:`nflag.presets` with their values and sources.
+    The named parameter sets of :mod:`nflag.physical.presets` with their values and sources.
 
 Input is either nondimensional (``--kC ... --KF``, ``--kappa``, optional ``--CD``,
 ``--CR``; units :math:`R = \\mu = 1`) or a dimensional ``--preset``; mixing the two is
@@ -42,11 +42,14 @@ from typing import Any
 
 import numpy as np
 
-from nflag import __version__, closed_form, linear, modes, onset, presets, symmetry
-from nflag.balance import solve
-from nflag.cell import Cell
+from nflag import __version__
 from nflag.constants import BodyDrag, FlagellumConstants
-from nflag.units import Scales, frequency_from_rate, rate_from_frequency, to_nondimensional
+from nflag.model import linear, modes
+from nflag.model.balance import solve
+from nflag.model.cell import Cell
+from nflag.physical import presets
+from nflag.physical.units import Scales, frequency_from_rate, rate_from_frequency, to_nondimensional
+from nflag.polygon import closed_form, onset, symmetry
 from nflag.validation import ParameterError, require_positive
 
 __all__ = ["build_parser", "main"]
@@ -365,7 +368,7 @@ def _cmd_critical(args: argparse.Namespace) -> Result:
     if f.K_T == 0.0:
         raise ParameterError("K_T must be nonzero for a critical rate: without propulsion "
                              "there is no instability (allowed range K_T != 0)")
-    # Every rate is linear in kappa (J(kappa, omega0) = kappa J(1, omega0/kappa), nflag.onset),
+    # Every rate is linear in kappa (J(kappa, omega0) = kappa J(1, omega0/kappa), nflag.polygon.onset),
     # so the rates are computed at kappa = 1 and scaled: exact for any representable kappa.
     unit = closed_form.critical_rates(inputs.N, f, 1.0, inputs.body, model=args.model)
     payload: dict[str, Any] = {"command": "critical", **inputs.describe(), "model": args.model}

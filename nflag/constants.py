@@ -157,7 +157,7 @@ class FlagellumConstants:
         """Read the constants off axisymmetric flagellum-frame tensors.
 
         The tensors must already have the form of eq:52a-eq:52b (use
-        :func:`nflag.rft.rotation_average` first for a helix); entries that would
+        :func:`nflag.model.rft.rotation_average` first for a helix); entries that would
         violate it by more than ``atol`` relative to the tensor's norm raise.
         """
         K_C0, K_TF0, K_FF0 = (np.asarray(t, dtype=float) for t in (K_C0, K_TF0, K_FF0))

@@ -355,8 +355,8 @@ def require_body(body: Any, name: str = "body") -> Any:
 
 
 def require_cell(cell: Any, name: str = "cell") -> Any:
-    """Require a :class:`~nflag.cell.Cell` (validated at construction)."""
-    from nflag.cell import Cell
+    """Require a :class:`~nflag.model.cell.Cell` (validated at construction)."""
+    from nflag.model.cell import Cell
 
     if not isinstance(cell, Cell):
         raise ParameterError(f"{name} must be a Cell, got {type(cell).__name__} {_show(cell)}")

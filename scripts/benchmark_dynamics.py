@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Wall time of the nonlinear integration (nflag.dynamics) for N = 2, 4, 8, 16.
+"""Wall time of the nonlinear integration (nflag.model.dynamics) for N = 2, 4, 8, 16.
 
 For each N the cell is the regular polygon of the chapter "Beyond linear stability":
 *E. coli*-like RFT helices (length 10, pitch 2.22, radius 0.2, left-handed,
 :math:`c = 0.13`, :math:`\\gamma = 0.7`), :math:`\\kappa = 1`, spin three times the onset
-rate of the normal mode (:func:`nflag.closed_form.onset_rates`).  It starts on the most
+rate of the normal mode (:func:`nflag.polygon.closed_form.onset_rates`).  It starts on the most
 unstable eigenvector with amplitude 1e-4 and is integrated with the default tolerances
 (DOP853, rtol 1e-8) to ``--efoldings`` (default 16) e-folding times :math:`1/\\sigma`:
 onset (amplitude of order one) comes after :math:`\\ln 10^4 \\approx 9.2` of them, the
@@ -32,9 +32,11 @@ import sys
 
 import numpy as np
 
-from nflag import closed_form, dynamics, presets
-from nflag.cell import Cell
-from nflag.rft import DragCoefficients, flagellum_constants, helix
+from nflag.model import dynamics
+from nflag.model.cell import Cell
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.physical import presets
+from nflag.polygon import closed_form
 
 GOAL_S = 10.0
 GOAL_N = 4
@@ -91,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.json:
         print(json.dumps({"machine": machine, "rows": rows, "goal_met": goal}, indent=2))
     else:
-        print(f"nflag.dynamics benchmark ({machine}); {args.efoldings:g} e-foldings from "
+        print(f"nflag.model.dynamics benchmark ({machine}); {args.efoldings:g} e-foldings from "
               f"amplitude {AMPLITUDE:g}; E. coli time unit mu R^3/kappa = "
               f"{time_unit_seconds():g} s")
         print(f"{'N':>3} {'sigma':>9} {'wall s':>7} {'nfev':>6} {'steps':>5} "

@@ -3,17 +3,17 @@
 
 For each N (default 8, 64, 512, 2048) the script times
 
-* dense: the first-principles Jacobian :func:`nflag.linear.jacobian` (implicit-function
+* dense: the first-principles Jacobian :func:`nflag.model.linear.jacobian` (implicit-function
   theorem on the nonlinear balance, eq:90c) followed by :func:`numpy.linalg.eigvals`,
   :math:`O(N^3)`;
-* structured: :func:`nflag.symmetry.structured_spectrum`, the three 4x4 blocks of
+* structured: :func:`nflag.polygon.symmetry.structured_spectrum`, the three 4x4 blocks of
   eq:150a-eq:150b plus the :math:`2N-6` hook modes :math:`\\kappa/k_F` (Theorem 5.1),
 
 and compares the two spectra: eigenvalues are paired with multiplicity (each structured
 value with the nearest unused dense one) and the largest relative distance
 :math:`|\\lambda_d - \\lambda_s|/|\\lambda_s|` is reported, together with the largest
 difference of the sorted real parts relative to the spectral radius.  Then it times
-:func:`nflag.closed_form.critical_rates` (eq:153a, eq:153b) on a 1000 x 1000 grid of the
+:func:`nflag.polygon.closed_form.critical_rates` (eq:153a, eq:153b) on a 1000 x 1000 grid of the
 rod parameters (c, L) of Section 3A.
 
 The flagellum is the E. coli-like RFT helix of the ``ecoli-rft`` preset (nondimensional,
@@ -40,8 +40,10 @@ from typing import Any
 
 import numpy as np
 
-from nflag import closed_form, linear, presets, symmetry
-from nflag.cell import Cell
+from nflag.model import linear
+from nflag.model.cell import Cell
+from nflag.physical import presets
+from nflag.polygon import closed_form, symmetry
 
 SPEEDUP_GOAL = 100.0
 SPEEDUP_AT = 512

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Regenerate nflag/data/random_cells.json: random peritrichous cells against N.
+"""Regenerate nflag/population/data/random_cells.json: random peritrichous cells against N.
 
-Runs :func:`nflag.sweeps.random_cell_sweep` for the default
-:class:`nflag.random_cells.Population` (E. coli-like helices of length 10 +- 20 %,
+Runs :func:`nflag.population.sweeps.random_cell_sweep` for the default
+:class:`nflag.population.random_cells.Population` (E. coli-like helices of length 10 +- 20 %,
 kappa = 1, omega0 = 2.5) with ``--cells`` cells for each N of ``--sizes``, on the local
 cores (joblib) or, with ``--scheduler tcp://host:8786``, on a Dask cluster, and writes the
-results with :func:`nflag.random_cells.save_sweep`.  Each cell is seeded by
+results with :func:`nflag.population.random_cells.save_sweep`.  Each cell is seeded by
 (seed, N, index), so the file does not depend on where the cells ran; rerunning the
 script reproduces it (up to the recorded wall times).
 
@@ -15,7 +15,7 @@ to check that it still matches the code.
 Usage::
 
     .venv/bin/python scripts/random_cell_sweep.py [--sizes 2 3 4 6 8 12 16] [--cells 20]
-        [--seed 0] [--jobs -1] [--scheduler ADDRESS] [--out nflag/data/random_cells.json]
+        [--seed 0] [--jobs -1] [--scheduler ADDRESS] [--out nflag/population/data/random_cells.json]
 """
 
 from __future__ import annotations
@@ -25,8 +25,8 @@ import shlex
 import sys
 import time
 
-from nflag import sweeps
-from nflag.random_cells import SWEEP_DATA, Population, save_sweep
+from nflag.population import sweeps
+from nflag.population.random_cells import SWEEP_DATA, Population, save_sweep
 
 
 def main(argv: list[str] | None = None) -> int:

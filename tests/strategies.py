@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from hypothesis import strategies as st
 
-from nflag.rft import DragCoefficients, flagellum_constants, helix
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
 
 # Helices spanning slender E. coli-like filaments to short fat ones; every draw is a
 # physically admissible (negative-definite) flagellum because it comes from RFT.

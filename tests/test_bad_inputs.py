@@ -14,12 +14,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nflag import closed_form, linear, perturbation, polygon_blocks, symmetry, torque
-from nflag import two_flagella as two
-from nflag.balance import contributions, elastic_torque, solve
-from nflag.cell import Cell
 from nflag.constants import BodyDrag, FlagellumConstants
-from nflag.frames import polygon_frames, rotation, skew
+from nflag.model import linear
+from nflag.model.balance import contributions, elastic_torque, solve
+from nflag.model.cell import Cell
+from nflag.model.frames import polygon_frames, rotation, skew
+from nflag.paper import polygon_blocks
+from nflag.paper import two_flagella as two
+from nflag.polygon import closed_form, perturbation, symmetry, torque
 from nflag.validation import ParameterError
 
 #: A valid flagellum with propulsion, chirality off and axial rotational drag.

@@ -7,11 +7,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nflag.balance import assemble, contributions, elastic_torque, solve
-from nflag.cell import Cell
 from nflag.constants import BodyDrag
-from nflag.frames import polygon_frames, rotation
-from nflag.rft import DragCoefficients, flagellum_constants, helix
+from nflag.model.balance import assemble, contributions, elastic_torque, solve
+from nflag.model.cell import Cell
+from nflag.model.frames import polygon_frames, rotation
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
 from nflag.validation import ParameterError
 from tests.strategies import helices, kappas
 

@@ -13,7 +13,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from nflag import closed_form, presets, symmetry
+from nflag.physical import presets
+from nflag.polygon import closed_form, symmetry
 
 ROOT = Path(__file__).resolve().parents[1]
 COMMANDS = ("eigen", "critical", "ratio", "presets")
@@ -306,7 +307,7 @@ def test_bad_input_is_rejected_with_a_message(args: list[str], message: str) -> 
 
 
 # Found by a random search over admissible constants: the normal block loses stability
-# through a complex pair before any real critical rate (nflag.onset).
+# through a complex pair before any real critical rate (nflag.polygon.onset).
 OSCILLATORY_ARGS = ["--kC", "-166.0425263495577", "--KC", "-715.6216836045744",
                     "--kT", "-2.9116884116991497", "--KT", "-388.3683697317312",
                     "--kD", "-1.8350604995250623", "--kF", "-0.40003622623758595",

@@ -9,7 +9,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nflag.closed_form import (
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.polygon.closed_form import (
     RATE_NAMES,
     critical_rates,
     growth_rates,
@@ -18,8 +19,7 @@ from nflag.closed_form import (
     ratio_r,
     rod_arrays,
 )
-from nflag.rft import DragCoefficients, flagellum_constants, helix
-from nflag.symmetry import eig2, reduced_matrices
+from nflag.polygon.symmetry import eig2, reduced_matrices
 from nflag.validation import ParameterError
 from tests.strategies import helices, kappas
 
@@ -210,7 +210,7 @@ def test_bad_inputs():
 
 def test_unity_contour_is_r_equal_one():
     """Closed form of the r = 1 contour of Fig. 4(a): c*(L) = 3(2L-1) / (4 L^2 (L+1)) (2/N)."""
-    from nflag.closed_form import UNITY_CONTOUR_PEAK, rotation_window, unity_contour
+    from nflag.polygon.closed_form import UNITY_CONTOUR_PEAK, rotation_window, unity_contour
 
     L = np.linspace(0.55, 30.0, 200)
     for N in (2, 3, 6):

@@ -1,4 +1,4 @@
-"""nflag.drawing: the drawn geometry is the engine's geometry, and drawings are deterministic."""
+"""nflag.plot.drawing: the drawn geometry is the engine's geometry, and drawings are deterministic."""
 
 from __future__ import annotations
 
@@ -13,8 +13,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
-from nflag import drawing as dr
-from nflag.frames import polygon_angles, polygon_frames
+from nflag.model.frames import polygon_angles, polygon_frames
+from nflag.plot import drawing as dr
 from nflag.validation import ParameterError
 
 

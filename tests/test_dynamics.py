@@ -1,14 +1,13 @@
-"""Time integration of the nonlinear model (nflag.dynamics), validated against the linear theory."""
+"""Time integration of the nonlinear model (nflag.model.dynamics), validated against the linear theory."""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
 
-from nflag import closed_form
-from nflag.balance import solve
-from nflag.cell import Cell
-from nflag.dynamics import (
+from nflag.model.balance import solve
+from nflag.model.cell import Cell
+from nflag.model.dynamics import (
     chart_angles,
     fit_growth_rate,
     leading_mode,
@@ -17,9 +16,10 @@ from nflag.dynamics import (
     steady_state,
     tangent_frames,
 )
-from nflag.frames import rotation
-from nflag.linear import angle_frames, jacobian
-from nflag.rft import DragCoefficients, flagellum_constants, helix
+from nflag.model.frames import rotation
+from nflag.model.linear import angle_frames, jacobian
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.polygon import closed_form
 
 ECOLI = flagellum_constants(helix(10, 2.22, 0.2, -1), DragCoefficients.from_prefactor(0.13, 0.7))
 #: Bound on max ||q| - 1| over a run at the default tolerances (stated in the chapter).
@@ -91,7 +91,7 @@ def test_orientations_stay_orthonormal():
 def test_growth_rate_matches_the_most_unstable_eigenvalue(N, ratio):
     """Pushers above critical grow, below critical and pullers decay, at the linear rate.
 
-    Started on the leading eigenvector of nflag.linear.jacobian with amplitude 1e-6, the
+    Started on the leading eigenvector of nflag.model.linear.jacobian with amplitude 1e-6, the
     slope of log|q| until |q| = 1e-3 (growth) or 1e-9 (decay) is the eigenvalue.
     """
     cell = polygon(N, ratio)

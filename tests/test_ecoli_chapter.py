@@ -7,13 +7,13 @@ import math
 import numpy as np
 import pytest
 
-from nflag import estimate, presets
-from nflag.cell import Cell
 from nflag.constants import BodyDrag
-from nflag.errata import registry
-from nflag.linear import linear_system
-from nflag.spheroid import Spheroid, body_drag
-from nflag.symmetry import drag_sums
+from nflag.model.cell import Cell
+from nflag.model.linear import linear_system
+from nflag.paper.errata import registry
+from nflag.physical import estimate, presets
+from nflag.physical.spheroid import Spheroid, body_drag
+from nflag.polygon.symmetry import drag_sums
 
 NU = ("nu0T", "nu0T3", "nu0R", "nu0R3")
 N = 4

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from nflag.errata import registry
+from nflag.paper.errata import registry
 
 ENTRIES = {e.key: e for e in registry()}
 

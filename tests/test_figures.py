@@ -1,4 +1,4 @@
-"""nflag.figures: the book's style and the save-with-provenance helper."""
+"""nflag.plot.figures: the book's style and the save-with-provenance helper."""
 
 from __future__ import annotations
 
@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from nflag import figures
+from nflag.plot import figures
 
 PARAMS = {"n_per_panel": 32, "pitch": 2.22, "shapes": ["rod", "helix"]}
 
@@ -107,7 +107,7 @@ _DRAW = textwrap.dedent("""
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     import numpy as np
-    from nflag import figures
+    from nflag.plot import figures
     figures.use_style()
     fig, ax = plt.subplots()
     L = np.geomspace(0.1, 100, 50)
@@ -211,7 +211,7 @@ def test_figsize_is_in_columns():
 
 def test_figures_module_never_imports_book_tooling():
     code = (
-        "import sys, nflag.figures; bad = [m for m in ('papermill', 'myst_nb', 'jupyter_book', "
+        "import sys, nflag.plot.figures; bad = [m for m in ('papermill', 'myst_nb', 'jupyter_book', "
         "'nflag_book') if m in sys.modules]; print(bad)"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)

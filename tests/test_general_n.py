@@ -14,24 +14,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nflag import presets
-from nflag.cell import Cell
-from nflag.closed_form import (
-    UNITY_CONTOUR_PEAK,
-    critical_rates,
-    onset_rates,
-    ratio_r,
-    rotation_window,
-)
-from nflag.errata import registry
-from nflag.linear import jacobian, linear_system
-from nflag.mode_selection import (
-    rotation_bound,
-    rotation_bound_fixed_radius,
-    slender_rod_prefactor,
-    window_closing_N,
-)
-from nflag.polygon_blocks import (
+from nflag.model.cell import Cell
+from nflag.model.linear import jacobian, linear_system
+from nflag.paper.errata import registry
+from nflag.paper.polygon_blocks import (
     PAIRS,
     adapted_variables,
     pair,
@@ -44,7 +30,21 @@ from nflag.polygon_blocks import (
     transform,
     verified_pairs,
 )
-from nflag.symmetry import drag_sums, reduced_matrices, structured_spectrum
+from nflag.physical import presets
+from nflag.polygon.closed_form import (
+    UNITY_CONTOUR_PEAK,
+    critical_rates,
+    onset_rates,
+    ratio_r,
+    rotation_window,
+)
+from nflag.polygon.mode_selection import (
+    rotation_bound,
+    rotation_bound_fixed_radius,
+    slender_rod_prefactor,
+    window_closing_N,
+)
+from nflag.polygon.symmetry import drag_sums, reduced_matrices, structured_spectrum
 from tests.strategies import helices, kappas
 
 ECOLI = presets.get("ecoli-complete").nondimensional()
@@ -140,8 +140,8 @@ def test_screw_sense_of_the_translation_modes():
     """E. coli cell: with the verified coupling the in-plane (A_T) and normal (A_T3)
     translation modes turn the same way about their axes; the printed A_TR3 flips the
     in-plane one. Ditto from the 4x4 first-principles blocks (couplings kept)."""
-    from nflag.polygon_blocks import block_modes
-    from nflag.symmetry import block_systems
+    from nflag.paper.polygon_blocks import block_modes
+    from nflag.polygon.symmetry import block_systems
 
     kappa, omega0 = ECOLI.kappa, 2 * math.pi * 2.0
     for N in (3, 4, 8):

@@ -3,7 +3,7 @@
 ``ledger()`` re-derives every entry here (once per test session); the verdicts must
 equal :data:`EXPECTED`, so a regression of the derivation or a mistyped printed form
 changes a verdict and fails.  The symbolic derivation is checked against the
-independent numerical first-principles linearisation of :mod:`nflag.linear` (and the
+independent numerical first-principles linearisation of :mod:`nflag.model.linear` (and the
 torque-driven one), and the stored records the book's pages read must equal a fresh
 rendering.
 """
@@ -20,16 +20,16 @@ import pytest
 import sympy as sp
 import yaml
 
-from nflag.cell import Cell
 from nflag.constants import BodyDrag, FlagellumConstants
-from nflag.errata import registry
-from nflag.ledger import LedgerError, all_entries, ledger, snapshot, verify
-from nflag.ledger import symbolic as S
-from nflag.ledger.check import Claim, Outcome, Sampler, compare, prove
-from nflag.ledger.entries import USED_IN
-from nflag.ledger.render import records
-from nflag.linear import jacobian, linear_system
-from nflag.symmetry import block_systems
+from nflag.model.cell import Cell
+from nflag.model.linear import jacobian, linear_system
+from nflag.paper.errata import registry
+from nflag.paper.ledger import LedgerError, all_entries, ledger, snapshot, verify
+from nflag.paper.ledger import symbolic as S
+from nflag.paper.ledger.check import Claim, Outcome, Sampler, compare, prove
+from nflag.paper.ledger.entries import USED_IN
+from nflag.paper.ledger.render import records
+from nflag.polygon.symmetry import block_systems
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -201,13 +201,13 @@ def test_every_difference_and_flawed_approximation_is_a_registered_erratum(decid
 
 
 def test_the_stored_records_are_the_fresh_ledger(decided):
-    """The pages read nflag/ledger/snapshot.json; regenerate it with python -m nflag.ledger."""
+    """The pages read nflag/paper/ledger/snapshot.json; regenerate it with python -m nflag.paper.ledger."""
     results, _ = decided
     fresh = records(results.values())
     stored = snapshot.load()
-    assert [r.key for r in stored] == [r.key for r in fresh], "regenerate: python -m nflag.ledger"
+    assert [r.key for r in stored] == [r.key for r in fresh], "regenerate: python -m nflag.paper.ledger"
     stale = [a.key for a, b in zip(stored, fresh, strict=True) if not snapshot.matches(a, b)]
-    assert not stale, f"stale records {stale}: regenerate with python -m nflag.ledger"
+    assert not stale, f"stale records {stale}: regenerate with python -m nflag.paper.ledger"
 
 
 def test_the_ledger_re_derives_quickly(decided):
@@ -273,7 +273,7 @@ def test_symbolic_torque_drive_is_the_numerical_one(model, n, seed):
 @pytest.mark.parametrize("n", [3, 5, 8])
 @pytest.mark.parametrize("axis", ["x", "y", "z"])
 def test_general_N_blocks_are_the_numerical_blocks(n, axis):
-    """The symbolic-N block (polygon sums) at N = n is nflag.symmetry's block."""
+    """The symbolic-N block (polygon sums) at N = n is nflag.polygon.symmetry's block."""
     F = random_flagellum(n)
     block, k_max = S.general_block(axis)
     assert k_max < 3  # so the block holds for every N >= 3

@@ -7,9 +7,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nflag.cell import Cell
-from nflag.closed_form import growth_rates
-from nflag.linear import (
+from nflag.model.cell import Cell
+from nflag.model.linear import (
     jacobian,
     jacobian_bruteforce,
     jacobian_from_system,
@@ -17,8 +16,9 @@ from nflag.linear import (
     printed_matrix,
     printed_rhs,
 )
-from nflag.rft import DragCoefficients, flagellum_constants, helix
-from nflag.symmetry import reduced_matrices, structured_spectrum
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.polygon.closed_form import growth_rates
+from nflag.polygon.symmetry import reduced_matrices, structured_spectrum
 from nflag.validation import ParameterError
 from tests.strategies import helices, kappas
 
@@ -94,7 +94,7 @@ def test_theorem_on_first_principles_jacobian(f, N, kappa, factor, chiral):
     """Theorems 4.1 (k_D = 0) and 5.1 (k_D != 0) on the first-principles Jacobian.
 
     The six rigid-body eigenvalues are those of the three reduced blocks of
-    nflag.symmetry (x and y degenerate)."""
+    nflag.polygon.symmetry (x and y degenerate)."""
     f = f if chiral else f.replace(k_D=0.0)
     scale = kappa * abs(f.k_C * f.k_F / (f.K_T * f.k_T)) / N
     omega0 = factor * scale  # straddles the critical rates

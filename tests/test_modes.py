@@ -5,11 +5,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from nflag.cell import Cell
-from nflag.linear import linear_system
-from nflag.modes import classify, modes
-from nflag.rft import DragCoefficients, flagellum_constants, helix
-from nflag.symmetry import labelled_spectrum
+from nflag.model.cell import Cell
+from nflag.model.linear import linear_system
+from nflag.model.modes import classify, modes
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.polygon.symmetry import labelled_spectrum
 
 HELIX = flagellum_constants(helix(10, 2.22, 0.2, -1), DragCoefficients.from_prefactor(0.13, 0.7))
 

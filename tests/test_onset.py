@@ -1,8 +1,8 @@
-"""The first onset of instability (nflag.onset) against the dense first-principles spectrum.
+"""The first onset of instability (nflag.polygon.onset) against the dense first-principles spectrum.
 
 The onset is found from the exact roots of each 2x2 block's trace and determinant; the
 check here is independent: the eigenvalues of the full 2N x 2N Jacobian of the
-first-principles balance (nflag.linear), just below and just above the onset, and on a
+first-principles balance (nflag.model.linear), just below and just above the onset, and on a
 scan below it.
 """
 
@@ -15,12 +15,12 @@ import pytest
 from hypothesis import assume, event, example, given, settings
 from hypothesis import strategies as st
 
-from nflag.cell import Cell
-from nflag.closed_form import onset_rates
 from nflag.constants import FlagellumConstants
-from nflag.linear import linear_system
-from nflag.onset import first_onset
-from nflag.symmetry import reduced_matrices
+from nflag.model.cell import Cell
+from nflag.model.linear import linear_system
+from nflag.polygon.closed_form import onset_rates
+from nflag.polygon.onset import first_onset
+from nflag.polygon.symmetry import reduced_matrices
 from nflag.validation import ParameterError
 
 #: Relative step either side of the onset at which the sign of the growth rate is read:

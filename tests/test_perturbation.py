@@ -1,4 +1,4 @@
-"""Section 5: chirality as a perturbation (nflag.perturbation) against the full problem."""
+"""Section 5: chirality as a perturbation (nflag.polygon.perturbation) against the full problem."""
 
 from __future__ import annotations
 
@@ -6,12 +6,13 @@ import numpy as np
 import pytest
 from scipy.optimize import linear_sum_assignment
 
-from nflag import presets
-from nflag.cell import Cell
-from nflag.closed_form import critical_rates
-from nflag.linear import linear_system, printed_matrix
-from nflag.modes import cell_modes
-from nflag.perturbation import (
+from nflag.model.cell import Cell
+from nflag.model.linear import linear_system, printed_matrix
+from nflag.model.modes import cell_modes
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.physical import presets
+from nflag.polygon.closed_form import critical_rates
+from nflag.polygon.perturbation import (
     chiral_blocks,
     chiral_spectrum,
     chirality_derivative,
@@ -19,8 +20,7 @@ from nflag.perturbation import (
     normal_block_first_order,
     track,
 )
-from nflag.rft import DragCoefficients, flagellum_constants, helix
-from nflag.symmetry import block_systems
+from nflag.polygon.symmetry import block_systems
 
 ND = presets.get("ecoli-rft").nondimensional()
 F, KAPPA, BODY = ND.flagellum, ND.kappa, ND.body
@@ -179,7 +179,7 @@ def test_rft_ties_kD_to_KT_for_any_shape():
 
 
 def test_errata_evidence_establishes_the_findings():
-    from nflag.errata import registry
+    from nflag.paper.errata import registry
 
     ev = {e.key: e.evidence() for e in registry()
           if e.key in ("eq5_9-R3T-zeroth-order", "sec5-delta-estimate")}

@@ -495,6 +495,7 @@ def test_only_the_nflag_modules_a_chapter_imported_re_execute_it(tmp_path):
     for stale in (root / "notebooks").glob("*.md"):
         stale.unlink()
     (root / "nflag" / "tiny_helper.py").write_text("VALUE = 1\n")
+    (root / "nflag" / "tiny_table.json").write_text("[1]\n")  # data of the top package
     (root / "notebooks" / "t1.md").write_text(tiny_chapter("t1", body=_HELPER_BODY))
     (root / "notebooks" / "t2.md").write_text(tiny_chapter("t2"))
     entries = [{"chapter": "t1", "parameters": {"n": 3}}, {"chapter": "t2", "parameters": {"n": 3}}]
@@ -504,9 +505,11 @@ def test_only_the_nflag_modules_a_chapter_imported_re_execute_it(tmp_path):
 
     tree = Project(root).tree("quick")
     modules = json.loads(tree.record("t1").read_text())["cache_key"]["nflag_modules"]
-    for name in ("nflag/__init__.py", "nflag/tiny_helper.py", "nflag/data/random_cells.json"):
+    for name in ("nflag/__init__.py", "nflag/tiny_helper.py", "nflag/tiny_table.json"):
         assert name in modules, (name, sorted(modules))
+    # Neither the CLI nor the data of a subpackage the chapter never imported.
     assert "nflag/cli.py" not in modules, sorted(modules)
+    assert "nflag/population/data/random_cells.json" not in modules, sorted(modules)
     t2_modules = json.loads(tree.record("t2").read_text())["cache_key"]["nflag_modules"]
     assert "nflag/tiny_helper.py" not in t2_modules
 
@@ -524,11 +527,11 @@ def test_only_the_nflag_modules_a_chapter_imported_re_execute_it(tmp_path):
     assert "[t2] reused" in out, out
 
     # A data file of the package: every chapter that imported nflag runs again.
-    data = root / "nflag" / "data" / "random_cells.json"
-    data.write_text(data.read_text() + "\n")
+    data = root / "nflag" / "tiny_table.json"
+    data.write_text("[2]\n")
     out = run_book(root, "quick", "--no-site").stdout
     for cid in ("t1", "t2"):
-        assert re.search(rf"\[{cid}\] executed .*nflag/data/random_cells\.json changed", out), out
+        assert re.search(rf"\[{cid}\] executed .*nflag/tiny_table\.json changed", out), out
 
 
 @pytest.mark.slow

@@ -7,8 +7,11 @@ import math
 import numpy as np
 import pytest
 
-from nflag import ParameterError, closed_form, presets, rft
-from nflag.presets import K_C_REGULARISATION, PRINTED_FREQUENCIES, Value
+from nflag import ParameterError
+from nflag.model import rft
+from nflag.physical import presets
+from nflag.physical.presets import K_C_REGULARISATION, PRINTED_FREQUENCIES, Value
+from nflag.polygon import closed_form
 
 
 def _printed_precision(value: float) -> float:

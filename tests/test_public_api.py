@@ -8,6 +8,7 @@ import os
 import pkgutil
 import subprocess
 import sys
+import typing
 from pathlib import Path
 
 import pytest
@@ -15,7 +16,8 @@ import pytest
 import nflag
 
 MODULES = sorted(
-    m.name for m in pkgutil.iter_modules(nflag.__path__, "nflag.") if not m.name.endswith("__main__")
+    m.name for m in pkgutil.walk_packages(nflag.__path__, "nflag.")
+    if not m.name.endswith("__main__")
 )
 
 
@@ -28,7 +30,7 @@ def test_all_names_exist_and_are_documented(name):
     assert len(set(exported)) == len(exported)
     for attr in exported:
         obj = getattr(module, attr)  # raises if missing
-        if callable(obj) and not isinstance(obj, type(sys)):
+        if callable(obj) and not isinstance(obj, type(sys)) and typing.get_origin(obj) is None:
             assert getattr(obj, "__doc__", None), f"{name}.{attr} has no docstring"
 
 
@@ -43,7 +45,7 @@ def test_nflag_never_imports_book_tooling():
     """The package stays free of papermill / jupyter-book / myst-nb (one-way data flow)."""
     code = (
         "import sys, importlib, pkgutil, nflag\n"
-        "for m in pkgutil.iter_modules(nflag.__path__, 'nflag.'):\n"
+        "for m in pkgutil.walk_packages(nflag.__path__, 'nflag.'):\n"
         "    if not m.name.endswith('__main__'): importlib.import_module(m.name)\n"
         "bad = [k for k in sys.modules if k.split('.')[0] in "
         "('papermill', 'jupyter_book', 'myst_nb', 'nbformat', 'IPython', 'sphinx')]\n"

@@ -9,8 +9,8 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nflag.frames import rotation
-from nflag.rft import (
+from nflag.model.frames import rotation
+from nflag.model.rft import (
     DragCoefficients,
     effective_normal_coefficient,
     flagellum_constants,

@@ -8,8 +8,8 @@ from pathlib import Path
 import pybtex.database
 import pytest
 
-from nflag import species
-from nflag.species import Datum, Species, model_inputs, predict
+from nflag.physical import species
+from nflag.physical.species import Datum, Species, model_inputs, predict
 from nflag.validation import ParameterError
 
 BIB = pybtex.database.parse_file(Path(__file__).resolve().parents[1] / "book" / "references.bib")
@@ -86,7 +86,7 @@ def test_many_flagella_saturate_the_threshold():
 def test_every_bibliography_entry_is_cited_somewhere():
     """The References page lists the whole .bib (:all:), so every entry must be cited."""
     root = Path(__file__).resolve().parents[1]
-    sources = [*root.glob("notebooks/*.md"), *root.glob("book/*.md"), root / "nflag" / "species.py"]
+    sources = [*root.glob("notebooks/*.md"), *root.glob("book/*.md"), root / "nflag" / "physical" / "species.py"]
     text = "\n".join(p.read_text() for p in sources)
     uncited = [k for k in BIB.entries if f"`{k}" not in text and f",{k}" not in text
                and f'"{k}"' not in text]

@@ -7,8 +7,14 @@ import math
 import numpy as np
 import pytest
 
-import nflag.spheroid as sph
-from nflag.spheroid import Spheroid, body_drag, equivalent_sphere_radius, resistance, shape_factors
+import nflag.physical.spheroid as sph
+from nflag.physical.spheroid import (
+    Spheroid,
+    body_drag,
+    equivalent_sphere_radius,
+    resistance,
+    shape_factors,
+)
 from nflag.validation import ParameterError
 
 KEYS = ("X_A", "Y_A", "X_C", "Y_C")

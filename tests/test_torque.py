@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from nflag.cell import Cell
-from nflag.closed_form import critical_rates
-from nflag.linear import jacobian
-from nflag.modes import cell_modes
-from nflag.rft import DragCoefficients, flagellum_constants, helix
+from nflag.model.cell import Cell
+from nflag.model.linear import jacobian
+from nflag.model.modes import cell_modes
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.polygon.closed_form import critical_rates
 
 ECOLI = flagellum_constants(helix(10, 2.22, 0.2, -1), DragCoefficients.from_prefactor(0.13, 0.7))
 

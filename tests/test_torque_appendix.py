@@ -1,4 +1,4 @@
-"""Appendix B (torque-driven motors) from nflag.torque against the first-principles engine."""
+"""Appendix B (torque-driven motors) from nflag.polygon.torque against the first-principles engine."""
 
 from __future__ import annotations
 
@@ -6,14 +6,14 @@ import numpy as np
 import pytest
 from scipy.optimize import linear_sum_assignment
 
-from nflag import presets
-from nflag.balance import solve
-from nflag.cell import Cell
-from nflag.closed_form import critical_rates
-from nflag.linear import angle_frames, jacobian, linearise
-from nflag.modes import cell_modes
-from nflag.rft import DragCoefficients, flagellum_constants, helix
-from nflag.torque import (
+from nflag.model.balance import solve
+from nflag.model.cell import Cell
+from nflag.model.linear import angle_frames, jacobian, linearise
+from nflag.model.modes import cell_modes
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.physical import presets
+from nflag.polygon.closed_form import critical_rates
+from nflag.polygon.torque import (
     MODELS,
     appendix_b_matrix,
     appendix_b_systems,
@@ -144,7 +144,7 @@ def test_E_coli_onset_real_short_thick_helix_oscillatory():
 def test_T14_is_a_theorem_without_chirality():
     """Over a wide sample of helices with k_D = 0: the hypotheses hold, pullers are stable,
     the onset lies in [min, max] of eq:81e1-81e2, and it is oscillatory exactly when
-    p M_h^2 > A_T(omega_h)^2 (the criterion of nflag.torque)."""
+    p M_h^2 > A_T(omega_h)^2 (the criterion of nflag.polygon.torque)."""
     arr, _ = sample_helices(128)
     arr["k_D"] = 0.0 * arr["k_D"]
     res = t14(arr, 1.0)
@@ -215,7 +215,7 @@ def test_pure_rotation_modes(N):
 
 
 def test_errata_evidence_establishes_the_findings():
-    from nflag.errata import registry
+    from nflag.paper.errata import registry
 
     ev = {e.key: e.evidence() for e in registry()
           if e.key.startswith(("eqT", "appB-"))}

@@ -14,13 +14,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nflag import presets
-from nflag.cell import Cell
-from nflag.closed_form import UNITY_CONTOUR_PEAK, critical_rates, growth_rates, ratio_r
-from nflag.errata.two_flagella import ERRATA
-from nflag.linear import jacobian
-from nflag.rft import effective_normal_coefficient
-from nflag.two_flagella import (
+from nflag.model.cell import Cell
+from nflag.model.linear import jacobian
+from nflag.model.rft import effective_normal_coefficient
+from nflag.paper.errata.two_flagella import ERRATA
+from nflag.paper.two_flagella import (
     block_modes,
     first_principles_blocks,
     growth_rates_printed,
@@ -30,6 +28,8 @@ from nflag.two_flagella import (
     radius_window,
     unity_contour_radius,
 )
+from nflag.physical import presets
+from nflag.polygon.closed_form import UNITY_CONTOUR_PEAK, critical_rates, growth_rates, ratio_r
 from nflag.validation import ParameterError
 from tests.strategies import helices, kappas
 

@@ -1,4 +1,4 @@
-"""Dimensional analysis and SI round trips of nflag.units."""
+"""Dimensional analysis and SI round trips of nflag.physical.units."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from nflag import FlagellumConstants, ParameterError
-from nflag.units import (
+from nflag.physical.units import (
     QUANTITIES,
     Dimension,
     Scales,

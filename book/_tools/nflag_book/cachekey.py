@@ -12,8 +12,9 @@ depend on is unchanged:
   actually used when it last ran, each with its sha256: every module in
   ``sys.modules`` whose file lies in the package (listed by the kernel after the
   last cell, see :mod:`nflag_book.execute`), plus, conservatively, every data file
-  (anything but Python source) of a package it imported -- ``nflag/data/*.json``
-  belongs to ``nflag`` itself, so it counts for every chapter.
+  (anything but Python source) of a package it imported --
+  ``nflag/population/data/*.json`` belongs to ``nflag.population``, so it counts for
+  the chapters that import that subpackage.
 
 The first four are known before a run (:func:`chapter_key`); the module list only
 after it, so it is stored in the run record (:func:`record_key`) and checked
@@ -30,7 +31,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 from typing import Any
 
-from nflag.figures import params_hash
+from nflag.plot.figures import params_hash
 from nflag_book.project import Project
 
 _TOOLING = ("chapter.py", "execute.py")

@@ -12,7 +12,7 @@ Usage in a chapter (after the ``parameters`` cell)::
 
 Every number a reader sees in the prose must come through one of these calls:
 nothing is typed by hand.  :meth:`Chapter.figure` saves the figure with
-provenance through :func:`nflag.figures.save`, glues it for ``{glue:figure}``,
+provenance through :func:`nflag.plot.figures.save`, glues it for ``{glue:figure}``,
 glues its caption, and closes it.
 
 This module imports myst-nb (it runs in the kernel); :mod:`nflag` never imports it.
@@ -27,7 +27,7 @@ import re
 from pathlib import Path
 from typing import Any
 
-from nflag import figures
+from nflag.plot import figures
 
 __all__ = ["Chapter"]
 
@@ -51,7 +51,7 @@ class Chapter:
     Notes
     -----
     Constructing a :class:`Chapter` applies the book's matplotlib style
-    (:func:`nflag.figures.use_style`) after pyplot's inline backend has set its own.
+    (:func:`nflag.plot.figures.use_style`) after pyplot's inline backend has set its own.
     """
 
     def __init__(self, chapter_id: str, params: dict[str, Any]) -> None:
@@ -128,10 +128,10 @@ class Chapter:
     ) -> None:
         """Save, glue and close a figure.
 
-        Writes ``<label>.pdf/.svg/.png`` with provenance (:func:`nflag.figures.save`),
+        Writes ``<label>.pdf/.svg/.png`` with provenance (:func:`nflag.plot.figures.save`),
         glues that PNG under ``label`` and the caption under ``<label>-caption``.
         ``data`` (optional) stores the numbers the figure plots in its sidecar
-        (:func:`nflag.figures.attach_data`); the saved record is ``self.saved[-1]``.
+        (:func:`nflag.plot.figures.attach_data`); the saved record is ``self.saved[-1]``.
         In the page::
 
             ```{glue:figure} rft-scaling

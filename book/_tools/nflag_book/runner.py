@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from nflag.figures import FIGURES_DIR_ENV, FORMATS, GIT_COMMIT_ENV, nflag_version, params_hash
+from nflag.plot.figures import FIGURES_DIR_ENV, FORMATS, GIT_COMMIT_ENV, nflag_version, params_hash
 from nflag_book import cachekey, cleanup, execute, manifest, pages, site
 from nflag_book.project import GENERATED_INCLUDES_DIR, Project, Tree
 

@@ -1,0 +1,27 @@
+r"""The first-principles route: a cell of N flagella on elastic hooks, from resistive-force
+theory to the linear spectrum, with no use of the polygon's symmetry.
+
+Data flow, each module importing only those before it:
+
+``frames``
+    rotations and the flagellum frames :math:`\mathsf{R}_i` (eq. (50a), Fig. 2b);
+``rft``
+    resistive-force theory of one flagellum (eq. (1)-(5)): helices, rods, drag laws, and
+    the seven constants of eq. (90a1) by integration and phase averaging;
+``cell``
+    a cell: body drag, attachments, rest frames, hooks, the drive (rotation or torque);
+``balance``
+    the force and torque balance (eq. (6)-(20), (30a)) solved for the motion;
+``linear``
+    its linearisation about the rest state (the matrix of eq. (90c)) and the paper's
+    printed matrices for comparison;
+``modes``
+    eigenmodes and the rigid-body motion each carries;
+``dynamics``
+    the nonlinear motion in time and its steady states.
+"""
+
+from nflag._lazy import submodules
+
+__all__ = ["balance", "cell", "dynamics", "frames", "linear", "modes", "rft"]
+__getattr__, __dir__ = submodules(__name__, __all__)

@@ -1,0 +1,335 @@
+"""Linearisation of the nonlinear balance about an equilibrium (Section 2C).
+
+The state of flagellum ``i`` relative to its rest frame :math:`R_i^0` is a pair of
+angles :math:`q_i = (\\theta_i, \\phi_i)`:
+
+.. math:: R_i(q) = R(\\theta_i; e_x^{0,(i)})\\cdot R_i^0\\cdot R(\\phi_i; e_y),
+
+which for the regular polygon is the frame of eq:90a0 (:func:`nflag.model.frames.polygon_frames`).
+Its angular velocity relative to the body is
+:math:`\\dot\\theta_i e_x^{0,(i)} + \\dot\\phi_i e_y^{(i)}`, so the rates follow from the
+bending rates of the balance as :math:`\\dot\\phi = w_y`, :math:`\\dot\\theta = w_x/\\cos\\phi`.
+
+Three routes to the Jacobian :math:`J = \\partial(\\dot\\theta, \\dot\\phi)/\\partial(\\theta, \\phi)`,
+ordered :math:`(\\theta_1..\\theta_N, \\phi_1..\\phi_N)` as in eq:90c:
+
+* :func:`jacobian_bruteforce`: sixth-order central differences of the full nonlinear
+  balance (dense solves).  Independent of everything else; the reference for small N.
+* :func:`jacobian`: the implicit-function theorem on the residual
+  :math:`r(y, q) = \\mathsf{A}(q) y - b(q)`, :math:`dy/dq = -\\mathsf{A}_0^{-1}\\partial_q r`, with
+  :math:`\\partial_q r` obtained by perturbing every flagellum at once (each flagellum's
+  residual depends on its own angles only), by the complex step.  Dense
+  :math:`2N\\times 2N`, any N.
+* :mod:`nflag.polygon.symmetry`: the O(N) block decomposition (eq:150a, eq:150b).
+
+:func:`linear_system` returns the first-principles :math:`(2N+6)` system
+:math:`\\mathcal{A}\\Phi = \\mathsf{B} q` in the ordering of eq:90c, and
+:func:`printed_matrix` the matrices typed from the paper (eq:75, Eq:ch02).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.model.balance import assemble, contributions, solve
+from nflag.model.cell import Cell, RotationDrive
+from nflag.model.frames import polygon_angles, rotation
+from nflag.validation import (
+    ParameterError,
+    require_body,
+    require_cell,
+    require_finite_result,
+    require_flagellum,
+    require_integer,
+    require_positive,
+    require_real_scalar,
+    require_shape,
+)
+
+__all__ = [
+    "LinearSystem",
+    "angle_frames",
+    "angle_rates",
+    "jacobian",
+    "jacobian_bruteforce",
+    "jacobian_from_system",
+    "linear_system",
+    "linearise",
+    "printed_matrix",
+    "printed_rhs",
+]
+
+_EY = np.array([0.0, 1.0, 0.0])
+# Sixth-order central-difference stencil for f'(0): offsets and weights (x 1/h).  With
+# the default step 1e-2 the truncation error (~h^6) and the round-off (~eps/h) are both
+# below 1e-12 relative, which the O(N) spectrum is checked against.
+_STENCIL = (
+    (3.0, 1.0 / 60.0), (2.0, -9.0 / 60.0), (1.0, 45.0 / 60.0),
+    (-1.0, -45.0 / 60.0), (-2.0, 9.0 / 60.0), (-3.0, -1.0 / 60.0),
+)
+
+
+def angle_frames(cell: Cell, q: np.ndarray) -> np.ndarray:
+    """Flagellum frames at angles ``q`` of shape (N, 2): ``q[:, 0] = theta``, ``q[:, 1] = phi``.
+
+    Complex ``q`` gives the analytic continuation (used for complex-step derivatives).
+    """
+    cell = require_cell(cell)
+    q = require_shape("q", q, (cell.N, 2), complex_ok=True)
+    R0 = cell.rest_frames
+    return rotation(R0[:, :, 0], q[:, 0]) @ R0 @ rotation(_EY, q[:, 1])
+
+
+def angle_rates(cell: Cell, q: np.ndarray, method: str = "schur") -> np.ndarray:
+    """:math:`(\\dot\\theta_i, \\dot\\phi_i)` of the nonlinear model at angles ``q``, shape (N, 2)."""
+    cell = require_cell(cell)
+    q = require_shape("q", q, (cell.N, 2))
+    motion = solve(cell, angle_frames(cell, q), method=method)  # type: ignore[arg-type]
+    cos_phi = np.cos(q[:, 1])
+    if np.any(np.abs(cos_phi) < 1e-12):
+        raise ParameterError("phi = +-pi/2: the (theta, phi) chart is singular there")
+    return np.stack([motion.w[:, 0] / cos_phi, motion.w[:, 1]], axis=1)
+
+
+def jacobian_bruteforce(cell: Cell, step: float = 1e-2, method: str = "dense") -> np.ndarray:
+    """Jacobian of the angle rates by central differences of the full nonlinear balance.
+
+    Every column perturbs one angle of one flagellum and re-solves the whole
+    :math:`(2N+6)` system, so the cost is :math:`O(N^4)` with dense solves: a reference
+    for small N, deliberately sharing nothing with :func:`jacobian` but the balance.
+    """
+    cell = require_cell(cell)
+    require_positive("step", require_real_scalar("step", step))
+    N = cell.N
+    J = np.zeros((2 * N, 2 * N))
+    for col in range(2 * N):
+        which, i = divmod(col, N)
+        deriv = np.zeros((N, 2))
+        for offset, weight in _STENCIL:
+            q = np.zeros((N, 2))
+            q[i, which] = offset * step
+            deriv += weight * angle_rates(cell, q, method=method)
+        J[:, col] = np.concatenate([deriv[:, 0], deriv[:, 1]]) / step
+    return J
+
+
+def _residual_derivatives(cell: Cell):
+    """Per-flagellum derivatives of the residual at the equilibrium unknowns.
+
+    Returns the equilibrium block system and arrays ``dF, dM, dT`` of shape (2, N, 3):
+    the derivative of flagellum ``j``'s force, torque and base torque (its own frame)
+    with respect to its own angle ``a`` (0 = theta, 1 = phi).  Each flagellum's share
+    of the residual depends on its own angles only, so one perturbation of every
+    flagellum at once gives all N derivatives.  They are taken by the complex step,
+    :math:`f'(0) = \\mathrm{Im} f(ih)/h`, exact to round-off because nothing is
+    subtracted; the hook torque enters through its first-order form, which has the same
+    derivative at an unbent hook.
+    """
+    cell = require_cell(cell)
+    rest = cell.rest_frames
+    system = assemble(cell, rest)
+    y_g, y_f = system.solve()
+    m = system.m
+    w0 = np.zeros((cell.N, 3))
+    w0[:, :m] = y_f
+    if m == 2:
+        w0[:, 2] = cell.drive_values
+    U0, O0 = y_g[:3], y_g[3:]
+    scale = max(1.0, float(np.abs(cell.drive_values).max()))
+    if max(np.abs(y_g).max(), np.abs(w0[:, :2]).max()) > 1e-9 * scale:
+        raise ParameterError(
+            "the rest configuration is not an equilibrium (U, Omega or bending rates do not "
+            "vanish); linearise with jacobian_bruteforce about a chosen state instead"
+        )
+    # At an equilibrium U, Omega and the bending rates vanish; their round-off (relative
+    # to the spin) would otherwise leak into the derivatives through the large rotational
+    # resistances, so the exact zeros are used.
+    U0, O0 = np.zeros(3), np.zeros(3)
+    w0[:, :2] = 0.0
+    h = 1e-30
+    dF = np.zeros((2, cell.N, 3))
+    dM = np.zeros((2, cell.N, 3))
+    dT = np.zeros((2, cell.N, 3))
+    for a in (0, 1):
+        q = np.zeros((cell.N, 2), dtype=complex)
+        q[:, a] = 1j * h
+        F, M, T = contributions(cell, angle_frames(cell, q), U0, O0, w0, small_angle_hooks=True)
+        dF[a], dM[a], dT[a] = F.imag / h, M.imag / h, T.imag / h
+    return system, dF, dM, dT
+
+
+def linearise(cell: Cell) -> tuple[np.ndarray, np.ndarray]:
+    """The Jacobian and the rigid-body response at the rest configuration.
+
+    Returns ``(J, response)``: ``J`` as :func:`jacobian`, and ``response`` (6, 2N), the
+    first-order body velocity :math:`(U, \\Omega)` driven by each angle (rotation or
+    torque drive alike).
+    """
+    system, dF, dM, dT = _residual_derivatives(cell)
+    N, m = cell.N, system.m
+    cols = np.arange(N)
+    # Column c = a*N + j holds -d r / d q_{j,a}.
+    b_g = -np.concatenate([dF, dM], axis=2).reshape(2 * N, 6).T
+    b_f = np.zeros((N, m, 2 * N))
+    for a in (0, 1):
+        b_f[cols, :, a * N + cols] = -dT[a, :, :m]
+    y_g, y_f = system.solve(b_g, b_f)
+    return np.concatenate([y_f[:, 0, :], y_f[:, 1, :]], axis=0), y_g
+
+
+def jacobian(cell: Cell) -> np.ndarray:
+    """Jacobian :math:`J` of :math:`(\\dot\\theta, \\dot\\phi)` at the rest configuration.
+
+    Uses the implicit-function theorem on the residual of the nonlinear balance
+    (rotation or torque drive alike); see the module docstring.  Raises if the rest
+    configuration is not an equilibrium.
+    """
+    return linearise(cell)[0]
+
+
+@dataclass(frozen=True, eq=False)
+class LinearSystem:
+    """The linearised balance :math:`\\mathcal{A}\\Phi = \\mathsf{B}\\,q` in the ordering of eq:90c.
+
+    :math:`\\Phi = (U, \\Omega, \\dot\\theta_1..\\dot\\theta_N, \\dot\\phi_1..\\dot\\phi_N)`,
+    :math:`q = (\\theta_1..\\theta_N, \\phi_1..\\phi_N)`; rows are the force, the torque,
+    the in-plane (:math:`\\theta`) and out-of-plane (:math:`\\phi`) hook balances, so
+    :math:`\\mathsf{B}q` is the paper's :math:`b` of eq:90c2 at first order.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+
+    def jacobian(self) -> np.ndarray:
+        """:math:`J = S\\mathcal{A}^{-1}\\mathsf{B}`, with S selecting the angle rates."""
+        return jacobian_from_system(self.A, self.B)
+
+    def rigid_body_response(self) -> np.ndarray:
+        """The (6, 2N) map from angles to :math:`(U, \\Omega)`, :math:`[\\mathcal{A}^{-1}\\mathsf{B}]_{:6}`."""
+        return np.linalg.solve(self.A, self.B)[:6]
+
+
+def jacobian_from_system(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """Angle-rate block of :math:`\\mathcal{A}^{-1}\\mathsf{B}` for a (2N+6) system."""
+    A = require_shape("A", A, (None, None))
+    n = A.shape[0]
+    if A.shape != (n, n) or n < 10 or n % 2:
+        raise ParameterError(f"A must be square of size 2N + 6 with N >= 2, got shape {A.shape}")
+    B = require_shape("B", B, (n, n - 6))
+    return np.linalg.solve(A, B)[6:]
+
+
+def linear_system(cell: Cell) -> LinearSystem:
+    """The first-principles linearised system in the paper's ordering (rotation drive)."""
+    cell = require_cell(cell)
+    if not isinstance(cell.drive, RotationDrive):
+        raise ParameterError(
+            "linear_system is the rotation-driven system of eq:90c; for a torque drive the "
+            "spin is an unknown too: use jacobian(cell)"
+        )
+    system, dF, dM, dT = _residual_derivatives(cell)
+    N = cell.N
+    A_full, _ = system.dense()
+    perm = np.concatenate([np.arange(6), 6 + 2 * np.arange(N), 7 + 2 * np.arange(N)])
+    A = A_full[np.ix_(perm, perm)]
+    B = np.zeros((2 * N + 6, 2 * N))
+    cols = np.arange(N)
+    for a in (0, 1):
+        B[:3, a * N + cols] = -dF[a].T
+        B[3:6, a * N + cols] = -dM[a].T
+        B[6 + cols, a * N + cols] = -dT[a, :, 0]
+        B[6 + N + cols, a * N + cols] = -dT[a, :, 1]
+    return LinearSystem(A=A, B=B)
+
+
+def printed_matrix(
+    N: int,
+    flagellum: FlagellumConstants,
+    body: BodyDrag | None = None,
+    *,
+    chirality: bool = False,
+) -> np.ndarray:
+    """The matrix :math:`\\mathcal{A}` as typed from the paper.
+
+    ``chirality=False`` is eq:75 with eq:76a-eq:76d; ``chirality=True`` is Eq:ch02 with
+    Eq:ch03a-Eq:ch03b.  Two readings are needed to type them: the first entry list of
+    :math:`C_{TF1}` is printed as :math:`-k_T(\\sin\\Theta_1, \\dots, -\\sin\\Theta_N)` and is
+    read as :math:`-k_T(\\sin\\Theta_1, \\dots, \\sin\\Theta_N)`; the vectors
+    :math:`D_{TR}` of Eq:ch02 are the :math:`D_{RF}` of Eq:ch03b, and :math:`C_{TR}`
+    the :math:`C_{RF}` of eq:75.
+    """
+    N = require_integer("N", N, 2)
+    body = require_body(body)
+    f = require_flagellum(flagellum)
+    Th = polygon_angles(N)
+    s, c = np.sin(Th), np.cos(Th)
+    CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
+    CR = np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))
+    kk = f.k_C + 2 * f.k_T + f.k_F
+    CD1 = CD[0] + np.sum(f.K_C * c**2 + f.k_C * s**2)
+    CD2 = CD[1] + np.sum(f.K_C * s**2 + f.k_C * c**2)
+    CD3 = CD[2] + N * f.k_C
+    CR1 = CR[0] + np.sum(kk * s**2 + f.K_F * c**2)
+    CR2 = CR[1] + np.sum(kk * c**2 + f.K_F * s**2)
+    CR3 = CR[2] + N * kk
+    CTF1, CTF2, CTF3 = -f.k_T * s, f.k_T * c, np.full(N, f.k_T)
+    kf = f.k_T + f.k_F
+    CRF1, CRF2, CRF3 = kf * s, -kf * c, np.full(N, kf)
+    A = np.zeros((2 * N + 6, 2 * N + 6))
+    th = slice(6, 6 + N)
+    ph = slice(6 + N, 6 + 2 * N)
+    np.fill_diagonal(A[:6, :6], [CD1, CD2, CD3, CR1, CR2, CR3])
+    A[0, th], A[1, th], A[2, ph] = CTF1, CTF2, CTF3
+    A[3, ph], A[4, ph], A[5, th] = CRF1, CRF2, CRF3
+    A[th, 0], A[th, 1], A[ph, 2] = CTF1, CTF2, CTF3
+    A[ph, 3], A[ph, 4], A[th, 5] = CRF1, CRF2, CRF3
+    A[th, th] = f.k_F * np.eye(N)
+    A[ph, ph] = f.k_F * np.eye(N)
+    if chirality:
+        kD = f.k_D
+        CC1 = np.sum(f.K_T * c**2 + kD * s**2)
+        CC2 = np.sum(f.K_T * s**2 + kD * c**2)
+        CC3 = N * kD
+        A[0, 3] = A[3, 0] = CC1
+        A[1, 4] = A[4, 1] = CC2
+        A[2, 5] = A[5, 2] = CC3
+        DTF1, DTF2, DTF3 = kD * s, -kD * c, np.full(N, kD)
+        DRF1, DRF2, DRF3 = kD * s, -kD * c, np.full(N, -kD)
+        A[0, ph], A[1, ph], A[2, th] = DTF1, DTF2, DTF3
+        A[3, th], A[4, th], A[5, ph] = DRF1, DRF2, DRF3
+        A[ph, 0], A[ph, 1], A[th, 2] = DTF1, DTF2, DTF3
+        A[th, 3], A[th, 4], A[ph, 5] = DRF1, DRF2, DRF3
+    return A
+
+
+def printed_rhs(N: int, flagellum: FlagellumConstants, kappa: float, omega0: float) -> np.ndarray:
+    """The map :math:`q \\mapsto b` of eq:90c2 with :math:`F_{prop}`, :math:`M_{prop}` of eq:90a, eq:90b1."""
+    N = require_integer("N", N, 2)
+    flagellum = require_flagellum(flagellum)
+    kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
+    omega0 = require_real_scalar("omega0", omega0)
+    Th = polygon_angles(N)
+    s, c = np.sin(Th), np.cos(Th)
+    with np.errstate(over="ignore", invalid="ignore"):
+        B = _printed_rhs(N, s, c, omega0 * flagellum.K_T, omega0 * flagellum.K_F, kappa)
+    return require_finite_result("the right-hand side b", B, kappa=kappa, omega0=omega0)
+
+
+def _printed_rhs(N: int, s: np.ndarray, c: np.ndarray, KT: float, KF: float,
+                 kappa: float) -> np.ndarray:
+    th = slice(0, N)
+    ph = slice(N, 2 * N)
+    F = np.zeros((3, 2 * N))
+    F[0, th], F[1, th], F[2, ph] = -KT * s, KT * c, KT
+    M = np.zeros((3, 2 * N))
+    M[0, ph], M[1, ph], M[2, th] = KT * s, -KT * c, KT
+    M[0, th] += -KF * s
+    M[1, th] += KF * c
+    M[2, ph] += KF
+    B = np.zeros((2 * N + 6, 2 * N))
+    B[:3], B[3:6] = -F, -M
+    B[6:] = kappa * np.eye(2 * N)
+    return B

@@ -1,0 +1,350 @@
+"""Resistive-force theory for one rigid filament of arbitrary centreline.
+
+A segment of a filament with unit tangent :math:`t` moving with velocity :math:`u`
+feels the force (eq:m01)
+
+.. math:: dF = \\left[C_t\\, t t + C_n (1 - t t)\\right]\\cdot u\\, ds,
+
+with negative drag coefficients :math:`C_t, C_n`.  Writing the position along the
+filament relative to its base as :math:`\\xi(s)` (eq:m03) and
+:math:`\\tilde A = -[\\xi]_\\times` (eq:m05, so that :math:`\\tilde A\\cdot\\omega = \\omega\\times\\xi`),
+the flagellum-frame tensors of eq:m04, eq:10 and eq:20 are
+
+.. math::
+
+    K_C^{(0)} = \\int C\\,ds,\\qquad
+    K_{TF}^{(0)} = \\int C\\cdot\\tilde A\\,ds,\\qquad
+    K_{FF}^{(0)} = \\int \\tilde A^T\\cdot C\\cdot\\tilde A\\,ds .
+
+They are computed here by composite Gauss-Legendre quadrature along the centreline.
+A helix is not axisymmetric; following Section 2B the tensors are averaged over the
+rotation phase about the flagellum axis (:func:`rotation_average`), which yields the
+form of eq:90a1 and so the seven constants of :class:`~nflag.constants.FlagellumConstants`.
+
+Units: lengths in cell radii, viscosity :math:`\\mu = 1`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from nflag.constants import FlagellumConstants
+from nflag.model.frames import skew
+from nflag.validation import ParameterError, require_integer, require_negative, require_positive
+
+__all__ = [
+    "Centreline",
+    "DragCoefficients",
+    "FlagellumTensors",
+    "effective_normal_coefficient",
+    "flagellum_constants",
+    "flagellum_tensors",
+    "helix",
+    "rod",
+    "rod_constants",
+    "rotation_average",
+]
+
+
+@dataclass(frozen=True)
+class DragCoefficients:
+    """The RFT drag coefficients :math:`C_n, C_t` (both < 0, units of :math:`\\mu`).
+
+    The paper writes :math:`C_n = -4\\pi\\mu c` (Section 3A); ``c`` is available as
+    :attr:`c` and ``gamma = C_t / C_n`` as :attr:`gamma`.
+    """
+
+    C_n: float
+    C_t: float
+    source: str = "given"
+
+    def __post_init__(self) -> None:
+        require_negative("C_n", self.C_n)
+        require_negative("C_t", self.C_t)
+        object.__setattr__(self, "C_n", float(self.C_n))
+        object.__setattr__(self, "C_t", float(self.C_t))
+
+    @property
+    def gamma(self) -> float:
+        """Drag anisotropy :math:`\\gamma = C_t / C_n` (eq:82a)."""
+        return self.C_t / self.C_n
+
+    @property
+    def c(self) -> float:
+        """The paper's prefactor :math:`c = -C_n/(4\\pi)` (Section 3A)."""
+        return -self.C_n / (4.0 * math.pi)
+
+    @classmethod
+    def from_prefactor(cls, c: float, gamma: float = 0.5) -> DragCoefficients:
+        """:math:`C_n = -4\\pi c`, :math:`C_t = \\gamma C_n` (Section 3A notation)."""
+        require_positive("c", c)
+        require_positive("gamma", gamma)
+        return cls(C_n=-4.0 * math.pi * c, C_t=-4.0 * math.pi * c * gamma,
+                   source=f"prefactor c={c:g}, gamma={gamma:g}")
+
+    @classmethod
+    def slender_rod(cls, length: float, radius: float) -> DragCoefficients:
+        """Slender straight rod (Lauga & Powers 2009), the paper's choice for Fig. 4.
+
+        :math:`C_n = -4\\pi c` with :math:`c = [\\ln(2L/d) + 1/2]^{-1}` (Section 3A,
+        ``radius`` is the paper's :math:`d`) and :math:`C_t = -2\\pi/[\\ln(2L/d) - 1/2]`.
+        """
+        return cls._log_law("length", length, radius, "slender rod (Lauga & Powers 2009)")
+
+    @classmethod
+    def gray_hancock(cls, pitch: float, radius: float) -> DragCoefficients:
+        """Gray & Hancock (1955): :math:`C_n = -4\\pi/[\\ln(2\\lambda/a)+1/2]`,
+        :math:`C_t = -2\\pi/[\\ln(2\\lambda/a)-1/2]`, with :math:`\\lambda` the helical
+        pitch and :math:`a` the filament radius."""
+        return cls._log_law("pitch", pitch, radius, "Gray & Hancock (1955)")
+
+    @classmethod
+    def _log_law(cls, name: str, scale: float, radius: float, source: str) -> DragCoefficients:
+        """:math:`C_n = -4\\pi/[\\ln(2\\ell/a)+1/2]`, :math:`C_t = -2\\pi/[\\ln(2\\ell/a)-1/2]`.
+
+        The slender-rod and Gray-Hancock coefficients share this form; they differ in
+        the length :math:`\\ell` (rod length or helical pitch).
+        """
+        require_positive(name, scale)
+        require_positive("radius", radius)
+        log = math.log(2.0 * scale / radius)
+        if log <= 0.5:
+            raise ParameterError(
+                f"{source} needs 2*{name}/radius > e^0.5 (a slender filament), got "
+                f"{name}={scale!r}, radius={radius!r}"
+            )
+        return cls(C_n=-4.0 * math.pi / (log + 0.5), C_t=-2.0 * math.pi / (log - 0.5),
+                   source=source)
+
+    @classmethod
+    def lighthill(cls, pitch: float, radius: float, helix_angle: float) -> DragCoefficients:
+        """Lighthill (1976): :math:`C_n = -4\\pi/[\\ln(2q/a)+1/2]`,
+        :math:`C_t = -2\\pi/\\ln(2q/a)`, with :math:`q = 0.09\\Lambda` and
+        :math:`\\Lambda = \\lambda/\\cos\\Psi` the wavelength measured along the filament."""
+        require_positive("pitch", pitch)
+        require_positive("radius", radius)
+        if not 0.0 <= helix_angle < math.pi / 2:
+            raise ParameterError(
+                f"helix_angle must be in [0, pi/2) radians, got {helix_angle!r}"
+            )
+        q = 0.09 * pitch / math.cos(helix_angle)
+        log = math.log(2.0 * q / radius)
+        if log <= 0.0:
+            raise ParameterError(
+                f"lighthill needs 2q/radius > 1 (q = 0.09 * pitch / cos(helix_angle)), got "
+                f"pitch={pitch!r}, radius={radius!r}"
+            )
+        return cls(C_n=-4.0 * math.pi / (log + 0.5), C_t=-2.0 * math.pi / log,
+                   source="Lighthill (1976)")
+
+    def tensor(self, tangent: np.ndarray) -> np.ndarray:
+        """The local drag tensor :math:`C = C_t tt + C_n(1 - tt)` (eq:m01), batched."""
+        t = np.asarray(tangent, dtype=float)
+        tt = t[..., :, None] * t[..., None, :]
+        return self.C_t * tt + self.C_n * (np.eye(3) - tt)
+
+
+@dataclass(frozen=True)
+class Centreline:
+    """A filament centreline :math:`\\xi(p)`, :math:`p \\in [0, 1]`, relative to its base.
+
+    ``position(p)`` and ``derivative(p)`` map an array of parameters of shape ``(n,)``
+    to arrays of shape ``(n, 3)``; arc length is :math:`ds = |\\xi'(p)|\\,dp`.
+    ``panels`` is the number of Gauss-Legendre panels that resolve one wiggle of the
+    shape (e.g. one per helical turn).  The flagellum axis is :math:`e_z`.
+    """
+
+    position: Callable[[np.ndarray], np.ndarray]
+    derivative: Callable[[np.ndarray], np.ndarray]
+    panels: int = 1
+    name: str = "centreline"
+
+    def nodes(self, per_panel: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Quadrature nodes: positions ``(n, 3)``, unit tangents ``(n, 3)``, arc weights ``(n,)``."""
+        per_panel = require_integer("per_panel", per_panel, 2)
+        x, w = np.polynomial.legendre.leggauss(per_panel)
+        edges = np.linspace(0.0, 1.0, self.panels + 1)
+        half = 0.5 * np.diff(edges)
+        p = (edges[:-1, None] + half[:, None] * (x[None, :] + 1.0)).ravel()
+        wp = (half[:, None] * w[None, :]).ravel()
+        d = np.asarray(self.derivative(p), dtype=float)
+        speed = np.linalg.norm(d, axis=1)
+        if np.any(speed <= 0):
+            raise ParameterError(f"centreline {self.name!r} has zero speed somewhere")
+        return np.asarray(self.position(p), dtype=float), d / speed[:, None], wp * speed
+
+    def length(self, per_panel: int = 16) -> float:
+        """Arc length :math:`L = \\int ds`."""
+        return float(self.nodes(per_panel)[2].sum())
+
+
+def rod(length: float) -> Centreline:
+    """A straight rod of ``length`` along :math:`e_z`, base at the origin."""
+    require_positive("length", length)
+    ez = np.array([0.0, 0.0, 1.0])
+    return Centreline(
+        position=lambda p: np.outer(p * length, ez),
+        derivative=lambda p: np.outer(np.full_like(p, length), ez),
+        panels=1,
+        name=f"rod(L={length:g})",
+    )
+
+
+def helix(
+    length: float,
+    pitch: float,
+    radius: float,
+    handedness: int = -1,
+    *,
+    taper: float | None = None,
+) -> Centreline:
+    """A helix of arc ``length`` about the axis :math:`e_z` through the base.
+
+    The centreline is
+    :math:`\\xi = (a(z)\\cos kz,\\; h\\,a(z)\\sin kz,\\; z)` with :math:`k = 2\\pi/\\lambda`,
+    ``h = handedness`` (+1 right-handed, -1 left-handed: the normal form of an
+    *E. coli* filament) and :math:`z \\in [0, Z]`, :math:`Z` chosen so that the arc
+    length is ``length``.  Without ``taper`` the amplitude is constant and the
+    centreline starts one helix radius off the axis (the short radial link to the
+    motor axis is not modelled); with ``taper = l`` the amplitude grows as
+    :math:`a(1 - e^{-(z/l)^2})` so that :math:`\\xi(0) = 0` exactly as in eq:m03.
+    The helix angle is :math:`\\Psi = \\arctan(2\\pi a/\\lambda)` (constant amplitude).
+    """
+    require_positive("length", length)
+    require_positive("pitch", pitch)
+    require_positive("radius", radius)
+    if handedness not in (-1, 1):
+        raise ParameterError(f"handedness must be +1 (right) or -1 (left), got {handedness!r}")
+    if taper is not None:
+        require_positive("taper", taper)
+    k = 2.0 * math.pi / pitch
+    h = float(handedness)
+
+    def amp(z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        if taper is None:
+            return np.full_like(z, radius), np.zeros_like(z)
+        g = np.exp(-((z / taper) ** 2))
+        return radius * (1.0 - g), radius * g * 2.0 * z / taper**2
+
+    def pos_z(z: np.ndarray) -> np.ndarray:
+        a, _ = amp(z)
+        return np.stack([a * np.cos(k * z), h * a * np.sin(k * z), z], axis=1)
+
+    def der_z(z: np.ndarray) -> np.ndarray:
+        a, da = amp(z)
+        c, s = np.cos(k * z), np.sin(k * z)
+        return np.stack([da * c - a * k * s, h * (da * s + a * k * c), np.ones_like(z)], axis=1)
+
+    # Axial extent Z giving the requested arc length (monotone in Z; bisection is robust).
+    turns_guess = length / math.hypot(pitch, 2 * math.pi * radius)
+    panels = max(2, 2 * math.ceil(turns_guess) + 2)
+
+    def arc(Z: float) -> float:
+        line = Centreline(lambda p: pos_z(p * Z), lambda p: Z * der_z(p * Z), panels)
+        return line.length(24)
+
+    if taper is None:
+        # Constant amplitude: |xi'(z)| = sqrt(1 + (a k)^2) exactly.
+        lo = hi = length / math.sqrt(1.0 + (radius * k) ** 2)
+    else:
+        lo, hi = 0.0, length
+    for _ in range(200 if taper is not None else 0):
+        mid = 0.5 * (lo + hi)
+        if arc(mid) < length:
+            lo = mid
+        else:
+            hi = mid
+        if hi - lo < 1e-15 * length:
+            break
+    Z = 0.5 * (lo + hi)
+    return Centreline(
+        position=lambda p: pos_z(p * Z),
+        derivative=lambda p: Z * der_z(p * Z),
+        panels=panels,
+        name=(f"helix(L={length:g}, pitch={pitch:g}, radius={radius:g}, "
+              f"{'right' if handedness == 1 else 'left'}"
+              + (f", taper={taper:g})" if taper is not None else ")")),
+    )
+
+
+@dataclass(frozen=True)
+class FlagellumTensors:
+    """Flagellum-frame tensors :math:`K_C^{(0)}, K_{TF}^{(0)}, K_{FF}^{(0)}` (3x3 each)."""
+
+    K_C: np.ndarray
+    K_TF: np.ndarray
+    K_FF: np.ndarray
+
+
+def flagellum_tensors(
+    centreline: Centreline, drag: DragCoefficients, per_panel: int = 32
+) -> FlagellumTensors:
+    """RFT tensors of eq:m04, eq:20 in the flagellum frame, by Gauss-Legendre quadrature.
+
+    No phase averaging is applied: for a helix the result depends on the phase and is
+    not of the form eq:90a1 (see :func:`rotation_average`).
+    """
+    xi, t, w = centreline.nodes(per_panel)
+    C = drag.tensor(t)
+    A_tilde = -skew(xi)  # eq:m05: A~ . omega = omega x xi
+    K_C = np.einsum("n,nij->ij", w, C)
+    K_TF = np.einsum("n,nij,njk->ik", w, C, A_tilde)
+    K_FF = np.einsum("n,nji,njk,nkl->il", w, A_tilde, C, A_tilde)
+    return FlagellumTensors(K_C=K_C, K_TF=K_TF, K_FF=K_FF)
+
+
+def rotation_average(tensor: np.ndarray) -> np.ndarray:
+    """Average a flagellum-frame tensor over rotations about :math:`e_z`.
+
+    Returns :math:`\\frac{1}{2\\pi}\\int_0^{2\\pi} R(\\alpha; e_z)\\,K\\,R(\\alpha; e_z)^T d\\alpha`
+    in closed form: the axial entry is kept, the transverse block becomes
+    :math:`K_s 1 + K_{ss} J` (eq:52a, eq:52b) and the mixed entries vanish.  This is
+    the time average of Section 2B for a filament spinning much faster than it bends.
+    """
+    K = np.asarray(tensor, dtype=float)
+    out = np.zeros((3, 3))
+    sym = 0.5 * (K[0, 0] + K[1, 1])
+    antisym = 0.5 * (K[0, 1] - K[1, 0])
+    out[0, 0] = out[1, 1] = sym
+    out[0, 1], out[1, 0] = antisym, -antisym
+    out[2, 2] = K[2, 2]
+    return out
+
+
+def flagellum_constants(
+    centreline: Centreline, drag: DragCoefficients, per_panel: int = 32
+) -> FlagellumConstants:
+    """The seven constants of eq:90a1 from the rotation-averaged RFT tensors."""
+    raw = flagellum_tensors(centreline, drag, per_panel)
+    return FlagellumConstants.from_tensors(
+        rotation_average(raw.K_C), rotation_average(raw.K_TF), rotation_average(raw.K_FF)
+    )
+
+
+def rod_constants(length: float, drag: DragCoefficients, K_T: float = 0.0) -> FlagellumConstants:
+    """Closed-form RFT constants of a straight rod (Section 3A).
+
+    :math:`k_C = C_n L`, :math:`K_C = C_t L`, :math:`k_T = C_n L^2/2`,
+    :math:`k_F = C_n L^3/3`, :math:`k_D = K_F = 0`.  A passive rod has ``K_T = 0``;
+    the paper's *active rod* (Riley et al. 2018) prescribes the propulsion ``K_T``.
+    """
+    require_positive("length", length)
+    L = float(length)
+    return FlagellumConstants(
+        k_C=drag.C_n * L, K_C=drag.C_t * L, k_T=0.5 * drag.C_n * L**2, K_T=K_T,
+        k_D=0.0, k_F=drag.C_n * L**3 / 3.0, K_F=0.0,
+    )
+
+
+def effective_normal_coefficient(C_n: float, gamma: float, helix_angle: float) -> float:
+    """Phase-averaged normal coefficient of a helix, eq:82b.
+
+    :math:`C_n' = [1 - \\tfrac12 (1-\\gamma)\\sin^2\\Psi]\\,C_n`.
+    """
+    require_negative("C_n", C_n)
+    require_positive("gamma", gamma)
+    return (1.0 - 0.5 * (1.0 - gamma) * math.sin(helix_angle) ** 2) * C_n

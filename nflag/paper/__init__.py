@@ -1,0 +1,18 @@
+"""What the paper prints, and where the two routes meet it.
+
+``ledger``
+    every printed equation as SymPy (the one source of its numeric and LaTeX forms),
+    checked against both routes;
+``errata``
+    each finding where the print and the executed evidence differ, with its evidence;
+``polygon_blocks``
+    the printed 2x2 blocks of Sections 4A-4C against the symmetry blocks and the dense
+    Jacobian;
+``two_flagella``
+    Section 3 (N = 2) as printed, against both routes.
+"""
+
+from nflag._lazy import submodules
+
+__all__ = ["errata", "ledger", "polygon_blocks", "two_flagella"]
+__getattr__, __dir__ = submodules(__name__, __all__)

@@ -1,0 +1,364 @@
+"""Findings about Section 5 (small chirality) and Appendix B (torque-driven motors).
+
+The evidence uses the ``ecoli-rft`` preset (every constant from RFT of the normal
+*E. coli* helix; time unit 1 s), with :math:`k_D = 0` where the paper's own setting
+drops the chirality (Appendix B), and the short thick helix of
+:mod:`nflag.paper.errata.frames_and_matrices` where a contrast is needed.  Chapters 05 and 06
+show the same computations with figures.
+"""
+
+from __future__ import annotations
+
+from functools import cache
+from typing import Any
+
+import numpy as np
+
+from nflag.model.balance import solve
+from nflag.model.cell import Cell
+from nflag.model.linear import angle_frames, jacobian, linearise
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.paper.errata import Erratum
+from nflag.physical import presets
+from nflag.polygon.closed_form import critical_rates
+from nflag.polygon.perturbation import chiral_blocks, first_order
+from nflag.polygon.torque import (
+    appendix_b_matrix,
+    appendix_b_onset,
+    appendix_b_systems,
+    model_i_critical_rates,
+    onset_torques,
+    sample_helices,
+    t14,
+)
+
+__all__ = ["ERRATA"]
+
+
+#: (theta1, theta2, phi1, phi2) -> (theta+, phi+, theta-, phi-) of Section 3 / Appendix B.
+_PM = np.array([[1, 1, 0, 0], [0, 0, 1, 1], [1, -1, 0, 0], [0, 0, 1, -1]], dtype=float)
+
+
+@cache
+def _ecoli():
+    p = presets.get("ecoli-rft").nondimensional()
+    return p.flagellum, p.kappa, p.body
+
+
+def _fat():
+    return flagellum_constants(helix(0.5, 2.0, 0.25, -1), DragCoefficients.from_prefactor(0.5, 0.5))
+
+
+def _omega_half(N, f, kappa, body):
+    rates = critical_rates(N, f.replace(k_D=0.0), kappa, body, model="exact")
+    return 0.5 * min(float(np.real(v)) for v in rates.values())
+
+
+def _expansion_evidence() -> dict[str, Any]:
+    f, kappa, body = _ecoli()
+    N = 6
+    omega0 = _omega_half(N, f, kappa, body)
+    delta = f.k_D / f.k_F
+    out = {}
+    for name, kt in (("Eq:ch02 (first principles)", True), ("K_T couplings dropped", False)):
+        A, G = chiral_blocks(N, f, kappa, omega0, 0.0, body, kt_couplings=kt)["x"]
+        out[f"R3T entry of eq:5.9 at delta = 0, {name} (1/s)"] = float(np.linalg.solve(A, G)[2, 1])
+    A, G = chiral_blocks(N, f, kappa, omega0, delta, body)["x"]
+    out["R3T entry at the RFT delta, Eq:ch02 (1/s)"] = float(np.linalg.solve(A, G)[2, 1])
+    out["RFT delta = k_D/k_F (E. coli helix)"] = float(delta)
+    fo = first_order(N, f, kappa, omega0, body)["x"]
+    out["|U|/|Omega| of the A_R3 mode at delta = 0, Eq:ch02 (R)"] = float(
+        fo.translation_per_rotation(0.0)[1])
+    return out
+
+
+def _x_block_evidence() -> dict[str, Any]:
+    f, kappa, body = _ecoli()
+    N = 6
+    omega0 = _omega_half(N, f, kappa, body)
+    out: dict[str, Any] = {}
+    for delta in (f.k_D / f.k_F, -3e-2):
+        A, G = chiral_blocks(N, f, kappa, omega0, delta, body)["x"]
+        sym = A.copy()
+        sym[2:, :2] = A[:2, 2:].T  # the printed symmetric form: no factor N/2 in the hook rows
+        ok = np.sort(np.linalg.eigvals(np.linalg.solve(A, G)[2:]).real)
+        bad = np.sort(np.linalg.eigvals(np.linalg.solve(sym, G)[2:]).real)
+        out[f"largest eigenvalue error of the symmetric reading at delta = {delta:.3g} (relative)"] = float(
+            np.abs(bad / ok - 1).max())
+    dense = np.linalg.eigvals(jacobian(Cell.polygon(N, f, kappa, omega0=omega0, body=body)))
+    A, G = chiral_blocks(N, f, kappa, omega0, f.k_D / f.k_F, body)["x"]
+    block = np.linalg.eigvals(np.linalg.solve(A, G)[2:])
+    out["distance of the block (with N/2) eigenvalues to the dense spectrum (relative)"] = float(
+        max(np.abs(dense - b).min() for b in block) / np.abs(dense).max())
+    out["hook-row / force-row entry ratio (N = 6)"] = float(A[2, 0] / A[0, 2])
+    return out
+
+
+def _delta_evidence() -> dict[str, Any]:
+    f, _, _ = _ecoli()
+    return {
+        "k_D / k_F, RFT of the E. coli helix (1/R)": float(f.k_D / f.k_F),
+        "k_D / k_T, RFT of the E. coli helix": float(f.k_D / f.k_T),
+        "paper's delta": 1e-2,
+        "paper's delta / |RFT delta|": float(1e-2 / abs(f.k_D / f.k_F)),
+    }
+
+
+def _spin_evidence() -> dict[str, Any]:
+    f0, kappa, _ = _ecoli()
+    # K_F made five times K_T so that the two readings differ clearly (for the RFT
+    # E. coli helix K_T and K_F happen to be within a few percent of each other).
+    f = f0.replace(K_F=5.0 * f0.K_T)
+    out: dict[str, Any] = {}
+    for N in (2, 3):
+        cell = Cell.polygon(N, f, kappa, M0=1.0, torque_model="axis")
+        q = np.zeros((N, 2))
+        q[:, 0] = 1e-4 * np.cos(np.arange(N) + 0.3)
+        q[:, 1] = 1e-4 * np.sin(2.0 * np.arange(N) + 0.1)
+        frames = angle_frames(cell, q)
+        m = solve(cell, frames)
+        e = frames[:, :, 2]
+        dw = m.w[:, 2] - 1.0 / abs(f.K_F)
+        out[f"N = {N}: largest |e.U| / |U|"] = float(np.abs(e @ m.U).max() / np.linalg.norm(m.U))
+        if N == 2:
+            # e.U and e.Omega vanish at first order: the spin change is second order.
+            out["N = 2: largest spin change / omega0 (angles 1e-4)"] = float(
+                np.abs(dw).max() * abs(f.K_F))
+            continue
+        scale = np.abs(f.K_F * dw).max()
+        for coeff in ("K_T", "K_F"):
+            r = f.K_F * dw + getattr(f, coeff) * (e @ m.U) + f.K_F * (e @ m.Omega)
+            out[f"N = {N}: spin-equation residual with {coeff} (e.U), relative"] = float(
+                np.abs(r).max() / scale)
+    return out
+
+
+def _t10_evidence() -> dict[str, Any]:
+    f0, kappa, _ = _ecoli()
+    f = f0.replace(k_D=0.0)
+    M0 = 1.0
+    J = linearise(Cell.polygon(2, f, kappa, M0=M0, torque_model="normal"))[0]
+    Jp = _PM @ J @ np.linalg.inv(_PM)
+    layout = {"T10a1": (2, 1, [0, 1]), "T10a2": (5, 0, [0, 1]),
+              "T10b1": (1, 2, [2, 3]), "T10b2": (4, 3, [2, 3])}
+    out: dict[str, Any] = {}
+    scale = np.abs(Jp).max()
+    for printed in (True, False):
+        systems = appendix_b_systems(f, kappa, M0, printed=printed)
+        for key, (_, rate, cols) in layout.items():
+            X = np.linalg.solve(*systems[key])
+            err = float(np.abs(X[1] - Jp[rate, cols]).max() / scale)
+            out[f"eq:{key} {'as printed' if printed else 'as derived'}: angle-rate error (relative)"] = err
+    return out
+
+
+def _t13_evidence() -> dict[str, Any]:
+    f0, kappa, _ = _ecoli()
+    f = f0.replace(k_D=0.0)
+    M0 = 1.0
+    J = jacobian(Cell.polygon(2, f, kappa, M0=M0, torque_model="normal"))
+    block = (_PM @ J @ np.linalg.inv(_PM))[:2, :2]
+    pr = appendix_b_matrix(f, kappa, M0, printed=True)
+    ok = appendix_b_matrix(f, kappa, M0)
+    pull = appendix_b_matrix(f, kappa, -M0)
+    onset_ok, _ = appendix_b_onset(f, kappa)
+    onset_pr, _ = appendix_b_onset(f, kappa, printed=True)
+    return {
+        "A_RT, first-principles Jacobian (M0 = 1, 1/s)": float(block[0, 1]),
+        "A_RT as printed, eq:T13a (1/s)": float(pr["A_RT"]),
+        "A_RT as derived (1/s)": float(ok["A_RT"]),
+        "A_TR, first-principles Jacobian (1/s)": float(block[1, 0]),
+        "A_TR as printed, eq:T13b (1/s)": float(pr["A_TR"]),
+        "A_TR as derived (1/s)": float(ok["A_TR"]),
+        "pullers (M0 = -1): sign of A_RT, A_TR": f"{np.sign(pull['A_RT']):+.0f}, {np.sign(pull['A_TR']):+.0f}",
+        "onset torque with the derived entries (E. coli, k_D = 0)": float(onset_ok),
+        "onset torque with the printed entries": float(onset_pr),
+    }
+
+
+def _t14_evidence() -> dict[str, Any]:
+    constants, geometry = sample_helices(128)
+    achiral = dict(constants, k_D=0.0 * constants["k_D"])
+    r0 = t14(achiral)
+    r = t14(constants)
+    f0, kappa, _ = _ecoli()
+    e = t14(f0.replace(k_D=0.0), kappa)
+    fat = t14(_fat().replace(k_D=0.0))
+    fat_chiral = t14(_fat())
+    fails = ~r["holds"]
+    return {
+        "sampled helices": int(len(r0["holds"])),
+        "k_D = 0: hypotheses of the theorem hold": int(r0["theorem"].sum()),
+        "k_D = 0: eq:T14 holds": int(r0["holds"].sum()),
+        "k_D = 0: oscillatory onsets": int(r0["oscillatory"].sum()),
+        "E. coli helix (k_D = 0): onset oscillatory": bool(e["oscillatory"]),
+        "short thick helix (k_D = 0): onset oscillatory": bool(fat["oscillatory"]),
+        "RFT k_D: eq:T14 holds (eq:81e1-e2 bounds)": int(r["holds"].sum()),
+        "RFT k_D: holds with first-principles rotation-given bounds": int(r["holds_exact"].sum()),
+        "RFT k_D: failures with an oscillatory onset": int(r["oscillatory"][fails].sum()),
+        "RFT k_D: longest failing helix (L/R)": float(geometry["L"][fails].max()) if fails.any() else 0.0,
+        "short thick helix with its RFT k_D: omega* / min(omega0T, omega0R)": float(
+            fat_chiral["omega_star"] / fat_chiral["lower"]),
+    }
+
+
+def _model_i_evidence() -> dict[str, Any]:
+    f0, kappa, body = _ecoli()
+    f = f0.replace(k_D=0.0)
+    out: dict[str, Any] = {}
+    for N in (2, 3, 4):
+        M0 = 2.0
+        Jt = jacobian(Cell.polygon(N, f, kappa, M0=M0, torque_model="axis"))
+        Jr = jacobian(Cell.polygon(N, f, kappa, omega0=M0 / abs(f.K_F)))
+        a, b = np.sort_complex(np.linalg.eigvals(Jt)), np.sort_complex(np.linalg.eigvals(Jr))
+        out[f"N = {N}: largest spectrum difference, model (i) vs rotation drive (relative)"] = float(
+            np.abs(a - b).max() / np.abs(b).max())
+    N = 4
+    mi = model_i_critical_rates(N, f, kappa, body)
+    rot = critical_rates(N, f, kappa, body, model="exact")
+    out["N = 4: in-plane translation threshold, model (i) / rotation drive"] = float(
+        mi["omega0T"] / np.real(rot["omega0T"]))
+    on = onset_torques(N, f, kappa, body, model="axis")
+    out["N = 4: model (i) in-plane onset / closed form"] = float(
+        abs(on["in_plane"]) / abs(f.K_F) / min(mi["omega0T"], mi["omega0R3"]))
+    return out
+
+
+ERRATA = [
+    Erratum(
+        key="eq5_9-R3T-zeroth-order",
+        where="eq:5.9 (the expansion after it), Eq:ch02",
+        kind="approximation",
+        summary=r"The expansion after eq:5.9 takes the coupling $\tilde A_{R3T}$ to be of order "
+        r"$\delta$; with the matrix Eq:ch02 it is printed with, whose $C_{C1}$ contains "
+        r"$\sum K_T\cos^2\Theta_i$, it is already nonzero at $\delta = 0$.",
+        printed=r"\tilde A_{R3T} = \delta A'_{R3T}",
+        corrected=r"\tilde A_{R3T} = A^{(0)}_{R3T} + \delta A'_{R3T},\quad A^{(0)}_{R3T} \propto \tfrac N2 K_T \neq 0",
+        consequence="Only the normal block is perturbed as described: in the plane the "
+        "'pure rotation' modes translate before any chirality (see eq75-drops-KT-couplings), "
+        "by more than the chirality of a real helix adds.",
+        evidence=_expansion_evidence,
+    ),
+    Erratum(
+        key="sec5-x-block-hook-rows",
+        where="Section 5, the explicit 4x4 system after Eq:ch03b",
+        kind="typo",
+        summary=r"The explicit $x$ block is printed symmetric, with the same entries "
+        r"$C_{TF1}, D_{TF1}, D_{TR1}, C_{TR1}$ in the hook rows as in the force and torque rows; "
+        r"projecting eq. Ch02 on $\tilde\theta_1=\sum_i\theta_i\sin\Theta_i$ multiplies the hook-row "
+        r"entries by $\sum_i\sin^2\Theta_i = N/2$, as eq:151a writes $-\tfrac N2 k_T$.",
+        printed=r"\begin{pmatrix}C_{TF1} & D_{TR1}\\ D_{TF1} & C_{TR1}\end{pmatrix}\ \text{(hook rows)}",
+        corrected=r"\tfrac N2\begin{pmatrix}C_{TF1} & D_{TR1}\\ D_{TF1} & C_{TR1}\end{pmatrix}\ \text{(hook rows)}",
+        consequence="Read literally, the block's eigenvalues are grossly wrong for N = 6 (one "
+        "of them by nearly its whole size); with the factor N/2 they are those of the "
+        "first-principles Jacobian. No later result of the paper uses the literal reading.",
+        evidence=_x_block_evidence,
+    ),
+    Erratum(
+        key="sec5-delta-estimate",
+        where="Section 5, after eq:5.9",
+        kind="claim",
+        summary=r"The perturbation parameter is estimated as $\delta \sim k_D/k_F \sim 10^{-2}$ "
+        r"for E. coli; RFT of the normal E. coli helix gives $|k_D/k_F|$ more than ten times "
+        "smaller.",
+        printed=r"\delta \sim k_D/k_F \sim 10^{-2}",
+        corrected=r"\delta = k_D/k_F = -K_T/(2k_F) \approx -8\times10^{-4}\ (\text{RFT, } R = 1\,\mu\mathrm{m})",
+        consequence="Chirality is an even smaller correction than the paper says; the "
+        "first-order theory is accurate at the physical delta (its error falls as delta^2).",
+        evidence=_delta_evidence,
+    ),
+    Erratum(
+        key="eqT07-KF-for-KT",
+        where="eq:T07",
+        kind="typo",
+        summary=r"The first term of the spin equation eq:T06 is printed with $K_F$; "
+        r"$\mathsf{Q}_0\cdot\mathsf{K}^{(0)}_{FT}\cdot\mathsf{R}_i^{-1}\cdot\bm U$ picks the axial entry "
+        r"$K_T$ of $\mathsf{K}^{(0)}_{TF}$ (eq:90a1).",
+        printed=r"\mathsf{Q}_0\cdot\mathsf{K}^{(0)}_{FT}\cdot\mathsf{R}^{-1}_i\cdot\bm{U}\simeq K_F(\cos\Theta_iU_x+\sin\Theta_i U_y)\bm{e}_z",
+        corrected=r"\mathsf{Q}_0\cdot\mathsf{K}^{(0)}_{FT}\cdot\mathsf{R}^{-1}_i\cdot\bm{U}\simeq K_T(\cos\Theta_iU_x+\sin\Theta_i U_y)\bm{e}_z",
+        consequence="None for N = 2 (U_x = 0, as the appendix says). For N >= 3 the spin "
+        "responds to in-plane motion through K_T: a flagellum free to spin has the axial "
+        "drag K_C - K_T^2/K_F and no K_T coupling (chapter 06).",
+        evidence=_spin_evidence,
+    ),
+    Erratum(
+        key="eqT10a1-motor-sign",
+        where="eq:T10a1, eq:T10a2, eq:T10b1, eq:T10b2",
+        kind="typo",
+        summary=r"The motor terms of the hook rows have the opposite sign to what eq:T05 "
+        r"gives with the appendix's own $\mathsf{P}_0\cdot\tilde{\bm M}_{motor}\simeq M_0(\theta_i\bm e_y-\phi_i\bm e_x)$.",
+        printed=r"\kappa\phi_+ + M_0\theta_+,\ \kappa\theta_+ - M_0\phi_+,\ \kappa\theta_- - M_0\phi_-,\ \kappa\phi_- + M_0\theta_-",
+        corrected=r"\kappa\phi_+ - M_0\theta_+,\ \kappa\theta_+ + M_0\phi_+,\ \kappa\theta_- + M_0\phi_-,\ \kappa\phi_- - M_0\theta_-",
+        consequence="The M0 parts of A_RT and A_TR (eq:T13a, eq:T13b) change sign; their "
+        "product, and so the stability conclusions, do not.",
+        evidence=_t10_evidence,
+    ),
+    Erratum(
+        key="eqT10a2-torque-row",
+        where="eq:T10a2",
+        kind="typo",
+        summary=r"The torque row of eq:T10a2 exchanges $\theta_+$ and $\phi_+$ relative to "
+        "eq:81d04 and eq:90b1.",
+        printed=r"-\omega_0K_T\phi_+ - \omega_0K_F\theta_+",
+        corrected=r"-\omega_0K_T\theta_+ - \omega_0K_F\phi_+",
+        consequence="Taken literally the diagonal entry A_R would carry K_F instead of K_T; "
+        "eq:T12b prints the right A_R, so the slip is confined to eq:T10a2 (and the K_T of "
+        "eq:T13a, see eqT13a-entries).",
+        evidence=_t10_evidence,
+    ),
+    Erratum(
+        key="eqT13a-entries",
+        where="eq:T13a",
+        kind="typo",
+        summary=r"$A_{RT}$ is printed with $K_T$ for $K_F$, $|C'_D|$ for $|C'_R|$ and the motor "
+        "term with the wrong sign.",
+        printed=r"A_{RT}=\Delta_R^{-1}(2\omega_0|K_T(k_T+k_F)|+M_0|C'_D|)",
+        corrected=r"A_{RT}=\Delta_R^{-1}(2\omega_0|K_F(k_T+k_F)|-M_0|C'_R|)=\Delta_R^{-1}M_0(C_R+2k_C+2k_T)",
+        consequence="A_RT is negative for pushers (printed: positive); with the printed "
+        "entries the onset torque of the E. coli helix is off by more than ten percent.",
+        evidence=_t13_evidence,
+    ),
+    Erratum(
+        key="eqT13b-sign",
+        where="eq:T13b and the paragraph after it",
+        kind="typo",
+        summary=r"$A_{TR}$ has the opposite sign; for pullers $A_{RT} > 0$ and $A_{TR} < 0$, "
+        r"not '$A_{RT} < 0$ and $A_{TR} > 0$' as the text says.",
+        printed=r"A_{TR}=\Delta_D^{-1}(-M_0|C'_D|)",
+        corrected=r"A_{TR}=\Delta_D^{-1}M_0|C'_D|",
+        consequence="None for the conclusions: A_RT A_TR keeps its sign (negative for either "
+        "sign of M0), so pullers stay stable and eq:T14 keeps its proof.",
+        evidence=_t13_evidence,
+    ),
+    Erratum(
+        key="eqT14-assumptions",
+        where="eq:T14",
+        kind="claim",
+        summary="eq:T14 is a theorem for k_D = 0 under sign conditions the appendix does not "
+        r"state ($K_Tk_T>0$, $K_T(k_T+k_F)>0$, $C_R+2k_C+2k_T<0$); the onset is then often a "
+        "complex pair (oscillatory) yet still inside the bounds. With the chirality RFT "
+        "gives a helix (k_D = -K_T/2) it fails for strongly chiral, mostly short and thick, helices.",
+        printed=r"\min\{\omega_{0T},\omega_{0R}\}\leq\omega_0^\ast\leq\max\{\omega_{0T},\omega_{0R}\}",
+        corrected=r"\text{holds if }k_D=0,\ K_Tk_T>0,\ K_T(k_T+k_F)>0,\ C_R+2k_C+2k_T<0;"
+        r"\ \text{with } k_D=-K_T/2 \text{ only against the first-principles rotation-given rates}",
+        consequence="For E. coli nothing changes (real crossing, inside the bounds). The "
+        "'two critical values of M0' of the appendix merge into one when the onset is "
+        "oscillatory, which is the common case.",
+        evidence=_t14_evidence,
+    ),
+    Erratum(
+        key="appB-model-i-general-N",
+        where="Appendix B, Discussion",
+        kind="claim",
+        summary="'The torque applied along the long axis ... coincides with the fixed-rotation "
+        "case' holds for N = 2 only: for N >= 3 the spin rates respond to the in-plane "
+        "motion (eq:T07 with K_T) and the in-plane thresholds change.",
+        printed=r"\text{model (i)} \equiv \text{rotation-given problem}",
+        corrected=r"\text{model (i)} \equiv \text{rotation-given problem only for } N=2;\ "
+        r"N\ge3:\ C_{D1}\to C_{D1}-\tfrac N2\tfrac{K_T^2}{K_F},\ C_{C1}\to k_D\tfrac N2,\ C_{R1}\to C_{R1}-\tfrac N2 K_F",
+        consequence="The in-plane translation threshold is lower than the rotation drive's "
+        "(by about two percent for E. coli, N = 4); the normal block is unchanged, and "
+        "without chirality model (i) has pure in-plane rotation modes.",
+        evidence=_model_i_evidence,
+    ),
+]

@@ -1,0 +1,137 @@
+"""Findings of the equation ledger (:mod:`nflag.paper.ledger`) not registered by a topic module.
+
+Every ``"differs"`` verdict of the ledger names the erratum that records it; most of
+those live with their chapter's topic (``two_flagella``, ``general_n``,
+``chirality_and_torque``, ...).  This module holds the ones no topic module covers,
+each with evidence computed by the ledger's symbolic derivation.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import sympy as sp
+
+from nflag.model.cell import Cell
+from nflag.model.linear import jacobian
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.paper.errata import Erratum
+from nflag.paper.ledger import snapshot, verify
+from nflag.paper.ledger import symbolic as S
+from nflag.paper.ledger.entries import all_entries
+from nflag.polygon.closed_form import critical_rates
+
+
+__all__ = ["ERRATA"]
+
+
+def _entry(key: str):
+    return next(e for e in all_entries() if e.key == key)
+
+
+def _eq73c_evidence() -> dict[str, Any]:
+    derived = S.lab_tensors()["A'^T K_TF"]
+    # the printed (2,3) and (3,2) entries carry sin where the derivation has cos
+    printed_23, printed_32 = -S.k_D * S.s, S.k_D * S.s
+    diff = [sp.expand(printed_23 - derived[1, 2]), sp.expand(printed_32 - derived[2, 1])]
+    sums = {str(n): [sum(d.subs({S.c: ct, S.s: st}) for ct, st in S.polygon_trig(n))
+                     for d in diff] for n in (2, 3, 4, 6)}
+    symmetric = (derived + derived.T).applyfunc(S.on_circle)
+    result = verify(_entry("eq-73c"))
+    return {
+        "ledger verdict (eq:73c)": result.verdict,
+        "decided by": result.method,
+        "printed - derived, entry (2,3)": sp.sstr(sp.factor(diff[0])),
+        "printed - derived, entry (3,2)": sp.sstr(sp.factor(diff[1])),
+        "largest |sum over the polygon| of the difference, N = 2, 3, 4, 6": float(
+            max(abs(float(v)) for vals in sums.values() for v in vals)),
+        "k_D in A'^T K_TF + K_FT A' (the part K_RR uses)": "yes" if symmetric.has(S.k_D)
+        else "no",
+    }
+
+
+def _names_evidence() -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for n in (2, 3, 4):
+        result = verify(_entry(f"eq-ch02-n-{n}"))
+        out[f"Eq:ch02 with D_TR = D_RF, C_TR = C_RF, N = {n}"] = result.verdict
+    out["decided by"] = "symbolic"
+    return out
+
+
+def _appendix_b_chirality_evidence() -> dict[str, Any]:
+    # the stored ledger (the tests keep it equal to a fresh derivation)
+    appendix_b = [r for r in snapshot.load() if r.section == "B" and r.approximation]
+    out: dict[str, Any] = {
+        "Appendix B entries that need k_D = 0": len(appendix_b),
+        "verified only with k_D = 0": sum(r.verdict == "verified-approx" for r in appendix_b),
+        "differing, whose corrected forms hold with k_D = 0": sum(
+            r.verdict == "differs" for r in appendix_b),
+    }
+    helices = {
+        "E. coli helix": (helix(10.0, 2.22, 0.2, -1), DragCoefficients.from_prefactor(0.13, 0.7)),
+        "short thick helix": (helix(0.5, 2.0, 0.25, -1), DragCoefficients.from_prefactor(0.5, 0.5)),
+    }
+    for name, (line, drag) in helices.items():
+        f = flagellum_constants(line, drag)
+        achiral = f.replace(k_D=0.0)
+        rates = critical_rates(2, achiral, 1.0)
+        M0 = min(rates["omega0T"], rates["omega0R"]) * abs(f.K_F)  # the lower rotation-given onset
+        ev = [np.sort_complex(np.linalg.eigvals(jacobian(
+            Cell.polygon(2, g, 1.0, M0=M0, torque_model="normal")))) for g in (f, achiral)]
+        out[f"{name}: k_D / k_T (RFT)"] = f.k_D / f.k_T
+        out[f"{name}: eigenvalue change from k_D, relative (model ii, N = 2)"] = float(
+            np.abs(ev[0] - ev[1]).max() / np.abs(ev[1]).max())
+    return out
+
+
+ERRATA = [
+    Erratum(
+        key="eq73c-cos-entries",
+        where="eq:73c (Appendix A)",
+        kind="typo",
+        summary=r"Two chiral entries of $\mathsf{A}_i'^T\cdot\mathsf{K}_{TF}^{(i)}$ are printed "
+        r"with $\sin\Theta_i$; the product of eq:72b and "
+        r"$\mathsf{A}'_i = -[\bm{x}^{(i)}]_\times$ has $\cos\Theta_i$ there: the $k_D$ part of "
+        r"the product is $k_D[\bm{e}^{(i)}]_\times$.",
+        printed=r"\left(\mathsf{A}_i'^T\mathsf{K}_{TF}^{(i)}\right)_{23} = -k_D\sin\Theta_i,\quad "
+        r"\left(\mathsf{A}_i'^T\mathsf{K}_{TF}^{(i)}\right)_{32} = k_D\sin\Theta_i",
+        corrected=r"\left(\mathsf{A}_i'^T\mathsf{K}_{TF}^{(i)}\right)_{23} = -k_D\cos\Theta_i,"
+        r"\quad "
+        r"\left(\mathsf{A}_i'^T\mathsf{K}_{TF}^{(i)}\right)_{32} = k_D\cos\Theta_i",
+        consequence="Nothing downstream: K_RR (eq:73a) needs only the symmetric part "
+        "A'^T K_TF + K_FT A' = 2k_T(1 - ee), from which k_D drops out entry by entry, and "
+        "the printed entries would vanish on summing over the polygon anyway.",
+        evidence=_eq73c_evidence,
+    ),
+    Erratum(
+        key="eqch02-vector-names",
+        where="Eq:ch02, the 4x4 system after Eq:ch03b",
+        kind="typo",
+        summary=r"The chiral matrix uses vectors $\bm{D}_{TRj}$ and $\bm{C}_{TRj}$ that are "
+        r"never defined; Eq:ch03b defines $\bm{D}_{RFj}$ and eq:75 $\bm{C}_{RFj}$, and with "
+        "that reading Eq:ch02 is the first-principles matrix entry by entry.",
+        printed=r"\bm{D}_{TRj},\ \bm{C}_{TRj}",
+        corrected=r"\bm{D}_{RFj},\ \bm{C}_{RFj}",
+        consequence="None: a naming slip (torque-flagellum couplings written TR, as the "
+        "rigid-body block is).",
+        evidence=_names_evidence,
+    ),
+    Erratum(
+        key="appB-no-chirality",
+        where="Appendix B (eq:T10a1 to eq:T14)",
+        kind="assumption",
+        summary=r"The torque-driven blocks and rates of Appendix B are those of $k_D = 0$: "
+        r"with the chirality of a helix the $y$ and $z$ pairs of eq:T10a1-eq:T10b2 couple into "
+        r"$4\times4$ systems.  Sections 3 and 4 state $k_D = 0$ and Section 5 restores it; "
+        "Appendix B ('as in the main text') does not say which.",
+        printed=r"	ext{eq:T10a1--eq:T13b with no } k_D",
+        corrected=r"	ext{eq:T10a1--eq:T13b hold for } k_D = 0	ext{ (rods); a helix has } "
+        r"k_D = -K_T/2",
+        consequence="For an E. coli helix the chirality shifts the eigenvalues by a fraction "
+        "of a percent; for short thick helices it is what moves the onset out of the bounds "
+        "of eq:T14 (see eqT14-assumptions).",
+        evidence=_appendix_b_chirality_evidence,
+    ),
+]

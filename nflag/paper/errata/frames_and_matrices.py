@@ -1,0 +1,116 @@
+"""Findings about the model's frames, the matrices eq:75 / Eq:ch02 and RFT identities."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from nflag.model.cell import Cell
+from nflag.model.frames import polygon_frames, printed_polygon_frames
+from nflag.model.linear import linear_system, printed_matrix
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.paper.errata import Erratum
+from nflag.polygon.closed_form import critical_rates, onset_rates
+
+__all__ = ["ERRATA"]
+
+
+_DRAG = DragCoefficients.from_prefactor(0.13, 0.7)
+
+
+def _ecoli():
+    return flagellum_constants(helix(10.0, 2.22, 0.2, -1), _DRAG)
+
+
+def _frames_evidence() -> dict[str, Any]:
+    N = 6
+    printed = printed_polygon_frames(N)[:, :, 2]
+    used = polygon_frames(N)[:, :, 2]
+    Theta = 2 * np.pi * np.arange(N) / N
+    expected = np.stack([np.cos(Theta), np.sin(Theta), 0 * Theta], axis=1)
+    # first-order expansion printed on the second line of eq:90a0 vs the composition
+    h = 1e-6
+    d_used = (polygon_frames(N, phi=h) - polygon_frames(N, phi=-h)) / (2 * h)
+    d_printed = (printed_polygon_frames(N, phi=h) - printed_polygon_frames(N, phi=-h)) / (2 * h)
+    c, s = np.cos(Theta), np.sin(Theta)
+    phi_matrix = np.zeros((N, 3, 3))
+    phi_matrix[:, 0, 0], phi_matrix[:, 1, 0], phi_matrix[:, 2, 2] = -c, -s, 1.0
+    return {
+        "axis error of the printed composition (max over flagella)": float(np.abs(printed - expected).max()),
+        "axis error of R(Theta+theta; e_z) B R(phi; e_y)": float(np.abs(used - expected).max()),
+        "phi-derivative vs printed expansion, corrected composition": float(np.abs(d_used - phi_matrix).max()),
+        "phi-derivative vs printed expansion, printed composition": float(np.abs(d_printed - phi_matrix).max()),
+    }
+
+
+def _coupling_evidence() -> dict[str, Any]:
+    f = _ecoli().replace(k_D=0.0)
+    N = 4
+    ls = linear_system(Cell.polygon(N, f, 1.0, omega0=1.0))
+    diff = np.abs(ls.A - printed_matrix(N, f))
+    p = critical_rates(N, f, 1.0)
+    e = critical_rates(N, f, 1.0, model="exact")
+    fat = flagellum_constants(helix(0.5, 2.0, 0.25, -1), DragCoefficients.from_prefactor(0.5, 0.5))
+    fat = fat.replace(k_D=0.0)
+    onset = onset_rates(3, fat, 1.0)
+    return {
+        "largest |first principles - eq:75| entry (E. coli helix, N = 4)": float(diff.max()),
+        "(N/2) K_T": float(N / 2 * f.K_T),
+        "relative shift of omega0T (E. coli helix)": float(e["omega0T"] / p["omega0T"] - 1),
+        "relative shift of omega0R3 (E. coli helix)": float(e["omega0R3"] / p["omega0R3"] - 1),
+        "short fat helix: in-plane onset is oscillatory": bool(onset["in_plane_oscillatory"]),
+    }
+
+
+def _trace_evidence() -> dict[str, Any]:
+    f = _ecoli()
+    return {
+        "k_D (E. coli helix, RFT)": f.k_D,
+        "-K_T / 2": -f.K_T / 2,
+        "k_D / k_T": f.k_D / f.k_T,
+    }
+
+
+ERRATA = [
+    Erratum(
+        key="frames-eq90a0",
+        where="eq:90a0",
+        kind="typo",
+        summary="The rotation composition on the first line of eq:90a0 does not have the "
+        "expansion printed on its second line.",
+        printed=r"\mathsf{R}_i = \mathsf{R}(\phi_i;\bm{e}_y)\cdot\mathsf{R}(\Theta_i+\theta_i;\bm{e}_x)\cdot B",
+        corrected=r"\mathsf{R}_i = \mathsf{R}(\Theta_i+\theta_i;\bm{e}_z)\cdot B\cdot\mathsf{R}(\phi_i;\bm{e}_y)",
+        consequence="Nothing downstream: every later result uses the (correct) expansion.",
+        evidence=_frames_evidence,
+    ),
+    Erratum(
+        key="eq75-drops-KT-couplings",
+        where="eq:75, Appendix A",
+        kind="approximation",
+        summary="Matrix eq:75 omits the translation-rotation couplings "
+        r"$C_{C1}=\sum K_T\cos^2\Theta_i$, $C_{C2}=\sum K_T\sin^2\Theta_i$ that Eq:ch02 keeps; "
+        "Appendix A justifies dropping them by the smallness of $k_D$, but they contain the "
+        "propulsion constant $K_T$, not $k_D$.",
+        printed=r"\mathcal{A}_{14} = \mathcal{A}_{25} = 0",
+        corrected=r"\mathcal{A}_{14} = \sum_i K_T\cos^2\Theta_i,\quad \mathcal{A}_{25} = \sum_i K_T\sin^2\Theta_i",
+        consequence="The in-plane critical rates $\\omega_{0T}$, $\\omega_{0R3}$ shift (by a "
+        "fraction of a percent for *E. coli*, more for short thick helices, where the in-plane "
+        "branches can even merge into an oscillatory onset); the critical rates then depend on "
+        "$K_F$, contrary to Section 4D; the 'pure rotation' in-plane modes translate.",
+        evidence=_coupling_evidence,
+    ),
+    Erratum(
+        key="kD-not-independent",
+        where="eq:90a1, Section 5",
+        kind="claim",
+        summary="Within the paper's RFT the chiral constant is not independent: "
+        r"$\operatorname{tr}\int\mathsf{C}\cdot\tilde{\mathsf{A}}\,ds = 0$ because C is symmetric "
+        r"and $\tilde{\mathsf{A}}$ antisymmetric, so $2k_D + K_T = 0$ for every shape.",
+        printed=r"k_D \text{ a small independent constant}, \; k_D/k_T \sim \epsilon(b/L) \sim 10^{-2}",
+        corrected=r"k_D = -K_T/2",
+        consequence="Section 5's perturbation parameter is fixed by the propulsion: the "
+        "active-rod idealisation ($K_T \\ne 0$, $k_D = 0$) is not an RFT filament.",
+        evidence=_trace_evidence,
+    ),
+]

@@ -1,0 +1,127 @@
+"""Findings about the matrix eq:75 as printed and the two-flagella problem (Section 3).
+
+(That the lowest threshold is not the fastest growth at the motor rate is the finding
+``fastest-mode-at-motor-rate`` of :mod:`nflag.paper.errata.ecoli`; chapter 03 shows it for
+N = 2.)
+
+The evidence uses the ``ecoli-complete`` preset (time unit 1 s) with the chirality
+dropped, :math:`k_D = 0`, as Sections 3-4 do; for :math:`N = 2` its constants give the
+same critical rates as ``ecoli-paper`` (:math:`K_C` does not enter when :math:`N = 2`).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from nflag.model.cell import Cell
+from nflag.model.linear import (
+    jacobian,
+    jacobian_from_system,
+    linear_system,
+    printed_matrix,
+    printed_rhs,
+)
+from nflag.paper.errata import Erratum
+from nflag.paper.two_flagella import block_modes, growth_rates_printed
+from nflag.physical import presets
+from nflag.polygon.closed_form import critical_rates
+
+__all__ = ["ERRATA"]
+
+
+#: The motor rate of the Discussion ("nu ~ 100 Hz"), in Hz.
+OPERATING_FREQUENCY = 100.0
+
+
+def _ecoli() -> tuple[Any, float]:
+    p = presets.get("ecoli-complete").nondimensional()
+    return p.flagellum.replace(k_D=0.0), p.kappa
+
+
+def _determinant_evidence() -> dict[str, Any]:
+    f, kappa = _ecoli()
+    omega0 = 2 * math.pi * OPERATING_FREQUENCY
+    printed = growth_rates_printed(f, kappa, omega0, determinant="printed")
+    corrected = growth_rates_printed(f, kappa, omega0, determinant="corrected")
+    at_rest = growth_rates_printed(f, kappa, 0.0, determinant="printed")
+    dense = {m.axis: m.eigenvalue for m in block_modes(Cell.polygon(2, f, kappa, omega0=omega0))
+             if m.name == "A_T"}
+    eig = np.linalg.eigvals(jacobian(Cell.polygon(2, f, kappa, omega0=omega0)))
+    return {
+        "Delta_D as printed, C_D' k_F - 2 k_F^2 (E. coli, N = 2)": float(printed["Delta_D"]),
+        "Delta_D = det of eq:81d01, C_D' k_F - 2 k_T^2": float(corrected["Delta_D"]),
+        "A_T at 100 Hz with the printed Delta_D (1/s)": float(printed["A_T"]),
+        "A_T at 100 Hz with det eq:81d01 (1/s)": float(corrected["A_T"]),
+        "A_T at 100 Hz, first-principles Jacobian (1/s)": float(dense["z"]),
+        "distance of the printed A_T to the nearest dense eigenvalue, relative":
+            float(np.abs(eig - printed["A_T"]).min() / abs(printed["A_T"])),
+        "A_T of the cell at rest (omega0 = 0) with the printed Delta_D (1/s)":
+            float(at_rest["A_T"]),
+    }
+
+
+def _ctf1_evidence() -> dict[str, Any]:
+    f, kappa = _ecoli()
+    N = 6
+    rates = critical_rates(N, f, kappa)
+    omega0 = 2.0 * float(rates["omega0T3"])
+    read = printed_matrix(N, f)
+    literal = read.copy()
+    # C_TF1 sits in row 0 (force x) and column 0 (hook theta rows); its last entry is
+    # printed with the opposite sign, -k_T * (-sin Theta_N).
+    literal[0, 6 + N - 1] *= -1.0
+    literal[6 + N - 1, 0] *= -1.0
+    first = linear_system(Cell.polygon(N, f, kappa, omega0=omega0)).A
+    rhs = printed_rhs(N, f, kappa, omega0)
+    ev_read = np.sort_complex(np.linalg.eigvals(jacobian_from_system(read, rhs)))
+    ev_lit = np.sort_complex(np.linalg.eigvals(jacobian_from_system(literal, rhs)))
+    hook = kappa / f.k_F
+    n_hook_lit = int(np.sum(np.abs(ev_lit - hook) < 1e-9 * np.abs(ev_lit).max()))
+    return {
+        "|C_TF1 last entry| read as -k_T sin(Theta_N), N = 6": float(abs(read[0, 6 + N - 1])),
+        "largest |first principles - eq:75| in the C_TF1 entries, as read": float(
+            np.abs(first[0, 6:6 + N] - read[0, 6:6 + N]).max()),
+        "largest |first principles - eq:75| in the C_TF1 entries, literal": float(
+            np.abs(first[0, 6:6 + N] - literal[0, 6:6 + N]).max()),
+        "eigenvalues at kappa/k_F, as read (Theorem 4.1: 2N - 6 = 6)": int(
+            np.sum(np.abs(ev_read - hook) < 1e-9 * np.abs(ev_read).max())),
+        "eigenvalues at kappa/k_F, literal": n_hook_lit,
+        "largest eigenvalue shift, literal vs read (relative)": float(
+            np.abs(ev_lit - ev_read).max() / np.abs(ev_read).max()),
+    }
+
+
+ERRATA = [
+    Erratum(
+        key="eq81d2a-determinant",
+        where="eq:81d2a",
+        kind="typo",
+        summary="The determinant of the translation block is printed as "
+        r"$\Delta_D = C_D'k_F - 2k_F^2$; the determinant of eq:81d01, which the growth rate "
+        r"$A_T$ divides by, is $C_D'k_F - 2k_T^2$.",
+        printed=r"\Delta_D = C_D' k_F - 2k_F^2",
+        corrected=r"\Delta_D = C_D' k_F - 2k_T^2",
+        consequence="With the printed form Delta_D is negative for long flagella (L of a few "
+        "R and more, E. coli included), which would make the translation mode unstable at "
+        "rest and stable above omega0T; with the corrected form A_T is the eigenvalue of "
+        "the first-principles Jacobian and the critical rate eq:81e1 is unchanged.",
+        evidence=_determinant_evidence,
+    ),
+    Erratum(
+        key="eq75-CTF1-last-entry",
+        where="eq:75",
+        kind="typo",
+        summary=r"The entry list of $\bm{C}_{TF1}$ is printed as "
+        r"$-k_T(\sin\Theta_1,\cdots,-\sin\Theta_N)^T$; every entry is $-k_T\sin\Theta_i$, as "
+        "Appendix A (eq:72b) and the first-principles linearisation give.",
+        printed=r"\bm{C}_{TF1} = -k_T(\sin\Theta_1,\cdots,-\sin\Theta_N)^T",
+        corrected=r"\bm{C}_{TF1} = -k_T(\sin\Theta_1,\cdots,\sin\Theta_N)^T",
+        consequence="None for N = 2 (sin Theta_2 = 0). For N >= 3 the literal reading "
+        "would change the rigid-body eigenvalues (by tens of percent for N = 6); every "
+        "result of the paper uses the intended entries.",
+        evidence=_ctf1_evidence,
+    ),
+]

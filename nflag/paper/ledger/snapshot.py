@@ -1,0 +1,62 @@
+"""The decided ledger, stored: what the book's pages read instead of re-deriving it.
+
+Deriving the whole ledger takes several seconds, more than a page of the book may
+spend; the pages therefore read :data:`PATH`, the rendered records of
+:func:`nflag.paper.ledger.ledger`.  The file cannot go stale unnoticed: the test suite
+re-derives every entry and fails unless the fresh records equal the stored ones (and the
+verdicts equal its frozen table).  Regenerate it with ``python -m nflag.paper.ledger``.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import sympy as sp
+
+from nflag.paper.ledger.render import Record, records
+
+__all__ = ["PATH", "dumps", "load", "matches", "write"]
+
+PATH = Path(__file__).with_name("snapshot.json")
+
+
+def dumps(recs: list[Record]) -> str:
+    """The JSON text of a list of records (stable: sorted keys, one entry per record)."""
+    doc = {"sympy": sp.__version__, "entries": [r.as_dict() for r in recs]}
+    return json.dumps(doc, indent=1, sort_keys=True, ensure_ascii=False) + "\n"
+
+
+def write(path: Path = PATH, recs: list[Record] | None = None) -> list[Record]:
+    """Decide and render the ledger (unless ``recs`` are given) and store it at ``path``."""
+    if recs is None:
+        from nflag.paper.ledger import ledger
+
+        recs = records(ledger())
+    tmp = path.with_suffix(".tmp")
+    tmp.write_text(dumps(recs), encoding="utf-8")
+    tmp.replace(path)
+    return recs
+
+
+def load(path: Path = PATH) -> list[Record]:
+    """The stored records, in the ledger's order."""
+    doc = json.loads(path.read_text(encoding="utf-8"))
+    return [Record.from_dict(d) for d in doc["entries"]]
+
+
+def matches(a: Record, b: Record, rel: float = 1e-9) -> bool:
+    """Whether two records agree (residuals to ``rel``; everything else exactly)."""
+    da, db = a.as_dict(), b.as_dict()
+    ra, rb = da.pop("residual"), db.pop("residual")
+    if (ra is None) != (rb is None):
+        return False
+    close = ra is None or math.isclose(ra, rb, rel_tol=rel, abs_tol=1e-300)
+    return close and _same(da, db)
+
+
+def _same(a: dict[str, Any], b: dict[str, Any]) -> bool:
+    return {k: (tuple(v) if isinstance(v, list) else v) for k, v in a.items()} == {
+        k: (tuple(v) if isinstance(v, list) else v) for k, v in b.items()}

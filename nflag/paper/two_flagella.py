@@ -1,0 +1,413 @@
+"""The cell with two flagella (Section 3): the four 2x2 blocks, the reduced system and Fig. 4.
+
+With :math:`N = 2` the flagella sit at :math:`\\Theta = 0, \\pi` and the paper combines
+the angles into :math:`\\theta_\\pm = \\theta_1 \\pm \\theta_2`,
+:math:`\\phi_\\pm = \\phi_1 \\pm \\phi_2`.
+Ordering the angles as in eq:81d, :math:`q' = (\\theta_+, \\phi_+, \\phi_-, \\theta_-) = P q`
+with :math:`q = (\\theta_1, \\theta_2, \\phi_1, \\phi_2)` (:data:`PM_TRANSFORM`), the
+(2N + 6) = 10 dimensional system of eq:90c splits into the :math:`x` pair
+:math:`(U_x, \\Omega_x)`, which no angle drives, and four 2x2 blocks (eq:81d01-eq:81d04)
+
+.. math::
+
+    \\begin{pmatrix} C_D' & k_T\\\\ 2k_T & k_F\\end{pmatrix}
+    \\begin{pmatrix} U_y\\\\ \\dot\\theta_-\\end{pmatrix} =
+    \\begin{pmatrix} -\\omega_0 K_T\\theta_-\\\\ \\kappa\\theta_-\\end{pmatrix},\\quad
+    \\begin{pmatrix} C_D' & k_T\\\\ 2k_T & k_F\\end{pmatrix}
+    \\begin{pmatrix} U_z\\\\ \\dot\\phi_+\\end{pmatrix} =
+    \\begin{pmatrix} -\\omega_0 K_T\\phi_+\\\\ \\kappa\\phi_+\\end{pmatrix},
+
+    \\begin{pmatrix} C_R' & -(k_T+k_F)\\\\ -2(k_T+k_F) & k_F\\end{pmatrix}
+    \\begin{pmatrix} \\Omega_y\\\\ \\dot\\phi_-\\end{pmatrix} =
+    \\begin{pmatrix} \\omega_0 K_T\\phi_- - \\omega_0 K_F\\theta_-\\\\
+    \\kappa\\phi_-\\end{pmatrix},\\quad
+    \\begin{pmatrix} C_R' & k_T+k_F\\\\ 2(k_T+k_F) & k_F\\end{pmatrix}
+    \\begin{pmatrix} \\Omega_z\\\\ \\dot\\theta_+\\end{pmatrix} =
+    \\begin{pmatrix} -\\omega_0 K_T\\theta_+ - \\omega_0 K_F\\phi_+\\\\
+    \\kappa\\theta_+\\end{pmatrix},
+
+with :math:`C_D' = C_D + 2k_C`, :math:`C_R' = C_R + 2k_C + 4k_T + 2k_F`.  Eliminating the
+rigid-body velocities gives the block-triangular eq:81d with the growth rates
+eq:81d2a-eq:81d2c.  Solving the translation block for :math:`\\dot\\theta_-`,
+
+.. math:: A_T = \\frac{2\\omega_0 K_T k_T + \\kappa C_D'}{\\Delta_D},\\qquad
+          \\Delta_D = \\det\\begin{pmatrix} C_D' & k_T\\\\ 2k_T & k_F\\end{pmatrix}
+          = C_D' k_F - 2k_T^2,
+
+whereas eq:81d2a prints :math:`\\Delta_D = C_D' k_F - 2k_F^2`
+(:func:`growth_rates_printed`, ``determinant="printed"``); see
+:mod:`nflag.paper.errata.two_flagella`.
+
+This module extracts the blocks from the first-principles system of
+:func:`nflag.model.linear.linear_system` (:func:`first_principles_blocks`), types the printed
+ones (:func:`printed_blocks`), gives the modes of each block with the rigid-body motion
+they drive (:func:`block_modes`), the critical rates as the zero crossings of the full
+Jacobian (:func:`jacobian_critical_rates`), and the geometry of Fig. 4 in the
+:math:`(d, L)` plane (:func:`prefactor_from_radius`, :func:`unity_contour_radius`,
+:func:`radius_window`).  The :math:`(c, L)` plane is :func:`nflag.polygon.closed_form.ratio_r`
+and :func:`nflag.polygon.closed_form.unity_contour`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+
+from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.model.cell import Cell
+from nflag.model.linear import LinearSystem, linear_system
+from nflag.polygon.closed_form import unity_contour
+from nflag.validation import (
+    ParameterError,
+    require_body,
+    require_cell,
+    require_finite_result,
+    require_flagellum,
+    require_integer,
+    require_positive,
+    require_real,
+    require_real_scalar,
+)
+
+__all__ = [
+    "BLOCKS",
+    "PM_NAMES",
+    "PM_TRANSFORM",
+    "BlockMode",
+    "block_modes",
+    "first_principles_blocks",
+    "growth_rates_printed",
+    "jacobian_critical_rates",
+    "pm_jacobian",
+    "prefactor_from_radius",
+    "printed_blocks",
+    "radius_window",
+    "unity_contour_radius",
+]
+
+#: :math:`q' = P q`: rows :math:`\theta_+, \phi_+, \phi_-, \theta_-` (the order of eq:81d)
+#: of :math:`q = (\theta_1, \theta_2, \phi_1, \phi_2)` (the order of eq:90c).
+PM_TRANSFORM = np.array(
+    [[1.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1.0, -1.0], [1.0, -1.0, 0.0, 0.0]]
+)
+PM_NAMES = ("theta+", "phi+", "phi-", "theta-")
+
+#: The four blocks of eq:81d01-eq:81d04: (rigid-body unknown index in (U, Omega),
+#: angle index in PM_NAMES, right-hand-side angle indices in PM_NAMES).
+BLOCKS: dict[str, tuple[int, int, tuple[int, ...]]] = {
+    "eq:81d01": (1, 3, (3,)),       # (U_y, theta-dot_-) <- theta_-
+    "eq:81d02": (2, 1, (1,)),       # (U_z, phi-dot_+)   <- phi_+
+    "eq:81d03": (4, 2, (2, 3)),     # (Omega_y, phi-dot_-) <- phi_-, theta_-
+    "eq:81d04": (5, 0, (0, 1)),     # (Omega_z, theta-dot_+) <- theta_+, phi_+
+}
+
+
+def _check_two(cell: Cell) -> None:
+    require_cell(cell)
+    if cell.N != 2:
+        raise ParameterError(f"Section 3 is the cell with N = 2 flagella, got N = {cell.N}")
+
+
+def _transformed(ls: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
+    """:math:`\\mathcal{A}' = T\\mathcal{A}T^{-1}`, :math:`\\mathsf{B}' = T\\mathsf{B}P^{-1}` with
+    :math:`T = \\mathrm{diag}(1_6, P)`: unknowns :math:`(U, \\Omega, \\dot q')`, rows combined
+    the same way (hook row of :math:`\\theta_+` = row :math:`\\theta_1` + row :math:`\\theta_2`)."""
+    T = np.eye(10)
+    T[6:, 6:] = PM_TRANSFORM
+    Tinv = np.linalg.inv(T)
+    return T @ ls.A @ Tinv, T @ ls.B @ np.linalg.inv(PM_TRANSFORM)
+
+
+@dataclass(frozen=True, eq=False)
+class _Blocks:
+    blocks: dict[str, tuple[np.ndarray, np.ndarray]]
+    x_matrix: np.ndarray
+    x_rhs: np.ndarray
+    leakage: float
+
+
+def first_principles_blocks(cell: Cell) -> _Blocks:
+    """The blocks of eq:81d01-eq:81d04 read off the first-principles system.
+
+    Returns an object with ``blocks[name] = (M, G)`` -- ``M`` the 2x2 matrix acting on
+    (rigid-body velocity, angle rate) and ``G`` the 2 x k right-hand side acting on the
+    angles of :data:`BLOCKS` -- the :math:`x` pair ``x_matrix`` (2x2, acting on
+    :math:`(U_x, \\Omega_x)`) with its right-hand side ``x_rhs`` (2 x 4), and ``leakage``:
+    the largest entry of :math:`\\mathcal{A}'` (of :math:`\\mathsf{B}'`) outside these
+    blocks relative to the largest entry of :math:`\\mathcal{A}'` (of :math:`\\mathsf{B}'`),
+    the larger of the two: zero up to round-off when the decomposition is exact.
+    """
+    _check_two(cell)
+    A, B = _transformed(linear_system(cell))
+    mask_A = np.zeros_like(A, dtype=bool)
+    mask_B = np.zeros_like(B, dtype=bool)
+    out = {}
+    for name, (rigid, angle, rhs) in BLOCKS.items():
+        idx = [rigid, 6 + angle]
+        out[name] = (A[np.ix_(idx, idx)], B[np.ix_(idx, list(rhs))])
+        mask_A[np.ix_(idx, idx)] = True
+        mask_B[np.ix_(idx, list(rhs))] = True
+    ix = [0, 3]
+    mask_A[np.ix_(ix, ix)] = True
+    x_rhs = B[ix]
+    mask_B[ix] = True
+    leak_A = float(np.abs(np.where(mask_A, 0.0, A)).max()) / float(np.abs(A).max())
+    leak_B = float(np.abs(np.where(mask_B, 0.0, B)).max()) / float(np.abs(B).max())
+    return _Blocks(out, A[np.ix_(ix, ix)], x_rhs, max(leak_A, leak_B))
+
+
+def _primes(f: FlagellumConstants, body: BodyDrag | None) -> tuple[float, float]:
+    body = require_body(body)
+    CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
+    CR = np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))
+    if CD[1] != CD[2] or CR[1] != CR[2]:
+        raise ParameterError("the printed blocks of Section 3 assume C_D, C_R equal along y and z")
+    return float(CD[2] + 2 * f.k_C), float(CR[2] + 2 * f.k_C + 4 * f.k_T + 2 * f.k_F)
+
+
+def printed_blocks(
+    flagellum: FlagellumConstants, kappa: float, omega0: float, body: BodyDrag | None = None
+) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """eq:81d01-eq:81d04 as printed: ``{name: (M, G)}`` in the layout of
+    :func:`first_principles_blocks` (right-hand-side columns in the order of
+    :data:`BLOCKS`)."""
+    f = require_flagellum(flagellum)
+    kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
+    omega0 = require_real_scalar("omega0", omega0)
+    CDp, CRp = _primes(f, body)
+    kT, kF, kf = f.k_T, f.k_F, f.k_T + f.k_F
+    wT, wF = omega0 * f.K_T, omega0 * f.K_F
+    trans = np.array([[CDp, kT], [2 * kT, kF]])
+    return {
+        "eq:81d01": (trans, np.array([[-wT], [kappa]])),
+        "eq:81d02": (trans.copy(), np.array([[-wT], [kappa]])),
+        "eq:81d03": (np.array([[CRp, -kf], [-2 * kf, kF]]), np.array([[wT, -wF], [kappa, 0.0]])),
+        "eq:81d04": (np.array([[CRp, kf], [2 * kf, kF]]), np.array([[-wT, -wF], [kappa, 0.0]])),
+    }
+
+
+def growth_rates_printed(
+    flagellum: FlagellumConstants,
+    kappa: Any,
+    omega0: Any,
+    body: BodyDrag | None = None,
+    *,
+    determinant: Literal["printed", "corrected"] = "corrected",
+) -> dict[str, np.ndarray]:
+    """eq:81d2a-eq:81d2c literally, with the printed absolute values.
+
+    :math:`A_T = \\Delta_D^{-1}(2\\omega_0|K_Tk_T| - \\kappa|C_D'|)`,
+    :math:`A_R = \\Delta_R^{-1}(2\\omega_0|K_T(k_T+k_F)| - \\kappa|C_R'|)`,
+    :math:`A_{RT} = \\Delta_R^{-1}\\,2\\omega_0|K_F(k_T+k_F)|`, with
+    :math:`\\Delta_R = C_R'k_F - 2(k_T+k_F)^2` and :math:`\\Delta_D = C_D'k_F - 2k_F^2` as
+    printed (``determinant="printed"``) or :math:`C_D'k_F - 2k_T^2`, the determinant of
+    the block eq:81d01 (``"corrected"``).  The absolute values are right for the
+    paper's sign convention :math:`K_Tk_T > 0` (pushers at :math:`\\omega_0 > 0`); for the
+    other sign use :func:`nflag.polygon.closed_form.growth_rates`.  Broadcasts over ``kappa`` and
+    ``omega0``.
+    """
+    f = require_flagellum(flagellum)
+    CDp, CRp = _primes(f, body)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    omega0 = require_real("omega0", omega0)
+    kf = f.k_T + f.k_F
+    if determinant == "printed":
+        Delta_D = CDp * f.k_F - 2 * f.k_F**2
+    elif determinant == "corrected":
+        Delta_D = CDp * f.k_F - 2 * f.k_T**2
+    else:
+        raise ParameterError(f"determinant must be 'printed' or 'corrected', got {determinant!r}")
+    Delta_R = CRp * f.k_F - 2 * kf**2
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        out = {
+            "A_T": (2 * omega0 * abs(f.K_T * f.k_T) - kappa * abs(CDp)) / Delta_D,
+            "A_R": (2 * omega0 * abs(f.K_T * kf) - kappa * abs(CRp)) / Delta_R,
+            "A_RT": 2 * omega0 * abs(f.K_F * kf) / Delta_R,
+            "Delta_D": np.asarray(Delta_D),
+            "Delta_R": np.asarray(Delta_R),
+        }
+    return require_finite_result("the printed growth rates", out, kappa=kappa, omega0=omega0)
+
+
+def pm_jacobian(cell: Cell) -> np.ndarray:
+    """The first-principles Jacobian in the variables of eq:81d,
+    :math:`J' = P J P^{-1}`, rows and columns :data:`PM_NAMES`."""
+    _check_two(cell)
+    J = linear_system(cell).jacobian()
+    return PM_TRANSFORM @ J @ np.linalg.inv(PM_TRANSFORM)
+
+
+@dataclass(frozen=True, eq=False)
+class BlockMode:
+    """One of the four rigid-body modes of the two-flagella cell.
+
+    ``name`` is the paper's eigenvalue (``"A_T"`` or ``"A_R"``), ``axis`` the body axis
+    of its block (``"y"`` or ``"z"``), ``vector`` the angle pattern
+    :math:`(\\theta_1, \\theta_2, \\phi_1, \\phi_2)` (unit norm), ``U`` and ``Omega`` the
+    rigid-body motion it drives (eq:90c) and ``residual`` :math:`|Jv - \\lambda v|/|J|`
+    for the full first-principles Jacobian (zero up to round-off if the block is exact).
+    """
+
+    name: str
+    axis: str
+    eigenvalue: float
+    vector: np.ndarray
+    U: np.ndarray
+    Omega: np.ndarray
+    residual: float
+
+
+def block_modes(cell: Cell) -> list[BlockMode]:
+    """The four modes of eq:81d from the first-principles Jacobian.
+
+    In :math:`(\\theta_+, \\phi_+)` (the :math:`z` block) and :math:`(\\phi_-, \\theta_-)`
+    (the :math:`y` block) :math:`J'` is upper triangular (eq:81d): the first variable is a
+    pure rotation mode (:math:`A_R`, eigenvector :math:`(1, 0)`), and the translation mode
+    (:math:`A_T`) is :math:`(J'_{01}/(J'_{11} - J'_{00}), 1)`.  The triangular structure is
+    *checked* (the lower-left entries must vanish), not assumed; each mode's eigen-residual
+    for the full 4x4 Jacobian is returned.  Order: :math:`A_T` (y), :math:`A_T` (z),
+    :math:`A_R` (z), :math:`A_R` (y).
+    """
+    _check_two(cell)
+    ls = linear_system(cell)
+    J = ls.jacobian()
+    Jp = PM_TRANSFORM @ J @ np.linalg.inv(PM_TRANSFORM)
+    scale = float(np.abs(Jp).max())
+    # Zero blocks of eq:81d: z and y pairs do not couple, and each pair is triangular.
+    zeros = [(1, 0), (3, 2), (0, 2), (0, 3), (1, 2), (1, 3), (2, 0), (2, 1), (3, 0), (3, 1)]
+    worst = max(abs(Jp[i, j]) for i, j in zeros)
+    if worst > 1e-8 * scale:
+        raise ParameterError(
+            f"the Jacobian is not of the form of eq:81d (entry {worst:.3g} should vanish); "
+            "is the chirality k_D zero?"
+        )
+    response = ls.rigid_body_response()
+    Pinv = np.linalg.inv(PM_TRANSFORM)
+    out = []
+    for name, axis, pair in (("A_T", "y", (2, 3)), ("A_T", "z", (0, 1)),
+                             ("A_R", "z", (0, 1)), ("A_R", "y", (2, 3))):
+        a, b = pair  # (rotation variable, translation variable)
+        vp = np.zeros(4)
+        if name == "A_R":
+            lam = Jp[a, a]
+            vp[a] = 1.0
+        else:
+            lam = Jp[b, b]
+            gap = Jp[b, b] - Jp[a, a]
+            vp[a] = Jp[a, b] / gap if gap != 0 else 0.0
+            vp[b] = 1.0
+        v = Pinv @ vp
+        v /= np.linalg.norm(v)
+        motion = response @ v
+        res = float(np.linalg.norm(J @ v - lam * v)) / float(np.abs(J).max())
+        out.append(BlockMode(name, axis, float(lam), v, motion[:3], motion[3:], res))
+    return out
+
+
+def jacobian_critical_rates(make_cell: Callable[[float], Cell]) -> np.ndarray:
+    """The rotation rates at which an eigenvalue of the full Jacobian vanishes.
+
+    For a rotation drive the Jacobian is affine in :math:`\\omega_0`,
+    :math:`J(\\omega_0) = J_0 + \\omega_0 J_1` (only the right-hand side of eq:90c depends on
+    it), so :math:`\\det J = 0` is the generalised eigenproblem
+    :math:`J_0 v = -\\omega_0 J_1 v`.  ``make_cell(omega0)`` builds the cell; the real,
+    finite roots are returned sorted, with multiplicity.  This uses no closed form: it
+    is the check of eq:81e1, eq:81e2 (and of eq:153a, eq:153b for any N).
+    """
+    if not callable(make_cell):
+        raise ParameterError(f"make_cell must be a callable omega0 -> Cell, got {make_cell!r}")
+    J0 = linear_system(make_cell(0.0)).jacobian()
+    J1 = linear_system(make_cell(1.0)).jacobian() - J0
+    # J1 (the propulsive part) is invertible when every rigid-body block is driven; then
+    # the pencil is the ordinary eigenproblem of -J1^{-1} J0 and no scipy is needed.
+    if np.linalg.cond(J1) < 1e12:
+        roots = np.linalg.eigvals(-np.linalg.solve(J1, J0))
+    else:
+        from scipy.linalg import eigvals
+
+        roots = eigvals(J0, -J1)
+    finite = roots[np.isfinite(roots)]
+    # Each root is double for N = 2 (y and z blocks); round-off splits a double root
+    # into a pair with a tiny imaginary part, so "real" is judged at 1e-6 relative.
+    real = finite[np.abs(finite.imag) <= 1e-6 * np.maximum(np.abs(finite.real), 1e-300)].real
+    return np.sort(real)
+
+
+def prefactor_from_radius(L: Any, d: Any) -> np.ndarray:
+    """The RFT prefactor of a slender rod, :math:`c = [\\ln(2L/d) + 1/2]^{-1}` (Section 3A).
+
+    :math:`L` and :math:`d` in cell radii; requires :math:`\\ln(2L/d) + 1/2 > 0`.
+    """
+    L = np.asarray(require_positive("L", L), dtype=float)
+    d = np.asarray(require_positive("d", d), dtype=float)
+    denom = np.log(2.0 * L / d) + 0.5
+    if np.any(denom <= 0):
+        raise ParameterError("ln(2L/d) + 1/2 must be > 0: the flagellum is not slender")
+    return 1.0 / denom
+
+
+def unity_contour_radius(L: Any, N: Any = 2) -> np.ndarray:
+    r"""The :math:`r = 1` contour of Fig. 4(b) in closed form, :math:`d^*(L)`.
+
+    With :math:`c = [\ln(2L/d) + 1/2]^{-1}` the condition :math:`c < c^*(L)` of
+    :func:`nflag.polygon.closed_form.unity_contour` (rotation first) reads
+    :math:`\ln(2L/d) > 1/c^* - 1/2`, i.e.
+
+    .. math:: d < d^*(L) = 2L\,\exp\!\left(\tfrac12 - \frac{1}{c^*(L)}\right)
+              \quad (L > 1/2),
+
+    and :math:`d^* = 0` for :math:`L \le 1/2` (translation always first).
+    """
+    L = np.asarray(require_positive("L", L), dtype=float)
+    cstar = unity_contour(L, N)
+    with np.errstate(divide="ignore", over="ignore"):
+        safe = np.where(cstar > 0, cstar, 1.0)
+        out = np.where(cstar > 0, 2.0 * L * np.exp(0.5 - 1.0 / safe), 0.0)
+    return out
+
+
+def radius_window(d: float, N: int = 2) -> tuple[float, float] | None:
+    """The interval of :math:`L` in which rotation goes unstable first at flagellar
+    radius ``d`` (the roots of :math:`d^*(L) = d`, bracketing the maximum of
+    :math:`d^*`), or ``None`` if ``d`` exceeds that maximum."""
+    d = require_positive("d", require_real_scalar("d", d))
+    N = require_integer("N", N, 2)
+
+    def log_ratio(x: float) -> float:
+        # ln(d*(x)/d) = ln(2x/d) + 1/2 - 1/c*(x), finite for every x > 1/2.
+        return math.log(2.0 * x / d) + 0.5 - 1.0 / float(unity_contour(x, N))
+
+    # d*(L) rises from 0 at L = 1/2 to one maximum and then decays like L exp(-2L^2/3):
+    # golden-section search for the maximum, then bisection on each side.
+    a, b = 0.5 + 1e-9, 10.0
+    g = (math.sqrt(5.0) - 1.0) / 2.0
+    for _ in range(200):
+        x1, x2 = b - g * (b - a), a + g * (b - a)
+        if log_ratio(x1) < log_ratio(x2):
+            a = x1
+        else:
+            b = x2
+    L_peak = 0.5 * (a + b)
+    if log_ratio(L_peak) <= 0:
+        return None
+
+    def root(lo: float, hi: float) -> float:
+        rising = log_ratio(lo) < 0
+        for _ in range(200):
+            mid = 0.5 * (lo + hi)
+            if (log_ratio(mid) < 0) == rising:
+                lo = mid
+            else:
+                hi = mid
+        return 0.5 * (lo + hi)
+
+    hi_L = 2.0 * L_peak
+    while log_ratio(hi_L) > 0:
+        hi_L *= 2.0
+    left, right = root(0.5 + 1e-9, L_peak), root(L_peak, hi_L)
+    return float(left), float(right)
+

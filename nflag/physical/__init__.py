@@ -1,0 +1,19 @@
+"""Dimensional cells: SI units, named parameter sets and real bacteria.
+
+``units``
+    the scales of the nondimensionalisation (cell radius R, viscosity mu, time 1 s) and
+    conversions;
+``presets``
+    the named E. coli parameter sets with their sources (the Discussion's estimate);
+``species``
+    other bacteria from their measured geometry;
+``spheroid``
+    drag of a spheroidal body (the Discussion's extension);
+``estimate``
+    the Discussion's estimate of the critical frequencies in Hz.
+"""
+
+from nflag._lazy import submodules
+
+__all__ = ["estimate", "presets", "species", "spheroid", "units"]
+__getattr__, __dir__ = submodules(__name__, __all__)

@@ -1,0 +1,364 @@
+"""The Discussion's dimensional estimate: critical frequencies of a real cell, what they
+assume, how sensitive they are, and the time scales they imply.
+
+The Discussion (search "Using typical parameter values for") turns the critical rates of
+eq:153a and eq:153b into frequencies :math:`\\nu_0 = \\omega_0/2\\pi` for *E. coli*
+(:math:`R = 1\\,\\mu m`, :math:`L = 10\\,\\mu m`, :math:`N = 4`, :math:`\\mu = 10^{-3}`
+Pa s, :math:`\\kappa = 5\\times10^{-21}` N m, :math:`|K_T| = 7.0\\times10^{-16}` N s,
+:math:`c' = 0.13`) and prints 0.36, 0.29, 1.33 and 1.34 Hz.  The parameter sets are the
+presets of :mod:`nflag.physical.presets`; this module adds
+
+* :func:`ladder`: the steps from the printed numbers to a model with every constant from
+  resistive-force theory, each step removing one assumption;
+* :func:`drag_sensitivity`: the frequencies for three choices of RFT coefficients;
+* :func:`growth_rate` and :func:`counter_rotation`: the growth rate of the most unstable
+  mode at the motor's rate, and the body's counter-rotation, for the time-scale argument
+  of Section 2B;
+* :func:`ordering`: the drag ratio and the ordering eq:153c for any body, e.g. the
+  prolate spheroid of :mod:`nflag.physical.spheroid`.
+
+Nondimensional units are those of :mod:`nflag.physical.units` with a time unit of 1 s, so rates
+are rad/s and :math:`\\nu = \\omega/2\\pi` is in Hz.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any, Literal
+
+import numpy as np
+
+from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.model.rft import (
+    DragCoefficients,
+    effective_normal_coefficient,
+    flagellum_constants,
+    helix,
+)
+from nflag.physical import presets
+from nflag.physical.units import Scales, to_nondimensional
+from nflag.polygon.closed_form import RATE_NAMES, critical_rates, growth_rates
+from nflag.polygon.symmetry import BRANCHES, drag_sums, eig2, reduced_matrices
+from nflag.validation import ParameterError
+
+__all__ = [
+    "CELL_ROTATION_HZ",
+    "DRAG_SETS",
+    "KAPPA_RANGE",
+    "MOTOR_HZ",
+    "Step",
+    "counter_rotation",
+    "drag_sensitivity",
+    "fastest_mode",
+    "filament_drag",
+    "frequencies",
+    "growth_crossover",
+    "growth_rate",
+    "helix_geometry",
+    "ladder",
+    "ordering",
+    "preset_constants",
+]
+
+Model = Literal["paper", "exact"]
+
+#: The hook stiffness range quoted in the Discussion (N m), "estimated ... using
+#: measured values of the hook bending stiffness and length" (Son et al. 2013;
+#: Riley et al. 2018); the estimate itself uses 5e-21 N m.
+KAPPA_RANGE: tuple[float, float] = (2.9e-21, 8.7e-21)
+#: The flagellar rotation rate the Discussion and Section 2B compare with (Hz).
+MOTOR_HZ = 100.0
+#: The "typical frequency of cell rotation" of Section 2B (Hz).
+CELL_ROTATION_HZ = 10.0
+
+#: The RFT coefficient sets of :func:`filament_drag`, in the order they are tabulated.
+DRAG_SETS = ("gray-hancock", "lighthill", "paper")
+
+
+def frequencies(
+    N: int,
+    flagellum: FlagellumConstants | Mapping[str, Any],
+    kappa: float,
+    body: BodyDrag | None = None,
+    model: Model = "paper",
+) -> dict[str, float]:
+    """The four critical frequencies :math:`\\nu_0 = \\omega_0/2\\pi` (Hz, time unit 1 s).
+
+    Keys ``nu0T, nu0T3, nu0R, nu0R3`` (eq:153a, eq:153b); ``model`` as in
+    :func:`nflag.polygon.closed_form.critical_rates`.  Raises if an exact rate is complex
+    (an oscillatory onset has no real crossing to report).
+    """
+    rates = critical_rates(N, flagellum, kappa, body, model=model)
+    out: dict[str, float] = {}
+    for name in RATE_NAMES:
+        value = complex(np.asarray(rates[name]))
+        if abs(value.imag) > 1e-12 * abs(value.real) or not math.isfinite(value.real):
+            raise ParameterError(f"{name} has no real value ({value}) in model {model!r}")
+        out["nu" + name.removeprefix("omega")] = value.real / (2.0 * math.pi)
+    return out
+
+
+def preset_constants(name: str, length: float | None = None) -> tuple[FlagellumConstants, float]:
+    """Flagellum constants and :math:`\\kappa` of preset ``name`` in units of ``length``.
+
+    ``length`` (m) is the engine's unit of length, the distance of the flagellar bases
+    from the body's centre; by default the preset's :math:`R`.  The flagellum constants
+    of eq:90a1 are properties of the filament about its base, so a different body only
+    changes their nondimensional values.  A zero :math:`K_C` is passed on as
+    :math:`-\\epsilon|k_C|` as in :meth:`nflag.physical.presets.Preset.nondimensional`.
+    """
+    p = presets.get(name)
+    s = Scales(length=p.value("R") if length is None else length, viscosity=p.value("mu"))
+    nd = {n: to_nondimensional(n, p.value(n), s) for n in presets.FLAGELLUM_SYMBOLS}
+    if nd["K_C"] == 0.0:
+        nd["K_C"] = -presets.K_C_REGULARISATION * abs(nd["k_C"])
+    return FlagellumConstants(**nd), to_nondimensional("kappa", p.value("kappa"), s)
+
+
+def helix_geometry() -> dict[str, float]:
+    """The normal *E. coli* helix of the presets, in units of :math:`R` (pitch, helix and
+    filament radius, arc length) and its helix angle :math:`\\Psi` (rad)."""
+    rft = presets.get("ecoli-rft")
+    R = rft.value("R")
+    return {
+        "L": rft.value("L") / R,
+        "pitch": rft.value("pitch") / R,
+        "helix_radius": rft.value("helix_radius") / R,
+        "filament_radius": rft.value("filament_radius") / R,
+        "helix_angle": rft.value("helix_angle"),
+    }
+
+
+def filament_drag(name: str, geometry: Mapping[str, float] | None = None) -> DragCoefficients:
+    """Filament RFT coefficients of one of :data:`DRAG_SETS` (nondimensional, :math:`\\mu = 1`).
+
+    ``"gray-hancock"``: Gray & Hancock (1955) with the helical pitch;
+    ``"lighthill"``: Lighthill (1976), as in the ``ecoli-rft`` preset;
+    ``"paper"``: the coefficients whose helix average (eq:82b) is the paper's
+    :math:`c' = 0.13` with :math:`\\gamma = 0.7`, as in ``ecoli-complete``:
+    :math:`C_n = C_n'/[1 - \\tfrac12(1-\\gamma)\\sin^2\\Psi]`, :math:`C_t = \\gamma C_n`.
+    """
+    g = dict(helix_geometry() if geometry is None else geometry)
+    if name == "gray-hancock":
+        return DragCoefficients.gray_hancock(g["pitch"], g["filament_radius"])
+    if name == "lighthill":
+        return DragCoefficients.lighthill(g["pitch"], g["filament_radius"], g["helix_angle"])
+    if name == "paper":
+        paper = presets.get("ecoli-complete")
+        c_prime, gamma = paper.value("c_prime"), paper.value("gamma")
+        Cn = -4.0 * math.pi * c_prime / (1.0 - 0.5 * (1.0 - gamma) * math.sin(g["helix_angle"]) ** 2)
+        return DragCoefficients(C_n=Cn, C_t=gamma * Cn, source="paper c'=0.13, gamma=0.7 (eq:82b)")
+    raise ParameterError(f"unknown drag set {name!r}; choose one of {', '.join(DRAG_SETS)}")
+
+
+def _helix(drag: DragCoefficients, geometry: Mapping[str, float] | None = None) -> FlagellumConstants:
+    g = dict(helix_geometry() if geometry is None else geometry)
+    return flagellum_constants(helix(g["L"], g["pitch"], g["helix_radius"], handedness=-1), drag)
+
+
+@dataclass(frozen=True)
+class Step:
+    """One step of :func:`ladder`: the constants, the model, and the frequencies (Hz)."""
+
+    key: str
+    change: str
+    flagellum: FlagellumConstants
+    model: Model
+    frequencies: dict[str, float]
+
+
+def ladder() -> tuple[Step, ...]:
+    """From the printed estimate to every constant from RFT, one assumption at a time.
+
+    Each step changes one thing with respect to the previous one (``change``):
+
+    0. ``paper``: preset ``ecoli-paper`` (:math:`K_C = K_F = k_D = 0`, rod formulas with
+       :math:`c' = 0.13`, :math:`|K_T| = 7.0\\times10^{-16}` N s), eq:153a-b;
+    1. ``axial-drag``: :math:`K_C = \\gamma k_C` (:math:`\\gamma = 0.7`);
+    2. ``spin-drag``: :math:`K_F` of the helix (RFT);
+    3. ``couplings``: the first-principles blocks, which keep :math:`C_{C1}, C_{C2}`
+       (``model="exact"``);
+    4. ``chirality``: :math:`k_D = -K_T/2` (exact in RFT); this is ``ecoli-complete``;
+    5. ``helix-geometry``: :math:`k_C, K_C, k_T, k_F, K_F` from the helix itself (RFT,
+       same filament drag) instead of the rod formulas, :math:`K_T` still the paper's;
+    6. ``helix-propulsion``: :math:`K_T` (and so :math:`k_D`) from RFT too;
+    7. ``lighthill``: Lighthill's filament coefficients; this is ``ecoli-rft``.
+    """
+    N = presets.get("ecoli-paper").N
+    paper, kappa = preset_constants("ecoli-paper")
+    complete, _ = preset_constants("ecoli-complete")
+    rft, _ = preset_constants("ecoli-rft")
+    own = _helix(filament_drag("paper"))
+    specs: list[tuple[str, str, FlagellumConstants, Model]] = []
+    specs.append(("paper", "the paper's estimate (K_C = K_F = k_D = 0)", paper, "paper"))
+    f = paper.replace(K_C=complete.K_C)
+    specs.append(("axial-drag", "axial drag K_C = gamma k_C", f, "paper"))
+    f = f.replace(K_F=complete.K_F)
+    specs.append(("spin-drag", "spin drag K_F of the helix", f, "paper"))
+    specs.append(("couplings", "couplings C_C1, C_C2 kept (first principles)", f, "exact"))
+    f = f.replace(k_D=complete.k_D)
+    specs.append(("chirality", "chirality k_D = -K_T/2", f, "exact"))
+    f = own.replace(K_T=paper.K_T, k_D=-0.5 * paper.K_T)
+    specs.append(("helix-geometry", "k_C, K_C, k_T, k_F, K_F of the helix (RFT)", f, "exact"))
+    specs.append(("helix-propulsion", "K_T of the helix (RFT)", own, "exact"))
+    specs.append(("lighthill", "Lighthill's filament coefficients", rft, "exact"))
+    return tuple(Step(k, c, fl, m, frequencies(N, fl, kappa, model=m)) for k, c, fl, m in specs)
+
+
+def drag_sensitivity(kappa: float | None = None) -> list[dict[str, Any]]:
+    """The frequencies for each RFT coefficient set of :data:`DRAG_SETS`.
+
+    For each set two estimates (Hz, at ``kappa`` in N m, by default the paper's):
+    ``rod``: the paper's procedure (rod formulas with the helix-averaged :math:`c'` of
+    that set, eq:82b, :math:`K_C = K_F = k_D = 0`, the paper's :math:`K_T`, eq:153a-b);
+    ``helix``: all seven constants from RFT of the helix with that set (exact model).
+    Each row also gives ``c`` :math:`= -C_n/4\\pi`, ``c_prime``, ``gamma`` and the RFT
+    ``K_T`` in N s.
+    """
+    p = presets.get("ecoli-paper")
+    s = p.scales
+    k = to_nondimensional("kappa", p.value("kappa") if kappa is None else kappa, s)
+    g = helix_geometry()
+    K_T_paper = to_nondimensional("K_T", p.value("K_T"), s)
+    rows = []
+    for name in DRAG_SETS:
+        drag = filament_drag(name, g)
+        Cn_eff = effective_normal_coefficient(drag.C_n, drag.gamma, g["helix_angle"])
+        L = g["L"]
+        rod = {"k_C": Cn_eff * L, "K_C": -presets.K_C_REGULARISATION * abs(Cn_eff * L),
+               "k_T": Cn_eff * L**2 / 2, "K_T": K_T_paper, "k_D": 0.0,
+               "k_F": Cn_eff * L**3 / 3, "K_F": 0.0}
+        full = _helix(drag, g)
+        rows.append({
+            "name": name,
+            "c": drag.c,
+            "c_prime": -Cn_eff / (4.0 * math.pi),
+            "gamma": drag.gamma,
+            "K_T_SI": full.K_T * s.unit_of("K_T"),
+            "rod": frequencies(p.N, FlagellumConstants(**rod), k, model="paper"),
+            "helix": frequencies(p.N, full, k, model="exact"),
+        })
+    return rows
+
+
+def growth_rate(
+    N: int,
+    flagellum: FlagellumConstants,
+    kappa: float,
+    omega0: Any,
+    body: BodyDrag | None = None,
+    model: Model = "exact",
+) -> np.ndarray:
+    """Largest growth rate (real part, 1/time unit) of the 2N modes at rotation rate ``omega0``.
+
+    ``model="paper"``: the largest of :math:`A_T, A_{R3}, A_{T3}, A_R` (eq:151c-eq:152d);
+    ``"exact"``: the largest real eigenvalue part of the first-principles blocks of
+    :func:`nflag.polygon.symmetry.reduced_matrices`.  The :math:`2N-6` hook modes relax at
+    :math:`\\kappa/k_F < 0` and never lead.  Broadcasts over ``omega0``.
+    """
+    omega0 = np.asarray(omega0, dtype=float)
+    if model == "paper":
+        g = growth_rates(N, flagellum, kappa, omega0, body)
+        return np.max(np.stack([g["A_T"], g["A_R3"], g["A_T3"], g["A_R"]]), axis=0)
+    if model != "exact":
+        raise ParameterError(f"model must be 'paper' or 'exact', got {model!r}")
+    J = reduced_matrices(N, flagellum, kappa, omega0, body)
+    axes = ("y", "z") if N == 2 else ("x", "y", "z")
+    parts = []
+    for axis in axes:
+        for lam in eig2(J[axis]):
+            parts.append(np.real(lam))
+    return np.max(np.stack(parts), axis=0)
+
+
+def fastest_mode(
+    N: int,
+    flagellum: FlagellumConstants,
+    kappa: float,
+    omega0: Any,
+    body: BodyDrag | None = None,
+) -> dict[str, np.ndarray]:
+    """Growth rates of the four rigid-body branches at ``omega0`` (first principles).
+
+    Keys ``A_T, A_R3, A_T3, A_R`` (the branch names of
+    :data:`nflag.polygon.symmetry.BRANCHES`: the in-plane y block gives ``A_T, A_R3``, the z
+    block ``A_R, A_T3``); values are real parts (1/time unit).  Broadcasts over
+    ``omega0``; the branches are followed by continuity from the diagonal entries
+    (:func:`nflag.polygon.symmetry.eig2`).
+    """
+    J = reduced_matrices(N, flagellum, kappa, np.asarray(omega0, dtype=float), body)
+    out: dict[str, np.ndarray] = {}
+    for axis in ("y", "z"):
+        first, second = eig2(J[axis])
+        names = BRANCHES[axis]
+        out[names[0]], out[names[1]] = np.real(first), np.real(second)
+    return out
+
+
+def growth_crossover(
+    N: int, flagellum: FlagellumConstants, kappa: float, body: BodyDrag | None = None
+) -> float:
+    r"""Rotation rate above which the pure-rotation branch :math:`A_R` outgrows :math:`A_{T3}`.
+
+    In the paper's closed forms both are affine in :math:`\omega_0` (eq:152c, eq:152d):
+    :math:`A = (a\,\omega_0 - b)/\Delta`; they cross at
+    :math:`\omega_\times = (b_R/\Delta_R - b_{T3}/\Delta_{T3})/(a_R/\Delta_R - a_{T3}/\Delta_{T3})`.
+    The threshold (zero crossing) of :math:`A_{T3}` is lower, but :math:`A_R` grows
+    faster with :math:`\omega_0`, so above :math:`\omega_\times` the rotation mode has
+    the larger growth rate.
+    """
+    g0 = growth_rates(N, flagellum, kappa, 0.0, body)
+    g1 = growth_rates(N, flagellum, kappa, 1.0, body)
+    slope_R, slope_T = float(g1["A_R"] - g0["A_R"]), float(g1["A_T3"] - g0["A_T3"])
+    return float((float(g0["A_T3"]) - float(g0["A_R"])) / (slope_R - slope_T))
+
+
+def counter_rotation(
+    N: int, flagellum: FlagellumConstants, omega0: Any, body: BodyDrag | None = None
+) -> np.ndarray:
+    """Body rotation rate of a cell whose N flagella all point straight back along its axis.
+
+    A crude picture of the swimming state (a bundle along the body's symmetry axis
+    :math:`e_z`, no interactions): torque balance about that axis,
+    :math:`C_{R,z}\\Omega + N K_F(\\Omega - \\omega_0) = 0`, gives the counter-rotation
+    :math:`|\\Omega| = N|K_F|\\,\\omega_0/(|C_{R,z}| + N|K_F|)`.  It vanishes for the
+    active rod (:math:`K_F = 0`).
+    """
+    body = body if body is not None else BodyDrag()
+    CRz = float(np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))[2])
+    NK = N * abs(flagellum.K_F)
+    return np.asarray(omega0, dtype=float) * NK / (abs(CRz) + NK)
+
+
+def ordering(
+    N: int, flagellum: FlagellumConstants, kappa: float, body: BodyDrag | None = None
+) -> dict[str, Any]:
+    """The drag ratio of the Discussion and the ordering eq:153c for ``body``.
+
+    eq:153a gives :math:`\\omega_{0T3} < \\omega_{0T} \\Leftrightarrow |C_{D3}| < 2|C_{D1}|`,
+    i.e. :math:`C_{D3}/C_{D1} < 2`, and eq:153b gives
+    :math:`\\omega_{0R} < \\omega_{0R3} \\Leftrightarrow |C_{R3}| < 2|C_{R1}|`.  Returns the
+    ratios ``CD1/CD3``, ``CD3/CD1``, ``CR3/CR1``, the truth of the printed condition
+    ``CD1/CD3 > 2`` and of the orderings in both models.
+    """
+    d = drag_sums(N, flagellum, body)
+    paper = critical_rates(N, flagellum, kappa, body, model="paper")
+    exact = critical_rates(N, flagellum, kappa, body, model="exact")
+    CD1, CD3 = float(d["C_D1"]), float(d["C_D3"])
+    CR1, CR3 = float(d["C_R1"]), float(d["C_R3"])
+
+    def real(rates: Mapping[str, Any], name: str) -> float:
+        return float(np.real(np.asarray(rates[name])))
+
+    return {
+        "CD1/CD3": CD1 / CD3,
+        "CD3/CD1": CD3 / CD1,
+        "CR3/CR1": CR3 / CR1,
+        "printed condition CD1/CD3 > 2": CD1 / CD3 > 2.0,
+        "translation ordering (paper)": real(paper, "omega0T3") < real(paper, "omega0T"),
+        "rotation ordering (paper)": real(paper, "omega0R") < real(paper, "omega0R3"),
+        "translation ordering (exact)": real(exact, "omega0T3") < real(exact, "omega0T"),
+        "rotation ordering (exact)": real(exact, "omega0R") < real(exact, "omega0R3"),
+    }

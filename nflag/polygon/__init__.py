@@ -1,0 +1,26 @@
+r"""The analytic route: the regular N-polygon by its symmetry, in O(N).
+
+``symmetry``
+    the symmetry-adapted angles (eq. (150a)-(150b)) that split the problem into three
+    4x4 axis blocks and the :math:`2N-6` hook modes at :math:`\kappa/k_F` (Theorems 4.1,
+    5.1), the reduced 2x2 matrices and the labelled spectrum;
+``closed_form``
+    the growth rates and critical rates in closed form (eq. (151c)-(153b), N = 2:
+    eq. (81d2a)-(81e2)), the ratio r of Fig. 4 and its unity contour;
+``onset``
+    the first loss of stability for :math:`\omega_0 > 0`, real or oscillatory;
+``perturbation``
+    the chirality :math:`k_D` to first order (Section 5);
+``torque``
+    the torque-driven cell of Appendix B;
+``mode_selection``
+    which branch goes unstable first over parameter planes.
+
+Nothing here uses the first-principles balance, except where a docstring says a dense
+check is made; the two routes are compared in :mod:`nflag.paper`.
+"""
+
+from nflag._lazy import submodules
+
+__all__ = ["closed_form", "mode_selection", "onset", "perturbation", "symmetry", "torque"]
+__getattr__, __dir__ = submodules(__name__, __all__)

@@ -1,0 +1,325 @@
+"""Closed forms of Sections 3-5: growth rates, critical rotation rates and the ratio r.
+
+Two families, both vectorised (NumPy broadcasting over every argument):
+
+* the paper's closed forms, ``model="paper"``: the growth rates
+  :math:`A_T, A_{R3}` (eq:151c, eq:151d), :math:`A_{T3}, A_R` (eq:152c, eq:152d) -- for
+  N = 2 eq:81d2a, eq:81d2b -- and the critical rates of eq:153a, eq:153b (N = 2:
+  eq:81e1, eq:81e2).  They follow from the blocks of :mod:`nflag.polygon.symmetry` once the
+  translation-rotation couplings :math:`C_{Cj}` and the chirality :math:`k_D` are
+  dropped, as eq:75 does.  They are written here with signs rather than the paper's
+  absolute values; the two agree for the paper's sign convention :math:`K_T k_T > 0`
+  (pushers at :math:`\\omega_0 > 0`), and the signed form stays right for the other
+  handedness.
+* the first-principles critical rates, ``model="exact"``: the rotation rate at which an
+  eigenvalue of a reduced block of :mod:`nflag.polygon.symmetry` (couplings and chirality
+  kept) crosses zero.  A zero eigenvalue needs a static solution
+  :math:`\\dot{\\tilde\\theta} = \\dot{\\tilde\\phi} = 0` of the 4x4 system, i.e.
+  :math:`\\kappa\\,\\mathsf{M}\\,\\mathsf{L}^{-1} x = \\omega_0\\mathsf{G}' x` with
+  :math:`\\mathsf{M}` the rigid-body block, :math:`\\mathsf{L}` the hook-row coupling and
+  :math:`\\omega_0\\mathsf{G}'` the propulsive part of the right-hand side: the two critical
+  rates of an axis are the eigenvalues of :math:`\\kappa\\,\\mathsf{G}'^{-1}\\mathsf{M}\\mathsf{L}^{-1}`.
+
+In-plane quantities are computed on the y axis, which exists for every N (the x
+combinations vanish identically when N = 2; for N >= 3 the x and y axes are equivalent).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any, Literal
+
+import numpy as np
+
+from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.polygon.symmetry import (
+    _polygon_N,
+    _sums,
+    as_arrays,
+    block_systems,
+    drag_sums,
+    eig2,
+    reduced_matrices,
+)
+from nflag.validation import (
+    ParameterError,
+    require_broadcast,
+    require_finite_result,
+    require_integer,
+    require_nonzero,
+    require_positive,
+    require_real,
+    require_real_scalar,
+)
+
+__all__ = [
+    "RATE_NAMES",
+    "UNITY_CONTOUR_PEAK",
+    "critical_rates",
+    "growth_rates",
+    "most_unstable",
+    "onset_rates",
+    "ratio_r",
+    "rod_arrays",
+    "rotation_window",
+    "unity_contour",
+]
+
+#: The four critical rates, in the order of eq:153a, eq:153b.
+RATE_NAMES = ("omega0T", "omega0T3", "omega0R", "omega0R3")
+
+Flagellum = FlagellumConstants | Mapping[str, Any]
+
+
+def growth_rates(
+    N: Any, flagellum: Flagellum, kappa: Any, omega0: Any, body: BodyDrag | None = None
+) -> dict[str, np.ndarray]:
+    """The paper's growth rates and couplings (no :math:`C_{Cj}`, no :math:`k_D`).
+
+    Returns ``A_T`` (eq:151c / eq:81d2a), ``A_R3`` (eq:151d), ``A_T3`` (eq:152c),
+    ``A_R`` (eq:152d / eq:81d2b), the in-plane coupling ``A_TR3`` (lower-left entry of
+    eq:131a, eq:151a-b: rate of :math:`\\tilde\\phi` driven by :math:`\\tilde\\theta`) and
+    the normal coupling ``A_RT3`` (rate of :math:`\\tilde\\theta_3` driven by
+    :math:`\\tilde\\phi_3`, eq:133), and the determinants ``Delta_T``, ``Delta_R3``,
+    ``Delta_T3``, ``Delta_R``.  For N = 2, ``A_T == A_T3`` and ``A_R == A_R3``.
+    """
+    f = as_arrays(flagellum)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    omega0 = require_real("omega0", omega0)
+    require_broadcast(N=_polygon_N(N), kappa=kappa, omega0=omega0, **f)
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = _growth_rates(N, f, kappa, omega0, body)
+    return require_finite_result("the growth rates", out, kappa=kappa, omega0=omega0)
+
+
+def _growth_rates(N, f, kappa, omega0, body):
+    d = drag_sums(N, f, body)
+    Nf = _polygon_N(N)
+    _, S = _sums(Nf)  # in-plane on the y axis: sum of cos^2
+    kT, kF, KT, KF = f["k_T"], f["k_F"], f["K_T"], f["K_F"]
+    kf = kT + kF
+    Delta_T = d["C_D2"] * kF - S * kT**2
+    Delta_R3 = d["C_R2"] * kF - S * kf**2
+    Delta_T3 = d["C_D3"] * kF - Nf * kT**2
+    Delta_R = d["C_R3"] * kF - Nf * kf**2
+    return {
+        "A_T": (S * KT * kT * omega0 + d["C_D2"] * kappa) / Delta_T,
+        "A_R3": (S * KT * kf * omega0 + d["C_R2"] * kappa) / Delta_R3,
+        "A_T3": (Nf * KT * kT * omega0 + d["C_D3"] * kappa) / Delta_T3,
+        "A_R": (Nf * KT * kf * omega0 + d["C_R3"] * kappa) / Delta_R,
+        "A_TR3": -S * kf * KF * omega0 / Delta_R3,
+        "A_RT3": Nf * kf * KF * omega0 / Delta_R,
+        "Delta_T": Delta_T,
+        "Delta_R3": Delta_R3,
+        "Delta_T3": Delta_T3,
+        "Delta_R": Delta_R,
+    }
+
+
+def critical_rates(
+    N: Any,
+    flagellum: Flagellum,
+    kappa: Any,
+    body: BodyDrag | None = None,
+    *,
+    model: Literal["paper", "exact"] = "paper",
+) -> dict[str, np.ndarray]:
+    """The critical rotation rates :math:`\\omega_{0T}, \\omega_{0T3}, \\omega_{0R}, \\omega_{0R3}`.
+
+    ``model="paper"``: eq:153a, eq:153b (eq:81e1, eq:81e2 for N = 2), signed:
+    :math:`\\omega_{0T} = -\\kappa C_{D1}/(S K_T k_T)` etc. with :math:`S = N/2` in plane.
+    ``model="exact"``: the zero crossings of the first-principles blocks (module
+    docstring); the rates are returned complex where a block has no real crossing (its
+    onset is then oscillatory: see :func:`onset_rates`).
+    Positive rates mean the instability needs pushing flagella (Section 4D).
+    """
+    f = as_arrays(flagellum)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    require_broadcast(N=_polygon_N(N), kappa=kappa, **f)
+    if model not in ("paper", "exact"):
+        raise ParameterError(f"model must be 'paper' or 'exact', got {model!r}")
+    _nonzero(f, "K_T", f["K_T"], "without propulsion there is no critical rate")
+    if model == "paper":
+        # eq:153a divides by K_T k_T, eq:153b by K_T (k_T + k_F).
+        _nonzero(f, "k_T", f["k_T"], "eq:153a (eq:81e1) divides by K_T k_T")
+        _nonzero(f, "k_T + k_F", f["k_T"] + f["k_F"],
+                         "eq:153b (eq:81e2) divides by K_T (k_T + k_F)")
+        with np.errstate(over="ignore", invalid="ignore"):
+            d = drag_sums(N, f, body)
+            Nf = _polygon_N(N)
+            _, S = _sums(Nf)
+            kT, kf, KT = f["k_T"], f["k_T"] + f["k_F"], f["K_T"]
+            rates = {
+                "omega0T": -kappa * d["C_D2"] / (S * KT * kT),
+                "omega0T3": -kappa * d["C_D3"] / (Nf * KT * kT),
+                "omega0R": -kappa * d["C_R3"] / (Nf * KT * kf),
+                "omega0R3": -kappa * d["C_R2"] / (S * KT * kf),
+            }
+        return require_finite_result("the critical rates", rates, kappa=kappa)
+    # The blocks at omega0 = 1 give G' directly (G is affine in omega0).
+    blocks = block_systems(N, f, kappa, 1.0, body)
+    out: dict[str, np.ndarray] = {}
+    for axis, names in (("y", ("omega0T", "omega0R3")), ("z", ("omega0R", "omega0T3"))):
+        A, G = blocks[axis]
+        M, L, Gp = A[..., :2, :2], A[..., 2:, :2], G[..., :2, :]
+        # The hook rows' coupling L has determinant -S^2 (k_T (k_T + k_F) + k_D^2) (times N^2
+        # on z): without it no static tilt balances the hook and there is no crossing.
+        _nonzero(f, "k_T (k_T + k_F) + k_D^2", np.linalg.det(L),
+                         "the exact critical rates invert the hook-row coupling")
+        with np.errstate(over="ignore", invalid="ignore"):
+            K = np.asarray(kappa)[..., None, None] * np.linalg.solve(Gp, M @ np.linalg.inv(L))
+            first, second = eig2(K)
+        out[names[0]], out[names[1]] = first, second
+    return require_finite_result("the critical rates", {name: out[name] for name in RATE_NAMES},
+                                 kappa=kappa)
+
+
+def _nonzero(f: Mapping[str, np.ndarray], name: str, value: Any, why: str) -> None:
+    require_nonzero(name, value, why, **{k: f[k] for k in ("k_T", "K_T", "k_D", "k_F")})
+
+
+def onset_rates(
+    N: Any, flagellum: Flagellum, kappa: Any, body: BodyDrag | None = None
+) -> dict[str, np.ndarray]:
+    r"""Rotation rate at which each axis block of the first-principles model first loses
+    stability, and whether it does so through a complex pair.
+
+    As :math:`\omega_0` grows from 0 in the pushing direction (sign of :math:`-K_T`) a
+    reduced block :math:`J(\omega_0) = J_0 + \omega_0 J_1` (affine, since only the
+    right-hand side of the 4x4 system depends on :math:`\omega_0`) loses stability at the
+    first zero of :math:`\det J` (a real eigenvalue through zero; the ``exact`` rates of
+    :func:`critical_rates`) or at the zero of :math:`\operatorname{tr}J` while
+    :math:`\det J > 0` (a complex pair through the imaginary axis: an oscillatory onset),
+    whichever comes first.  Returns ``in_plane`` and ``normal`` (signed rates; ``inf`` if
+    the block never goes unstable) and boolean ``in_plane_oscillatory``,
+    ``normal_oscillatory``.
+    """
+    f = as_arrays(flagellum)
+    rates = critical_rates(N, f, kappa, body, model="exact")
+    direction = -np.sign(f["K_T"])
+    J0 = reduced_matrices(N, f, kappa, 0.0, body)
+    at_one = reduced_matrices(N, f, kappa, 1.0, body)
+    J1 = {a: at_one[a] - J0[a] for a in J0}
+    out: dict[str, np.ndarray] = {}
+    for key, axis, names in (("in_plane", "y", ("omega0T", "omega0R3")),
+                             ("normal", "z", ("omega0R", "omega0T3"))):
+        roots = np.stack([np.asarray(rates[n], dtype=complex) for n in names])
+        real = np.abs(roots.imag) <= 1e-12 * np.maximum(np.abs(roots.real), 1e-300)
+        forward = real & (roots.real * direction > 0)
+        crossing = np.where(forward, np.abs(roots.real), np.inf).min(axis=0)
+        tr0 = np.trace(J0[axis], axis1=-2, axis2=-1)
+        tr1 = np.trace(J1[axis], axis1=-2, axis2=-1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            w_h = np.where(tr1 != 0, -tr0 / tr1, np.inf)
+        Jh = J0[axis] + np.asarray(np.where(np.isfinite(w_h), w_h, 0.0))[..., None, None] * J1[axis]
+        det_h = np.linalg.det(Jh)
+        hopf_ok = np.isfinite(w_h) & (w_h * direction > 0) & (det_h > 0)
+        hopf = np.where(hopf_ok, np.abs(w_h), np.inf)
+        oscillatory = hopf < crossing
+        out[key] = direction * np.minimum(crossing, hopf)
+        out[key + "_oscillatory"] = oscillatory
+    return out
+
+
+def most_unstable(rates: Mapping[str, Any]) -> np.ndarray:
+    """Name of the critical rate of smallest magnitude in the pushing direction.
+
+    Only real rates count (a complex rate is no real crossing: see
+    :func:`onset_rates`); rates of either sign are accepted as long as they share one
+    sign (the pushing direction is the sign of :math:`-K_T`).  Where no rate is real,
+    the result is ``""``.
+    """
+    if not isinstance(rates, Mapping) or set(RATE_NAMES) - set(rates):
+        missing = sorted(set(RATE_NAMES) - set(rates)) if isinstance(rates, Mapping) else RATE_NAMES
+        raise ParameterError(f"rates must be a mapping with the keys {RATE_NAMES} (as returned by "
+                             f"critical_rates); missing {list(missing)}")
+    names = np.array([*RATE_NAMES, ""])
+    values = [np.asarray(rates[n], dtype=complex) for n in RATE_NAMES]
+    for n, v in zip(RATE_NAMES, values, strict=True):
+        if not np.all(np.isfinite(v) | np.isinf(v.real)):
+            raise ParameterError(f"rates[{n!r}] must not be NaN, got {rates[n]!r}")
+    stack = np.stack(np.broadcast_arrays(*values))
+    real = np.abs(stack.imag) <= 1e-12 * np.maximum(np.abs(stack.real), 1e-300)
+    magnitude = np.where(real & (stack.real != 0), np.abs(stack.real), np.inf)
+    first = np.argmin(magnitude, axis=0)
+    none = np.all(np.isinf(magnitude), axis=0)
+    return names[np.where(none, len(RATE_NAMES), first)]
+
+
+def rod_arrays(c: Any, L: Any, K_T: Any = -1.0, gamma: Any = 0.5) -> dict[str, np.ndarray]:
+    """Constants of a rod-like active flagellum on a grid (Section 3A).
+
+    :math:`C_n = -4\\pi c`, :math:`k_C = C_n L`, :math:`K_C = \\gamma C_n L`,
+    :math:`k_T = C_n L^2/2`, :math:`k_F = C_n L^3/3`, :math:`k_D = K_F = 0`; ``K_T`` is the
+    prescribed propulsion (it cancels in the ratio r).
+    """
+    c = np.asarray(require_positive("c", c), dtype=float)
+    L = np.asarray(require_positive("L", L), dtype=float)
+    Cn = -4.0 * np.pi * c
+    gamma = np.asarray(require_positive("gamma", gamma), dtype=float)
+    return {
+        "k_C": Cn * L, "K_C": gamma * Cn * L, "k_T": 0.5 * Cn * L**2,
+        "K_T": require_real("K_T", K_T) + 0.0 * L, "k_D": 0.0 * L,
+        "k_F": Cn * L**3 / 3.0, "K_F": 0.0 * L,
+    }
+
+
+def ratio_r(c: Any, L: Any, N: Any = 2, body: BodyDrag | None = None) -> np.ndarray:
+    """:math:`r = \\omega_{0T}/\\omega_{0R}` for rod-like flagella (Section 3A, Fig. 4).
+
+    For N = 2 this is eq:81e1 over eq:81e2,
+    :math:`r = |C_D + 2k_C|\\,|k_T + k_F| / (|C_R + 2k_C + 4k_T + 2k_F|\\,|k_T|)`.  For
+    N >= 3 it is the ratio of the lowest translation and rotation thresholds,
+    :math:`\\omega_{0T3}/\\omega_{0R}` (eq:153c), i.e. the N = 2 ratio with
+    :math:`c \\mapsto (N/2)c` (Section 4D).  r < 1: translation goes unstable first.
+    """
+    rates = critical_rates(N, rod_arrays(c, L), 1.0, body, model="paper")
+    return np.asarray(rates["omega0T3"] / rates["omega0R"])
+
+
+def unity_contour(L: Any, N: Any = 2) -> np.ndarray:
+    r"""The contour :math:`r = 1` of Fig. 4(a) in closed form, :math:`c^*(L)`.
+
+    For rod-like flagella with the sphere's :math:`C_D = -6\pi`, :math:`C_R = -8\pi`,
+    writing :math:`a = 4\pi c` the ratio of :func:`ratio_r` (N = 2) is
+
+    .. math:: r = \frac{(6\pi + 2aL)(1 + 2L/3)}{8\pi + 2aL + 2aL^2 + \tfrac23 aL^3},
+
+    and :math:`r = 1` is linear in :math:`a`:
+
+    .. math:: c^*(L) = \frac{3(2L - 1)}{4L^2(L + 1)}\,\frac{2}{N},
+
+    the factor :math:`2/N` from :math:`c \mapsto (N/2)c` (Section 4D).  Rotation goes
+    unstable first (r > 1) exactly when :math:`c < c^*(L)`; for :math:`L \le 1/2`
+    translation always wins.
+    """
+    L = np.asarray(require_positive("L", L), dtype=float)
+    Nf = _polygon_N(N)
+    return 3.0 * (2.0 * L - 1.0) / (4.0 * L**2 * (L + 1.0)) * (2.0 / Nf)
+
+
+#: Maximum of :func:`unity_contour` for N = 2: at :math:`L^* = (1+\sqrt{33})/8`, where
+#: :math:`d c^*/dL = 0 \Leftrightarrow 4L^2 - L - 2 = 0`.  Above :math:`c^*(L^*)`
+#: translation is always the first instability (the paper's "c ≈ 0.4").
+UNITY_CONTOUR_PEAK = {
+    "L": (1.0 + np.sqrt(33.0)) / 8.0,
+    "c": float(3.0 * (2.0 * (1.0 + np.sqrt(33.0)) / 8.0 - 1.0)
+               / (4.0 * ((1.0 + np.sqrt(33.0)) / 8.0) ** 2 * ((1.0 + np.sqrt(33.0)) / 8.0 + 1.0))),
+}
+
+
+def rotation_window(c: float, N: int = 2) -> tuple[float, float] | None:
+    r"""The interval of :math:`L` in which rotation goes unstable first (r > 1).
+
+    The roots of :math:`c^*(L) = c`, i.e. of :math:`4c' L^3 + 4c' L^2 - 6L + 3 = 0` with
+    :math:`c' = (N/2)c`, that bracket :math:`L^*`; ``None`` when :math:`c' \ge c^*(L^*)`
+    (no window: translation always wins).
+    """
+    c = require_positive("c", require_real_scalar("c", c))
+    c_eff = c * float(require_integer("N", N, 2)) / 2.0
+    if c_eff >= UNITY_CONTOUR_PEAK["c"]:
+        return None
+    roots = np.roots([4.0 * c_eff, 4.0 * c_eff, -6.0, 3.0])
+    real = np.sort(roots[np.abs(roots.imag) < 1e-9].real)
+    inside = real[real > 0.5]
+    return float(inside[0]), float(inside[-1])

@@ -1,0 +1,312 @@
+"""Symmetry-adapted variables and the O(N) spectrum of the regular polygon (Sections 3-5).
+
+With the combinations of eq:150a and eq:150b,
+
+.. math:: \\tilde\\theta_1 = \\sum_i \\theta_i\\sin\\Theta_i,\\;
+          \\tilde\\theta_2 = \\sum_i \\theta_i\\cos\\Theta_i,\\;
+          \\tilde\\theta_3 = \\sum_i \\theta_i
+
+(and likewise :math:`\\tilde\\phi_j`), the linearised balance of the regular polygon splits
+exactly into three :math:`4\\times4` systems, one per body axis :math:`j`,
+
+.. math:: \\mathsf{A}_j\\,(U_j, \\Omega_j, \\dot{\\tilde\\theta}_j, \\dot{\\tilde\\phi}_j)^T
+          = \\mathsf{G}_j\\,(\\tilde\\theta_j, \\tilde\\phi_j)^T,
+
+plus :math:`2N-6` combinations orthogonal to :math:`1, \\cos\\Theta_i, \\sin\\Theta_i` that
+exert no force or torque and relax at :math:`\\kappa/k_F` (Theorems 4.1 and 5.1).  The
+blocks below are derived from the first-principles balance of :mod:`nflag.model.balance`
+(not from eq:75): they keep the translation-rotation couplings
+:math:`C_{C1}, C_{C2}, C_{C3}` of Eq:ch03a, which contain :math:`K_T` and which eq:75 drops,
+and the chiral constant :math:`k_D`.  With :math:`C_{Cj} = k_D = 0` the x and z blocks
+reduce to the paper's pairs eq:151a-eq:151b and eq:152a-eq:152b.  For ``N = 2`` the x
+combinations vanish identically and four eigenvalues remain (Section 3).
+
+All functions broadcast over arrays of parameters.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.model.frames import polygon_angles
+from nflag.validation import (
+    ParameterError,
+    require_body,
+    require_broadcast,
+    require_constants,
+    require_finite_result,
+    require_flagellum,
+    require_integer,
+    require_positive,
+    require_real,
+    require_real_scalar,
+)
+
+__all__ = [
+    "AXES",
+    "BRANCHES",
+    "HOOK",
+    "as_arrays",
+    "block_systems",
+    "drag_sums",
+    "eig2",
+    "labelled_spectrum",
+    "polygon_modes",
+    "polygon_sums",
+    "reduced_matrices",
+    "structured_spectrum",
+]
+
+AXES = ("x", "y", "z")
+
+
+def as_arrays(flagellum: FlagellumConstants | Mapping[str, Any]) -> dict[str, np.ndarray]:
+    """The seven constants as broadcastable float arrays, validated entrywise.
+
+    Accepts a :class:`FlagellumConstants` or a mapping of arrays (for grids); a missing
+    ``k_D`` means zero chirality.  A mapping obeys the rules of
+    :class:`FlagellumConstants` entry by entry (signs, finiteness, negative definite
+    resistance): :func:`nflag.validation.require_constants`, the one choke point for a
+    constants argument.
+    """
+    return require_constants(flagellum)
+
+
+def polygon_sums(N: int) -> tuple[float, float]:
+    """:math:`S_s = \\sum_i\\sin^2\\Theta_i` and :math:`S_c = \\sum_i\\cos^2\\Theta_i` (eq:79a).
+
+    Both are :math:`N/2` for :math:`N \\ge 3`; for :math:`N = 2`, :math:`(0, 2)`.
+    """
+    N = require_integer("N", N, 2)
+    if N == 2:
+        return 0.0, 2.0
+    return N / 2.0, N / 2.0
+
+
+def _polygon_N(N: Any) -> np.ndarray:
+    """``N`` (an integer >= 2, or an array of them) as a float array."""
+    if (isinstance(N, np.ndarray) and N.ndim > 0) or isinstance(N, list | tuple):
+        N_arr = np.asarray(N)
+        if N_arr.dtype.kind not in "iuf":
+            raise ParameterError(f"N must be integers >= 2, got an array of dtype {N_arr.dtype}")
+        if not np.all(np.isfinite(N_arr)) or np.any(N_arr != np.round(N_arr)) or np.any(N_arr < 2):
+            raise ParameterError(f"N must be integers >= 2, got {N_arr!r}")
+        return N_arr.astype(float)
+    return np.asarray(require_integer("N", N, 2), dtype=float)
+
+
+def _sums(N: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    Ss = np.where(N == 2, 0.0, N / 2.0)
+    Sc = np.where(N == 2, 2.0, N / 2.0)
+    return Ss, Sc
+
+
+def drag_sums(
+    N: Any, flagellum: FlagellumConstants | Mapping[str, Any], body: BodyDrag | None = None
+) -> dict[str, np.ndarray]:
+    """The summed coefficients :math:`C_{D1..3}` (eq:76a-eq:76b), :math:`C_{R1..3}`
+    (eq:76c-eq:76d) and :math:`C_{C1..3}` (Eq:ch03a) of the regular polygon."""
+    f = as_arrays(flagellum)
+    body = require_body(body)
+    Nf = _polygon_N(N)
+    require_broadcast(N=Nf, **f)
+    Ss, Sc = _sums(Nf)
+    CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
+    CR = np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))
+    kk = f["k_C"] + 2 * f["k_T"] + f["k_F"]
+    return {
+        "C_D1": CD[0] + f["K_C"] * Sc + f["k_C"] * Ss,
+        "C_D2": CD[1] + f["K_C"] * Ss + f["k_C"] * Sc,
+        "C_D3": CD[2] + Nf * f["k_C"],
+        "C_R1": CR[0] + kk * Ss + f["K_F"] * Sc,
+        "C_R2": CR[1] + kk * Sc + f["K_F"] * Ss,
+        "C_R3": CR[2] + Nf * kk,
+        "C_C1": f["K_T"] * Sc + f["k_D"] * Ss,
+        "C_C2": f["K_T"] * Ss + f["k_D"] * Sc,
+        "C_C3": Nf * f["k_D"],
+    }
+
+
+def block_systems(
+    N: Any,
+    flagellum: FlagellumConstants | Mapping[str, Any],
+    kappa: Any,
+    omega0: Any,
+    body: BodyDrag | None = None,
+    *,
+    couplings: bool = True,
+) -> dict[str, tuple[np.ndarray, np.ndarray]]:
+    """The three :math:`4\\times4` systems :math:`(\\mathsf{A}_j, \\mathsf{G}_j)`, j = x, y, z.
+
+    Unknowns :math:`(U_j, \\Omega_j, \\dot{\\tilde\\theta}_j, \\dot{\\tilde\\phi}_j)`, angles
+    :math:`(\\tilde\\theta_j, \\tilde\\phi_j)`.  ``couplings=False`` drops
+    :math:`C_{C1}, C_{C2}, C_{C3}` as eq:75 does (the paper's approximation).
+    Shapes ``(..., 4, 4)`` and ``(..., 4, 2)``.
+    """
+    f = as_arrays(flagellum)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    omega0 = require_real("omega0", omega0)
+    require_broadcast(N=_polygon_N(N), kappa=kappa, omega0=omega0, **f)
+    with np.errstate(over="ignore", invalid="ignore"):
+        blocks = _blocks(N, f, kappa, omega0, body, couplings)
+    require_finite_result("the block systems", [m for pair in blocks.values() for m in pair],
+                          kappa=kappa, omega0=omega0)
+    return blocks
+
+
+def _blocks(N, f, kappa, omega0, body, couplings):
+    d = drag_sums(N, f, body)
+    Nf = _polygon_N(N)
+    Ss, Sc = _sums(Nf)
+    kT, kD, kF, KT, KF = f["k_T"], f["k_D"], f["k_F"], f["K_T"], f["K_F"]
+    kf = kT + kF
+    on = 1.0 if couplings else 0.0
+    shape = np.broadcast(*f.values(), *d.values(), kappa, omega0, Nf).shape
+    z = np.zeros(shape)
+
+    def mat(rows):
+        return np.stack([np.stack([np.broadcast_to(e, shape) for e in r], -1) for r in rows], -2)
+
+    wT, wF = omega0 * KT, omega0 * KF
+    A_x = mat([[d["C_D1"], on * d["C_C1"], -kT, kD],
+               [on * d["C_C1"], d["C_R1"], kD, kf],
+               [-kT * Ss, kD * Ss, kF, z],
+               [kD * Ss, kf * Ss, z, kF]])
+    G_x = mat([[wT, z], [wF, -wT], [kappa, z], [z, kappa]])
+    A_y = mat([[d["C_D2"], on * d["C_C2"], kT, -kD],
+               [on * d["C_C2"], d["C_R2"], -kD, -kf],
+               [kT * Sc, -kD * Sc, kF, z],
+               [-kD * Sc, -kf * Sc, z, kF]])
+    G_y = mat([[-wT, z], [-wF, wT], [kappa, z], [z, kappa]])
+    A_z = mat([[d["C_D3"], on * d["C_C3"], kD, kT],
+               [on * d["C_C3"], d["C_R3"], kf, -kD],
+               [Nf * kD, Nf * kf, kF, z],
+               [Nf * kT, -Nf * kD, z, kF]])
+    G_z = mat([[z, -wT], [-wT, -wF], [kappa, z], [z, kappa]])
+    return {"x": (A_x, G_x), "y": (A_y, G_y), "z": (A_z, G_z)}
+
+
+def reduced_matrices(
+    N: Any,
+    flagellum: FlagellumConstants | Mapping[str, Any],
+    kappa: Any,
+    omega0: Any,
+    body: BodyDrag | None = None,
+    *,
+    couplings: bool = True,
+) -> dict[str, np.ndarray]:
+    """The :math:`2\\times2` matrices :math:`d(\\tilde\\theta_j, \\tilde\\phi_j)/dt = J_j(\\tilde\\theta_j, \\tilde\\phi_j)`.
+
+    For the x axis with :math:`C_{C1} = k_D = 0` this is the matrix of eq:131a and
+    eq:151a-eq:151b; with :math:`k_D \\ne 0` it is the matrix of eq:5.9.
+    """
+    blocks = block_systems(N, flagellum, kappa, omega0, body, couplings=couplings)
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = {axis: np.linalg.solve(A, G)[..., 2:, :] for axis, (A, G) in blocks.items()}
+    return require_finite_result("the reduced matrices", out, kappa=kappa, omega0=omega0)
+
+
+#: Beyond these magnitudes :func:`eig2` rescales its argument (see there).
+_SCALE_ABOVE, _SCALE_BELOW = 2.0**500, 2.0**-500
+
+
+def eig2(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Eigenvalues of batched 2x2 matrices in closed form, ordered by continuity.
+
+    The first eigenvalue is the one closer to ``M[..., 0, 0]`` (so that for a
+    triangular matrix it *is* ``M[..., 0, 0]``).  Complex when the discriminant is
+    negative.
+    """
+    M = np.asarray(M)
+    if M.ndim < 2 or M.shape[-2:] != (2, 2):
+        raise ParameterError(f"M must have shape (..., 2, 2), got shape {M.shape}")
+    if M.dtype.kind not in "iufc":
+        raise ParameterError(f"M must be a numeric array, got dtype {M.dtype}")
+    big = float(np.abs(M).max(initial=0.0)) if M.size else 0.0
+    if big > _SCALE_ABOVE or 0.0 < big < _SCALE_BELOW:
+        # Extreme magnitudes: the squares below would overflow (or underflow).  Scale each
+        # matrix by a power of two (exact) and scale the eigenvalues back.
+        m = np.abs(M).max(axis=(-2, -1))
+        e = np.frexp(np.where(m > 0, m, 1.0))[1] - 1
+        first, second = eig2(M * np.ldexp(1.0, -e)[..., None, None])
+        back = np.ldexp(1.0, e)
+        return first * back, second * back
+    a, b, c, d = M[..., 0, 0], M[..., 0, 1], M[..., 1, 0], M[..., 1, 1]
+    half_tr = 0.5 * (a + d)
+    root = np.sqrt((0.5 * (a - d)) ** 2 + b * c + 0j)
+    lam1, lam2 = half_tr + root, half_tr - root
+    swap = np.abs(lam2 - a) < np.abs(lam1 - a)
+    first = np.where(swap, lam2, lam1)
+    second = np.where(swap, lam1, lam2)
+    if np.all(np.abs(first.imag) <= 1e-300) and np.all(np.abs(second.imag) <= 1e-300):
+        return first.real, second.real
+    return first, second
+
+
+#: Paper names of the two eigenvalues of each reduced block, in :func:`eig2` order
+#: (the in-plane blocks are lower triangular in (theta~, phi~) without couplings, the
+#: normal block upper triangular).
+BRANCHES = {"x": ("A_T", "A_R3"), "y": ("A_T", "A_R3"), "z": ("A_R", "A_T3")}
+HOOK = "kappa/k_F"
+
+
+def labelled_spectrum(
+    N: int,
+    flagellum: FlagellumConstants,
+    kappa: float,
+    omega0: float,
+    body: BodyDrag | None = None,
+) -> list[tuple[complex, str, str | None]]:
+    """All :math:`2N` eigenvalues with the paper's name and axis of each.
+
+    Returns ``(eigenvalue, name, axis)`` sorted by decreasing real part; ``name`` is
+    one of ``A_T, A_R3, A_T3, A_R`` (the branch that reduces to that closed form when
+    the couplings vanish) or ``"kappa/k_F"`` for the :math:`2N-6` hook modes, whose
+    axis is ``None``.  Six entries (four for N = 2) come from the three reduced
+    blocks (Theorem 4.1, Theorem 5.1).
+    """
+    N = require_integer("N", N, 2)
+    flagellum = require_flagellum(flagellum)
+    kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
+    omega0 = require_real_scalar("omega0", omega0)
+    J = reduced_matrices(N, flagellum, kappa, omega0, body)
+    axes = ("y", "z") if N == 2 else AXES
+    out: list[tuple[complex, str, str | None]] = []
+    for axis in axes:
+        l1, l2 = eig2(J[axis])
+        out += [(complex(l1), BRANCHES[axis][0], axis), (complex(l2), BRANCHES[axis][1], axis)]
+    out += [(complex(kappa / flagellum.k_F), HOOK, None)] * max(0, 2 * N - 6)
+    require_finite_result("the spectrum", [v for v, _, _ in out], kappa=kappa, omega0=omega0)
+    out.sort(key=lambda item: (-item[0].real, -item[0].imag))
+    return out
+
+
+def structured_spectrum(
+    N: int,
+    flagellum: FlagellumConstants,
+    kappa: float,
+    omega0: float,
+    body: BodyDrag | None = None,
+) -> np.ndarray:
+    """All :math:`2N` eigenvalues of the regular polygon in O(N), sorted by decreasing real part.
+
+    Six (four for N = 2) come from the three reduced blocks; the other :math:`2N-6` are
+    :math:`\\kappa/k_F` (Theorem 4.1, Theorem 5.1).
+    """
+    out = np.array([value for value, _, _ in labelled_spectrum(N, flagellum, kappa, omega0, body)])
+    return out.real if np.all(out.imag == 0) else out
+
+
+def polygon_modes(N: int) -> dict[str, np.ndarray]:
+    """Angle patterns of the symmetry-adapted combinations, shape (N,) each.
+
+    A block eigenvector :math:`(\\tilde\\theta_j, \\tilde\\phi_j) = (\\alpha, \\beta)` is the
+    full mode :math:`\\theta_i = \\alpha\\,p_j(\\Theta_i)/S_j`, :math:`\\phi_i = \\beta\\,p_j(\\Theta_i)/S_j`
+    with :math:`p_x = \\sin`, :math:`p_y = \\cos`, :math:`p_z = 1`.
+    """
+    Th = polygon_angles(N)
+    return {"x": np.sin(Th), "y": np.cos(Th), "z": np.ones(N)}
