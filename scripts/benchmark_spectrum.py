@@ -21,7 +21,8 @@ chiral, :math:`K_F \\ne 0`) and the spin is three times the lowest positive crit
 of each N: above the translation thresholds, below the rotation ones, so three modes grow.
 
 Goals (exit status 1 if one is missed): structured at least 100 times faster than dense at
-N = 512, agreement within 1e-9 at every N, and the 10^6-point grid within 1 s.
+N = 512, agreement within 1e-9 at every N, the 10^6-point grid within 1 s for the paper's
+closed forms, and the exact (first-principles) rates on it within 10 times that.
 
 Usage::
 
@@ -49,6 +50,8 @@ SPEEDUP_GOAL = 100.0
 SPEEDUP_AT = 512
 AGREEMENT_GOAL = 1e-9
 GRID_GOAL_S = 1.0
+#: The exact rates on the grid, at most this many times the paper's closed forms.
+EXACT_FACTOR_GOAL = 10.0
 GRID_SIZE = 1000
 SPIN_FACTOR = 3.0
 
@@ -139,7 +142,7 @@ def grid_row() -> dict[str, Any]:
         return closed_form.critical_rates(4, closed_form.rod_arrays(c, L), 1.0, model="exact")
 
     t_paper, rates = best_time(paper, budget_s=3.0, max_repeats=5)
-    t_exact, exact_rates = best_time(exact, budget_s=0.0)
+    t_exact, exact_rates = best_time(exact, budget_s=3.0, max_repeats=5)
     finite = all(np.all(np.isfinite(v)) for v in rates.values())
     return {
         "points": int(rates["omega0T"].size),
@@ -170,6 +173,8 @@ def main(argv: list[str] | None = None) -> int:
         f"agreement<={AGREEMENT_GOAL:g}": bool(all(r["matched_rel_diff"] <= AGREEMENT_GOAL
                                                    for r in rows)),
         f"grid<={GRID_GOAL_S:g}s": bool(grid["paper_s"] <= GRID_GOAL_S),
+        f"exact<={EXACT_FACTOR_GOAL:g}x_paper": bool(
+            grid["exact_s"] <= EXACT_FACTOR_GOAL * grid["paper_s"]),
     }
     report = {
         "flagellum": p.flagellum.as_dict(),

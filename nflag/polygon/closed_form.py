@@ -156,22 +156,56 @@ def critical_rates(
                 "omega0R3": -kappa * d["C_R2"] / (S * KT * kf),
             }
         return require_finite_result("the critical rates", rates, kappa=kappa)
-    # The blocks at omega0 = 1 give G' directly (G is affine in omega0).
-    blocks = block_systems(N, f, kappa, 1.0, body)
+    # Entry by entry (2x2 algebra on arrays): the grid of Fig. 4 has 10^6 points, where
+    # stacking 4x4 blocks and batched LAPACK calls cost 15x the paper's closed forms.
+    d = drag_sums(N, f, body)
+    Nf = _polygon_N(N)
+    _, Sc = _sums(Nf)
+    kT, kD, kF, KT, KF = f["k_T"], f["k_D"], f["k_F"], f["K_T"], f["K_F"]
+    kf = kT + kF
+    # (M, L, G') of each axis block (symmetry._blocks): M the rigid-body rows' drag, L the
+    # hook rows' coupling to (U, Omega), G' the propulsive right-hand side at omega0 = 1.
+    parts = {
+        "y": ((d["C_D2"], d["C_C2"], d["C_C2"], d["C_R2"]),
+              (kT * Sc, -kD * Sc, -kD * Sc, -kf * Sc),
+              (-KT, 0.0, -KF, KT)),
+        "z": ((d["C_D3"], d["C_C3"], d["C_C3"], d["C_R3"]),
+              (Nf * kD, Nf * kf, Nf * kT, -Nf * kD),
+              (0.0, -KT, -KT, -KF)),
+    }
     out: dict[str, np.ndarray] = {}
     for axis, names in (("y", ("omega0T", "omega0R3")), ("z", ("omega0R", "omega0T3"))):
-        A, G = blocks[axis]
-        M, L, Gp = A[..., :2, :2], A[..., 2:, :2], G[..., :2, :]
+        M, L, Gp = parts[axis]
         # The hook rows' coupling L has determinant -S^2 (k_T (k_T + k_F) + k_D^2) (times N^2
         # on z): without it no static tilt balances the hook and there is no crossing.
-        _nonzero(f, "k_T (k_T + k_F) + k_D^2", np.linalg.det(L),
-                         "the exact critical rates invert the hook-row coupling")
+        det_L = L[0] * L[3] - L[1] * L[2]
+        _nonzero(f, "k_T (k_T + k_F) + k_D^2", det_L,
+                 "the exact critical rates invert the hook-row coupling")
         with np.errstate(over="ignore", invalid="ignore"):
-            K = np.asarray(kappa)[..., None, None] * np.linalg.solve(Gp, M @ np.linalg.inv(L))
-            first, second = eig2(K)
+            # K = kappa G'^-1 M L^-1 = kappa adj(G') M adj(L) / (det G' det L); det G' = -K_T^2.
+            P = _mul2(_mul2(_adj2(Gp), M), _adj2(L))
+            scale = np.asarray(kappa) / ((Gp[0] * Gp[3] - Gp[1] * Gp[2]) * det_L)
+            K = np.stack(np.broadcast_arrays(*(scale * p for p in P)), axis=-1)
+            first, second = eig2(K.reshape(*K.shape[:-1], 2, 2))
         out[names[0]], out[names[1]] = first, second
     return require_finite_result("the critical rates", {name: out[name] for name in RATE_NAMES},
                                  kappa=kappa)
+
+
+Pair = tuple[Any, Any, Any, Any]
+
+
+def _adj2(m: Pair) -> Pair:
+    """Adjugate of the 2x2 matrix ``(a, b, c, d)`` (row major), entrywise on arrays."""
+    a, b, c, d = m
+    return d, -b, -c, a
+
+
+def _mul2(m: Pair, n: Pair) -> Pair:
+    """Product of two 2x2 matrices given row major, entrywise on arrays."""
+    a, b, c, d = m
+    e, f, g, h = n
+    return a * e + b * g, a * f + b * h, c * e + d * g, c * f + d * h
 
 
 def _nonzero(f: Mapping[str, np.ndarray], name: str, value: Any, why: str) -> None:

@@ -237,7 +237,15 @@ def eig2(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return first * back, second * back
     a, b, c, d = M[..., 0, 0], M[..., 0, 1], M[..., 1, 0], M[..., 1, 1]
     half_tr = 0.5 * (a + d)
-    root = np.sqrt((0.5 * (a - d)) ** 2 + b * c + 0j)
+    disc = (0.5 * (a - d)) ** 2 + b * c
+    if M.dtype.kind != "c" and np.all(disc >= 0):
+        # Every eigenvalue real: the same values as the complex branch, in real arithmetic
+        # (half the cost on the 10^6-point grids of Fig. 4).
+        root = np.sqrt(disc)
+        lam1, lam2 = half_tr + root, half_tr - root
+        swap = np.abs(lam2 - a) < np.abs(lam1 - a)
+        return np.where(swap, lam2, lam1), np.where(swap, lam1, lam2)
+    root = np.sqrt(disc + 0j)
     lam1, lam2 = half_tr + root, half_tr - root
     swap = np.abs(lam2 - a) < np.abs(lam1 - a)
     first = np.where(swap, lam2, lam1)
