@@ -1,18 +1,23 @@
-"""The ``nflag`` command line, run as ``python -m nflag`` in a subprocess."""
+"""The ``nflag`` command line, run in-process through ``nflag.cli.main(argv)``; a few smoke
+tests (``--help``, ``--version``, a closed pipe) run ``python -m nflag`` in a subprocess."""
 
 from __future__ import annotations
 
+import contextlib
+import io
 import json
 import math
 import os
 import subprocess
 import sys
 from collections import Counter
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from nflag.cli import main
 from nflag.physical import presets
 from nflag.polygon import closed_form, symmetry
 
@@ -20,7 +25,29 @@ ROOT = Path(__file__).resolve().parents[1]
 COMMANDS = ("eigen", "critical", "ratio", "presets")
 
 
-def nflag(*args: str) -> subprocess.CompletedProcess[str]:
+@dataclass(frozen=True)
+class Run:
+    """What a run of the command line returned and printed."""
+
+    returncode: int
+    stdout: str
+    stderr: str
+
+
+def nflag(*args: str) -> Run:
+    """Run ``nflag ARGS`` in this process, capturing its output and exit status
+    (argparse's own errors exit through SystemExit, as they do from the shell)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = main(list(args))
+        except SystemExit as exc:
+            code = exc.code if isinstance(exc.code, int) else 1
+    return Run(code, out.getvalue(), err.getvalue())
+
+
+def nflag_subprocess(*args: str) -> subprocess.CompletedProcess[str]:
+    """``python -m nflag ARGS`` in a subprocess: the entry point as a user runs it."""
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return subprocess.run([sys.executable, "-m", "nflag", *args], capture_output=True,
                           text=True, env=env, timeout=300, check=False)
@@ -72,7 +99,7 @@ def match(a: np.ndarray, b: np.ndarray) -> float:
 
 @pytest.mark.parametrize("command", [None, *COMMANDS])
 def test_help(command: str | None) -> None:
-    proc = nflag(*([command] if command else []), "--help")
+    proc = nflag_subprocess(*([command] if command else []), "--help")
     assert proc.returncode == 0
     assert proc.stdout.startswith(f"usage: nflag{' ' + command if command else ''}")
     expected = {None: COMMANDS, "eigen": ("--omega0", "--M0", "--preset", "--kD", "--json"),
@@ -83,7 +110,7 @@ def test_help(command: str | None) -> None:
 
 
 def test_version() -> None:
-    proc = nflag("--version")
+    proc = nflag_subprocess("--version")
     assert proc.returncode == 0 and proc.stdout.startswith("nflag ")
 
 
