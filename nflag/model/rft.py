@@ -31,6 +31,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.optimize import brentq
 
 from nflag.constants import FlagellumConstants
 from nflag.model.frames import skew
@@ -239,7 +240,7 @@ def helix(
         c, s = np.cos(k * z), np.sin(k * z)
         return np.stack([da * c - a * k * s, h * (da * s + a * k * c), np.ones_like(z)], axis=1)
 
-    # Axial extent Z giving the requested arc length (monotone in Z; bisection is robust).
+    # Axial extent Z giving the requested arc length.
     turns_guess = length / math.hypot(pitch, 2 * math.pi * radius)
     panels = max(2, 2 * math.ceil(turns_guess) + 2)
 
@@ -249,18 +250,15 @@ def helix(
 
     if taper is None:
         # Constant amplitude: |xi'(z)| = sqrt(1 + (a k)^2) exactly.
-        lo = hi = length / math.sqrt(1.0 + (radius * k) ** 2)
+        Z = length / math.sqrt(1.0 + (radius * k) ** 2)
     else:
-        lo, hi = 0.0, length
-    for _ in range(200 if taper is not None else 0):
-        mid = 0.5 * (lo + hi)
-        if arc(mid) < length:
-            lo = mid
-        else:
-            hi = mid
-        if hi - lo < 1e-15 * length:
-            break
-    Z = 0.5 * (lo + hi)
+        # The arc length grows monotonically with Z: at least Z (the path is never shorter
+        # than its axial extent), at most Z times the largest speed |xi'(z)| <=
+        # sqrt(1 + (a k)^2) + max|a'| with max|a'| = a sqrt(2/e) / taper.  So the root
+        # lies between length / (largest speed) and length.
+        fastest = math.sqrt(1.0 + (radius * k) ** 2) + radius * math.sqrt(2 / math.e) / taper
+        Z = brentq(lambda z: arc(z) - length, length / fastest, length,
+                   xtol=1e-15 * length, rtol=4 * np.finfo(float).eps)
     return Centreline(
         position=lambda p: pos_z(p * Z),
         derivative=lambda p: Z * der_z(p * Z),
