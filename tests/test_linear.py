@@ -17,6 +17,7 @@ from nflag.model.linear import (
     printed_rhs,
 )
 from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.paper.variables import pm_transform
 from nflag.polygon.closed_form import growth_rates
 from nflag.polygon.symmetry import reduced_matrices, structured_spectrum
 from nflag.validation import ParameterError
@@ -126,7 +127,7 @@ def test_two_flagella_structure():
     kappa, omega0 = 2.0, 300.0
     J = jacobian(Cell.polygon(2, f, kappa, omega0=omega0))
     # rows/cols of J: (theta1, theta2, phi1, phi2)
-    P = np.array([[1, 1, 0, 0], [0, 0, 1, 1], [0, 0, 1, -1], [1, -1, 0, 0]], dtype=float)
+    P = pm_transform("eq81d")
     Jt = P @ J @ np.linalg.inv(P)
     g = growth_rates(2, f, kappa, omega0)
     A_RT = g["A_RT3"]  # eq:81d2c, coupling of theta+ to phi+

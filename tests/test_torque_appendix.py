@@ -11,6 +11,7 @@ from nflag.model.cell import Cell
 from nflag.model.linear import angle_frames, jacobian, linearise
 from nflag.model.modes import cell_modes
 from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.paper.variables import pm_transform
 from nflag.physical import presets
 from nflag.polygon.closed_form import critical_rates
 from nflag.polygon.torque import (
@@ -29,7 +30,7 @@ ND = presets.get("ecoli-rft").nondimensional()
 ECOLI, KAPPA = ND.flagellum, ND.kappa
 FAT = flagellum_constants(helix(0.5, 2.0, 0.25, -1), DragCoefficients.from_prefactor(0.5, 0.5))
 # (theta1, theta2, phi1, phi2) -> (theta+, phi+, theta-, phi-)
-PM = np.array([[1, 1, 0, 0], [0, 0, 1, 1], [1, -1, 0, 0], [0, 0, 1, -1]], dtype=float)
+PM = pm_transform("pairs")
 
 
 def matched(a, b):

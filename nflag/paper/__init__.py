@@ -9,10 +9,12 @@
     the printed 2x2 blocks of Sections 4A-4C against the symmetry blocks and the dense
     Jacobian;
 ``two_flagella``
-    Section 3 (N = 2) as printed, against both routes.
+    Section 3 (N = 2) as printed, against both routes;
+``variables``
+    the paper's variables: the :math:`\\pm` transform of N = 2, with its two orderings.
 """
 
 from nflag._lazy import submodules
 
-__all__ = ["errata", "ledger", "polygon_blocks", "two_flagella"]
+__all__ = ["errata", "ledger", "polygon_blocks", "two_flagella", "variables"]
 __getattr__, __dir__ = submodules(__name__, __all__)

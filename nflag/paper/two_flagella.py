@@ -60,6 +60,7 @@ import numpy as np
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.cell import Cell
 from nflag.model.linear import LinearSystem, linear_system
+from nflag.paper.variables import pm_names, pm_transform
 from nflag.polygon.closed_form import unity_contour
 from nflag.validation import (
     ParameterError,
@@ -91,10 +92,9 @@ __all__ = [
 
 #: :math:`q' = P q`: rows :math:`\theta_+, \phi_+, \phi_-, \theta_-` (the order of eq:81d)
 #: of :math:`q = (\theta_1, \theta_2, \phi_1, \phi_2)` (the order of eq:90c).
-PM_TRANSFORM = np.array(
-    [[1.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 1.0], [0.0, 0.0, 1.0, -1.0], [1.0, -1.0, 0.0, 0.0]]
-)
-PM_NAMES = ("theta+", "phi+", "phi-", "theta-")
+#: (:func:`nflag.paper.variables.pm_transform`, ordering ``"eq81d"``.)
+PM_TRANSFORM = pm_transform("eq81d")
+PM_NAMES = pm_names("eq81d")
 
 #: The four blocks of eq:81d01-eq:81d04: (rigid-body unknown index in (U, Omega),
 #: angle index in PM_NAMES, right-hand-side angle indices in PM_NAMES).

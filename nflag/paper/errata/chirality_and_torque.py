@@ -19,6 +19,7 @@ from nflag.model.cell import Cell
 from nflag.model.linear import angle_frames, jacobian, linearise
 from nflag.model.rft import DragCoefficients, flagellum_constants, helix
 from nflag.paper.errata import Erratum
+from nflag.paper.variables import pm_transform
 from nflag.physical import presets
 from nflag.polygon.closed_form import critical_rates
 from nflag.polygon.perturbation import chiral_blocks, first_order
@@ -35,8 +36,8 @@ from nflag.polygon.torque import (
 __all__ = ["ERRATA"]
 
 
-#: (theta1, theta2, phi1, phi2) -> (theta+, phi+, theta-, phi-) of Section 3 / Appendix B.
-_PM = np.array([[1, 1, 0, 0], [0, 0, 1, 1], [1, -1, 0, 0], [0, 0, 1, -1]], dtype=float)
+#: (theta1, theta2, phi1, phi2) -> (theta+, phi+, theta-, phi-) of Appendix B.
+_PM = pm_transform("pairs")
 
 
 @cache

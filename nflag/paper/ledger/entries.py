@@ -53,6 +53,7 @@ from nflag.paper.ledger.symbolic import (
     kappa,
     omega0,
 )
+from nflag.paper.variables import PLUS_MINUS
 
 __all__ = ["APPROXIMATIONS", "USED_IN", "Approximation", "Entry", "all_entries"]
 
@@ -137,7 +138,7 @@ class Entry:
 # ---------------------------------------------------------------------------------
 # Derivations composed from nflag.paper.ledger.symbolic
 
-_PM = sp.Matrix([[1, 1], [1, -1]])  # theta_+- = theta_1 +- theta_2
+_PM = sp.Matrix(PLUS_MINUS)  # theta_+- = theta_1 +- theta_2 (nflag.paper.variables)
 _T3 = sp.Matrix([[0, 1, -1], [2, -1, -1], [1, 1, 1]])  # eq:130a's variables
 
 
