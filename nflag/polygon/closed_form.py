@@ -32,11 +32,11 @@ from typing import Any, Literal
 import numpy as np
 
 from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.polygon.affine import affine_onset
 from nflag.polygon.symmetry import (
     _polygon_N,
     _sums,
     as_arrays,
-    block_systems,
     drag_sums,
     eig2,
     reduced_matrices,
@@ -220,38 +220,24 @@ def onset_rates(
 
     As :math:`\omega_0` grows from 0 in the pushing direction (sign of :math:`-K_T`) a
     reduced block :math:`J(\omega_0) = J_0 + \omega_0 J_1` (affine, since only the
-    right-hand side of the 4x4 system depends on :math:`\omega_0`) loses stability at the
-    first zero of :math:`\det J` (a real eigenvalue through zero; the ``exact`` rates of
+    right-hand side of the 4x4 system depends on :math:`\omega_0`) loses stability at a
+    zero of :math:`\det J` (a real eigenvalue through zero; the ``exact`` rates of
     :func:`critical_rates`) or at the zero of :math:`\operatorname{tr}J` while
     :math:`\det J > 0` (a complex pair through the imaginary axis: an oscillatory onset),
-    whichever comes first.  Returns ``in_plane`` and ``normal`` (signed rates; ``inf`` if
-    the block never goes unstable) and boolean ``in_plane_oscillatory``,
+    whichever comes first (:func:`nflag.polygon.affine.affine_onset`).  Returns
+    ``in_plane`` and ``normal`` (signed rates; ``inf`` if the block never goes unstable, 0
+    if it is unstable without a drive) and boolean ``in_plane_oscillatory``,
     ``normal_oscillatory``.
     """
     f = as_arrays(flagellum)
-    rates = critical_rates(N, f, kappa, body, model="exact")
     direction = -np.sign(f["K_T"])
     J0 = reduced_matrices(N, f, kappa, 0.0, body)
     at_one = reduced_matrices(N, f, kappa, 1.0, body)
-    J1 = {a: at_one[a] - J0[a] for a in J0}
     out: dict[str, np.ndarray] = {}
-    for key, axis, names in (("in_plane", "y", ("omega0T", "omega0R3")),
-                             ("normal", "z", ("omega0R", "omega0T3"))):
-        roots = np.stack([np.asarray(rates[n], dtype=complex) for n in names])
-        real = np.abs(roots.imag) <= 1e-12 * np.maximum(np.abs(roots.real), 1e-300)
-        forward = real & (roots.real * direction > 0)
-        crossing = np.where(forward, np.abs(roots.real), np.inf).min(axis=0)
-        tr0 = np.trace(J0[axis], axis1=-2, axis2=-1)
-        tr1 = np.trace(J1[axis], axis1=-2, axis2=-1)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            w_h = np.where(tr1 != 0, -tr0 / tr1, np.inf)
-        Jh = J0[axis] + np.asarray(np.where(np.isfinite(w_h), w_h, 0.0))[..., None, None] * J1[axis]
-        det_h = np.linalg.det(Jh)
-        hopf_ok = np.isfinite(w_h) & (w_h * direction > 0) & (det_h > 0)
-        hopf = np.where(hopf_ok, np.abs(w_h), np.inf)
-        oscillatory = hopf < crossing
-        out[key] = direction * np.minimum(crossing, hopf)
-        out[key + "_oscillatory"] = oscillatory
+    for key, axis in (("in_plane", "y"), ("normal", "z")):
+        found = affine_onset(J0[axis], at_one[axis] - J0[axis], direction)
+        out[key] = found.drive
+        out[key + "_oscillatory"] = found.oscillatory
     return out
 
 

@@ -42,6 +42,7 @@ from typing import Any, Literal
 import numpy as np
 
 from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.polygon.affine import affine_onset
 from nflag.polygon.closed_form import critical_rates
 from nflag.polygon.symmetry import eig2, reduced_matrices
 from nflag.validation import ParameterError, require_integer, require_positive
@@ -101,64 +102,6 @@ class Onset:
                 "onset_branch": self.branch, "onset_search": self.search}
 
 
-class _Undriven(Exception):
-    """A block that is unstable without any drive (growth ``rate`` at kappa = 1)."""
-
-    def __init__(self, rate: float) -> None:
-        super().__init__(rate)
-        self.rate = rate
-
-
-def _quadratic_roots(a: float, b: float, c: float) -> list[float]:
-    """Real roots of :math:`a w^2 + b w + c` (either coefficient may vanish), computed
-    without cancellation."""
-    if a == 0.0:
-        return [] if b == 0.0 else [-c / b]
-    disc = b * b - 4.0 * a * c
-    if disc < 0.0:
-        return []
-    q = -0.5 * (b + math.copysign(math.sqrt(disc), b))
-    roots = [q / a]
-    if q != 0.0:
-        roots.append(c / q)
-    return roots
-
-
-def _block_onset(J0: np.ndarray, J1: np.ndarray) -> tuple[float, str, float] | None:
-    r"""First :math:`w > 0` at which :math:`J_0 + w J_1` (2x2) stops being stable."""
-    (a0, b0), (c0, d0) = J0
-    (a1, b1), (c1, d1) = J1
-    det = (float(a1 * d1 - b1 * c1),                       # w^2
-           float(a0 * d1 + a1 * d0 - b0 * c1 - b1 * c0),   # w
-           float(a0 * d0 - b0 * c0))                       # 1
-    tr = (float(a1 + d1), float(a0 + d0))
-
-    def det_at(w: float) -> float:
-        return (det[0] * w + det[1]) * w + det[2]
-
-    def tr_at(w: float) -> float:
-        return tr[0] * w + tr[1]
-
-    def stable(w: float) -> bool:
-        return tr_at(w) < 0.0 and det_at(w) > 0.0
-
-    det_roots = [w for w in _quadratic_roots(*det) if w > 0.0]
-    tr_roots = [w for w in _quadratic_roots(0.0, *tr) if w > 0.0]
-    candidates = sorted(set(det_roots + tr_roots))
-    if not stable(0.0):
-        raise _Undriven(float(np.linalg.eigvals(J0).real.max()))
-    for k, w in enumerate(candidates):
-        after = candidates[k + 1] if k + 1 < len(candidates) else 2.0 * w
-        if stable(0.5 * (w + after)):
-            continue
-        # Which boundary was crossed: the determinant's (real eigenvalue through 0)
-        # unless w is the trace root and the determinant stays positive there.
-        if w in tr_roots and w not in det_roots and det_at(w) > 0.0:
-            return w, "oscillatory", math.sqrt(det_at(w))
-        return w, "real", 0.0
-    return None
-
-
 def first_onset(
     N: int,
     flagellum: FlagellumConstants | Mapping[str, Any],
@@ -206,12 +149,12 @@ def first_onset(
     J1 = {axis: m - J0[axis] for axis, m in reduced_matrices(N, flagellum, 1.0, 1.0, body).items()}
     best: tuple[float, str, float, str] | None = None
     for block, axis in _AXIS.items():
-        try:
-            found = _block_onset(J0[axis], J1[axis])
-        except _Undriven as exc:
+        found = affine_onset(J0[axis], J1[axis])
+        if bool(found.undriven):
             # With K_F = 0 the validation admits any K_T (the spin is prescribed), but the
             # couplings C_Cj = sum K_T cos^2 Theta of the first-principles matrix then
             # make the passive cell's resistance indefinite.
+            rate = float(np.linalg.eigvals(J0[axis]).real.max())
             hint = (f"with K_F = 0 the translation-rotation couplings C_Cj of the axial "
                     f"propulsion K_T = {flagellum.K_T:g} (kept in the first-principles "
                     "matrix, Eq:ch03a) are not dissipated; reduce |K_T|, give K_F < 0 "
@@ -221,9 +164,11 @@ def first_onset(
                     "the resistance constants are not dissipative (check their signs)")
             raise ParameterError(
                 f"no onset for omega0 > 0: the {block} block is already unstable at "
-                f"omega0 = 0 (growth rate {kappa * exc.rate:.6g} > 0); {hint}") from None
-        if found is not None and (best is None or found[0] < best[0]):
-            best = (*found, block)
+                f"omega0 = 0 (growth rate {kappa * rate:.6g} > 0); {hint}")
+        w = float(found.drive)
+        if math.isfinite(w) and (best is None or w < best[0]):
+            kind = "oscillatory" if bool(found.oscillatory) else "real"
+            best = (w, kind, float(found.frequency), block)
     if best is None:
         return Onset(None, None, None, None, None, None)
     w1, kind, freq1, block = best
