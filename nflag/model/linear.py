@@ -264,45 +264,18 @@ def printed_matrix(
     N = require_integer("N", N, 2)
     body = require_body(body)
     f = require_flagellum(flagellum)
-    Th = polygon_angles(N)
-    s, c = np.sin(Th), np.cos(Th)
+    # The entries and their layout are the SymPy forms of nflag.paper.ledger.printed
+    # (eq:75, Eq:ch02), compiled once; imported here as the ledger costs ~1 s to import.
+    from nflag.paper.ledger import printed
+
+    e = printed.numeric("eq75_entries")(Theta_i=polygon_angles(N), **f.as_dict())
     CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
     CR = np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))
-    kk = f.k_C + 2 * f.k_T + f.k_F
-    CD1 = CD[0] + np.sum(f.K_C * c**2 + f.k_C * s**2)
-    CD2 = CD[1] + np.sum(f.K_C * s**2 + f.k_C * c**2)
-    CD3 = CD[2] + N * f.k_C
-    CR1 = CR[0] + np.sum(kk * s**2 + f.K_F * c**2)
-    CR2 = CR[1] + np.sum(kk * c**2 + f.K_F * s**2)
-    CR3 = CR[2] + N * kk
-    CTF1, CTF2, CTF3 = -f.k_T * s, f.k_T * c, np.full(N, f.k_T)
-    kf = f.k_T + f.k_F
-    CRF1, CRF2, CRF3 = kf * s, -kf * c, np.full(N, kf)
+    rigid = dict(zip(printed.EQ75_DIAGONAL, (*CD, *CR), strict=True))
+    diagonal = {name: rigid.get(name, 0.0) + np.sum(e[name])
+                for name in printed.EQ75_DIAGONAL + printed.CH02_COUPLINGS}
     A = np.zeros((2 * N + 6, 2 * N + 6))
-    th = slice(6, 6 + N)
-    ph = slice(6 + N, 6 + 2 * N)
-    np.fill_diagonal(A[:6, :6], [CD1, CD2, CD3, CR1, CR2, CR3])
-    A[0, th], A[1, th], A[2, ph] = CTF1, CTF2, CTF3
-    A[3, ph], A[4, ph], A[5, th] = CRF1, CRF2, CRF3
-    A[th, 0], A[th, 1], A[ph, 2] = CTF1, CTF2, CTF3
-    A[ph, 3], A[ph, 4], A[th, 5] = CRF1, CRF2, CRF3
-    A[th, th] = f.k_F * np.eye(N)
-    A[ph, ph] = f.k_F * np.eye(N)
-    if chirality:
-        kD = f.k_D
-        CC1 = np.sum(f.K_T * c**2 + kD * s**2)
-        CC2 = np.sum(f.K_T * s**2 + kD * c**2)
-        CC3 = N * kD
-        A[0, 3] = A[3, 0] = CC1
-        A[1, 4] = A[4, 1] = CC2
-        A[2, 5] = A[5, 2] = CC3
-        DTF1, DTF2, DTF3 = kD * s, -kD * c, np.full(N, kD)
-        DRF1, DRF2, DRF3 = kD * s, -kD * c, np.full(N, -kD)
-        A[0, ph], A[1, ph], A[2, th] = DTF1, DTF2, DTF3
-        A[3, th], A[4, th], A[5, ph] = DRF1, DRF2, DRF3
-        A[ph, 0], A[ph, 1], A[th, 2] = DTF1, DTF2, DTF3
-        A[th, 3], A[th, 4], A[ph, 5] = DRF1, DRF2, DRF3
-    return A
+    return printed.place(A, N, diagonal, e, f.k_F, chirality=chirality)
 
 
 def printed_rhs(N: int, flagellum: FlagellumConstants, kappa: float, omega0: float) -> np.ndarray:
@@ -311,25 +284,17 @@ def printed_rhs(N: int, flagellum: FlagellumConstants, kappa: float, omega0: flo
     flagellum = require_flagellum(flagellum)
     kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
     omega0 = require_real_scalar("omega0", omega0)
-    Th = polygon_angles(N)
-    s, c = np.sin(Th), np.cos(Th)
+    from nflag.paper.ledger import printed  # eq:90c2 as typed (see printed_matrix)
+
+    form = printed.numeric("eq90c2_rates")
     with np.errstate(over="ignore", invalid="ignore"):
-        B = _printed_rhs(N, s, c, omega0 * flagellum.K_T, omega0 * flagellum.K_F, kappa)
+        # (N, 8, 2): flagellum i's share of b as a matrix on (theta_i, phi_i).
+        b = form(Theta_i=polygon_angles(N), omega_0=omega0, kappa=kappa,
+                 **flagellum.as_dict())
+        B = np.zeros((2 * N + 6, 2 * N))
+        i = np.arange(N)
+        B[:6, i] = b[:, :6, 0].T
+        B[:6, N + i] = b[:, :6, 1].T
+        B[6 + i, i] = b[:, 6, 0]
+        B[6 + N + i, N + i] = b[:, 7, 1]
     return require_finite_result("the right-hand side b", B, kappa=kappa, omega0=omega0)
-
-
-def _printed_rhs(N: int, s: np.ndarray, c: np.ndarray, KT: float, KF: float,
-                 kappa: float) -> np.ndarray:
-    th = slice(0, N)
-    ph = slice(N, 2 * N)
-    F = np.zeros((3, 2 * N))
-    F[0, th], F[1, th], F[2, ph] = -KT * s, KT * c, KT
-    M = np.zeros((3, 2 * N))
-    M[0, ph], M[1, ph], M[2, th] = KT * s, -KT * c, KT
-    M[0, th] += -KF * s
-    M[1, th] += KF * c
-    M[2, ph] += KF
-    B = np.zeros((2 * N + 6, 2 * N))
-    B[:3], B[3:6] = -F, -M
-    B[6:] = kappa * np.eye(2 * N)
-    return B

@@ -160,13 +160,24 @@ def first_principles_blocks(cell: Cell) -> _Blocks:
     return _Blocks(out, A[np.ix_(ix, ix)], x_rhs, max(leak_A, leak_B))
 
 
+def _printed():
+    """The printed forms (:mod:`nflag.paper.ledger.printed`), the source of every numeric
+    form below; imported on first use, as the ledger costs about a second to import."""
+    from nflag.paper.ledger import printed
+
+    return printed
+
+
 def _primes(f: FlagellumConstants, body: BodyDrag | None) -> tuple[float, float]:
+    """:math:`C_D', C_R'` as printed after eq:81d04 (:func:`printed.two_flagella_definitions`)."""
     body = require_body(body)
     CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
     CR = np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))
     if CD[1] != CD[2] or CR[1] != CR[2]:
         raise ParameterError("the printed blocks of Section 3 assume C_D, C_R equal along y and z")
-    return float(CD[2] + 2 * f.k_C), float(CR[2] + 2 * f.k_C + 4 * f.k_T + 2 * f.k_F)
+    printed = _printed()
+    d = printed.numeric("two_flagella_definitions")(C_D=CD[2], C_R=CR[2], **f.as_dict())
+    return float(d[printed.Cp_D]), float(d[printed.Cp_R])
 
 
 def printed_blocks(
@@ -179,15 +190,9 @@ def printed_blocks(
     kappa = require_positive("kappa", require_real_scalar("kappa", kappa))
     omega0 = require_real_scalar("omega0", omega0)
     CDp, CRp = _primes(f, body)
-    kT, kF, kf = f.k_T, f.k_F, f.k_T + f.k_F
-    wT, wF = omega0 * f.K_T, omega0 * f.K_F
-    trans = np.array([[CDp, kT], [2 * kT, kF]])
-    return {
-        "eq:81d01": (trans, np.array([[-wT], [kappa]])),
-        "eq:81d02": (trans.copy(), np.array([[-wT], [kappa]])),
-        "eq:81d03": (np.array([[CRp, -kf], [-2 * kf, kF]]), np.array([[wT, -wF], [kappa, 0.0]])),
-        "eq:81d04": (np.array([[CRp, kf], [2 * kf, kF]]), np.array([[-wT, -wF], [kappa, 0.0]])),
-    }
+    values = dict(f.as_dict(), Cp_D=CDp, Cp_R=CRp, omega_0=omega0, kappa=kappa)
+    printed = _printed()
+    return {name: printed.numeric(name.replace(":", ""))(**values) for name in BLOCKS}
 
 
 def growth_rates_printed(
@@ -214,19 +219,18 @@ def growth_rates_printed(
     CDp, CRp = _primes(f, body)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
     omega0 = require_real("omega0", omega0)
-    kf = f.k_T + f.k_F
-    if determinant == "printed":
-        Delta_D = CDp * f.k_F - 2 * f.k_F**2
-    elif determinant == "corrected":
-        Delta_D = CDp * f.k_F - 2 * f.k_T**2
-    else:
+    if determinant not in ("printed", "corrected"):
         raise ParameterError(f"determinant must be 'printed' or 'corrected', got {determinant!r}")
-    Delta_R = CRp * f.k_F - 2 * kf**2
+    printed = _printed()
+    values = dict(f.as_dict(), Cp_D=CDp, Cp_R=CRp)
+    Delta_D, Delta_R = printed.numeric(
+        "eq81d2_determinants", corrected=determinant == "corrected")(**values)[:, 0]
+    values.update(Delta_D=Delta_D, Delta_R=Delta_R, kappa=kappa, omega_0=omega0)
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         out = {
-            "A_T": (2 * omega0 * abs(f.K_T * f.k_T) - kappa * abs(CDp)) / Delta_D,
-            "A_R": (2 * omega0 * abs(f.K_T * kf) - kappa * abs(CRp)) / Delta_R,
-            "A_RT": 2 * omega0 * abs(f.K_F * kf) / Delta_R,
+            "A_T": printed.numeric("eq81d2a")(**values),
+            "A_R": printed.numeric("eq81d2b")(**values),
+            "A_RT": printed.numeric("eq81d2c")(**values),
             "Delta_D": np.asarray(Delta_D),
             "Delta_R": np.asarray(Delta_R),
         }

@@ -19,8 +19,12 @@ shared with the derivation.
 
 from __future__ import annotations
 
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from functools import cache
+from typing import Any
 
+import numpy as np
 import sympy as sp
 
 from nflag.paper.ledger.symbolic import (
@@ -52,10 +56,20 @@ from nflag.paper.ledger.symbolic import (
 )
 
 __all__ = [
+    "CH02_COUPLINGS",
+    "CH02_LAYOUT",
+    "DERIVED",
+    "EQ75_DIAGONAL",
+    "EQ75_LAYOUT",
     "NAMED",
+    "Numeric",
     "Theta",
     "ab",
+    "block_arrays",
+    "latex",
     "named",
+    "numeric",
+    "place",
 ]
 
 #: :math:`\Theta_i` of a generic flagellum.
@@ -215,39 +229,52 @@ def general_coefficients() -> dict[sp.Symbol, sp.Expr]:
     }
 
 
+#: Where eq:75 puts the N-vectors: (row of the rigid-body unknown, angle family, vector).
+#: Each is placed in that row and, transposed, in that column.
+EQ75_LAYOUT = ((0, "theta", "C_TF1"), (1, "theta", "C_TF2"), (2, "phi", "C_TF3"),
+               (3, "phi", "C_RF1"), (4, "phi", "C_RF2"), (5, "theta", "C_RF3"))
+#: The chirality vectors of Eq:ch02, placed the same way; :math:`D_{TR}` of Eq:ch02 is read
+#: as :math:`D_{RF}` of Eq:ch03b (and :math:`C_{TR}` as :math:`C_{RF}` of eq:75).
+CH02_LAYOUT = ((0, "phi", "D_TF1"), (1, "phi", "D_TF2"), (2, "theta", "D_TF3"),
+               (3, "theta", "D_RF1"), (4, "theta", "D_RF2"), (5, "phi", "D_RF3"))
+#: The diagonal of eq:75 and the chirality couplings C_Cj (at (j, j + 3)) of Eq:ch02.
+EQ75_DIAGONAL = ("C_D1", "C_D2", "C_D3", "C_R1", "C_R2", "C_R3")
+CH02_COUPLINGS = ("C_C1", "C_C2", "C_C3")
+
+
+def place(A: Any, n: int, diagonal: Mapping[str, Any], vectors: Mapping[str, Any],
+          hook: Any, *, chirality: bool) -> Any:
+    """Fill the (2n+6) matrix ``A`` of eq:75 (``chirality=False``) or Eq:ch02 in place.
+
+    The one layout of both printed matrices, used by :func:`eq75`, :func:`eq_ch02` (SymPy)
+    and :func:`nflag.model.linear.printed_matrix` (NumPy): ``diagonal`` holds the named
+    coefficients (:data:`EQ75_DIAGONAL`, and :data:`CH02_COUPLINGS` with chirality),
+    ``vectors`` the n entries of each vector of :data:`EQ75_LAYOUT` (:data:`CH02_LAYOUT`),
+    ``hook`` the hook diagonal :math:`k_F`.
+    """
+    cols = {"theta": range(6, 6 + n), "phi": range(6 + n, 6 + 2 * n)}
+    for k, name in enumerate(EQ75_DIAGONAL):
+        A[k, k] = diagonal[name]
+    layouts = EQ75_LAYOUT + (CH02_LAYOUT if chirality else ())
+    for row, family, name in layouts:
+        for col, value in zip(cols[family], vectors[name], strict=True):
+            A[row, col] = value
+            A[col, row] = value
+    for i in (*cols["theta"], *cols["phi"]):
+        A[i, i] = hook
+    if chirality:
+        for k, name in enumerate(CH02_COUPLINGS):
+            A[k, k + 3] = A[k + 3, k] = diagonal[name]
+    return A
+
+
 def _place(A: sp.Matrix, n: int, chirality: bool) -> sp.Matrix:
     """Fill the (2n+6) matrix of eq:75 (``chirality=False``) or Eq:ch02."""
     trig = polygon_trig(n)
-    vec = eq75_vector_entries()
-    dvec = eq_ch03b_entries()
-
-    def v(name: str, table=vec) -> list[sp.Expr]:
-        return [_at(table[name], ct, st) for ct, st in trig]
-
-    th = list(range(6, 6 + n))
-    ph = list(range(6 + n, 6 + 2 * n))
-    for k, name in enumerate(("C_D1", "C_D2", "C_D3", "C_R1", "C_R2", "C_R3")):
-        A[k, k] = named(name)
-    # upper rows (the transposes) and the lower block rows, as printed
-    layout = [(0, th, "C_TF1"), (1, th, "C_TF2"), (2, ph, "C_TF3"),
-              (3, ph, "C_RF1"), (4, ph, "C_RF2"), (5, th, "C_RF3")]
-    for row, cols, name in layout:
-        for col, value in zip(cols, v(name), strict=True):
-            A[row, col] = value
-            A[col, row] = value
-    for i in th + ph:
-        A[i, i] = k_F
-    if chirality:
-        for k, name in ((0, "C_C1"), (1, "C_C2"), (2, "C_C3")):
-            A[k, k + 3] = A[k + 3, k] = named(name)
-        # D_TR of Eq:ch02 read as D_RF of Eq:ch03b (and C_TR as C_RF of eq:75)
-        layout = [(0, ph, "D_TF1"), (1, ph, "D_TF2"), (2, th, "D_TF3"),
-                  (3, th, "D_RF1"), (4, th, "D_RF2"), (5, ph, "D_RF3")]
-        for row, cols, name in layout:
-            for col, value in zip(cols, v(name, dvec), strict=True):
-                A[row, col] = value
-                A[col, row] = value
-    return A
+    table = {**eq75_vector_entries(), **eq_ch03b_entries()}
+    vectors = {name: [_at(e, ct, st) for ct, st in trig] for name, e in table.items()}
+    diagonal = {name: named(name) for name in EQ75_DIAGONAL + CH02_COUPLINGS}
+    return place(A, n, diagonal, vectors, k_F, chirality=chirality)
 
 
 def eq75(n: int) -> sp.Matrix:
@@ -332,10 +359,11 @@ def eq81d2c() -> sp.Expr:
     return named("Delta_R") ** -1 * (2 * omega0 * ab(K_F * kf))
 
 
-def eq81d2_determinants() -> sp.Matrix:
+def eq81d2_determinants(*, corrected: bool = False) -> sp.Matrix:
     """:math:`\\Delta_D = C_D'k_F - 2k_F^2`, :math:`\\Delta_R = C_R'k_F - 2(k_T+k_F)^2` (after
-    eq:81d2c)."""
-    return sp.Matrix([Cp_D * k_F - 2 * k_F**2, Cp_R * k_F - 2 * kf**2])
+    eq:81d2c); ``corrected=True``: :math:`\\Delta_D = C_D'k_F - 2k_T^2`, the determinant of
+    the block eq:81d01."""
+    return sp.Matrix([Cp_D * k_F - 2 * (k_T if corrected else k_F) ** 2, Cp_R * k_F - 2 * kf**2])
 
 
 def eq81e1() -> sp.Expr:
@@ -687,3 +715,139 @@ def eqT13b(*, corrected: bool = False) -> sp.Expr:
     if corrected:
         return named("Delta_D") ** -1 * (M0 * ab(Cp_D))
     return named("Delta_D") ** -1 * (-M0 * ab(Cp_D))
+
+
+# ---------------------------------------------------------------------------------
+# The numeric and LaTeX forms, generated from the SymPy forms above
+
+
+def _arg_name(sym: sp.Symbol) -> str:
+    """The keyword a numeric form takes for ``sym``: its name, ``'`` spelt ``p``
+    (``C'_D`` -> ``Cp_D``)."""
+    name = str(sym).replace("'", "p")
+    if not name.isidentifier():
+        raise ValueError(f"no keyword for the symbol {sym}")
+    return name
+
+
+@dataclass(frozen=True, eq=False)
+class Numeric:
+    """A printed form compiled by :func:`sympy.lambdify` (NumPy), see :func:`numeric`.
+
+    Call it with the values of its symbols as keywords (``names``; extra keywords are
+    ignored, so a form can be given every constant at once).  Each part of the form
+    comes back as an array broadcast to the common shape of the arguments it uses (or
+    ``shape``): a scalar part of shape ``shape``, a matrix part of shape
+    ``shape + (rows, cols)``.  A dict form gives a dict, a tuple form a tuple.
+    """
+
+    names: tuple[str, ...]
+    keys: tuple[Any, ...] | None
+    shapes: tuple[tuple[int, int] | None, ...]
+    function: Callable[..., Any]
+
+    def __call__(self, shape: tuple[int, ...] | None = None, **values: Any) -> Any:
+        try:
+            args = [np.asarray(values[n], dtype=float) for n in self.names]
+        except KeyError as exc:
+            raise TypeError(f"missing the value of {exc.args[0]!r}; the form takes "
+                            f"{', '.join(self.names)}") from None
+        if shape is None:
+            shape = np.broadcast_shapes(*(a.shape for a in args))
+        flat = self.function(*args)
+        out, pos = [], 0
+        for part in self.shapes:
+            if part is None:
+                out.append(np.broadcast_to(np.asarray(flat[pos], dtype=float), shape).copy())
+                pos += 1
+                continue
+            rows, cols = part
+            entries = [np.broadcast_to(np.asarray(v, dtype=float), shape)
+                       for v in flat[pos:pos + rows * cols]]
+            pos += rows * cols
+            out.append(np.stack(entries, axis=-1).reshape(*shape, rows, cols))
+        if self.keys is None:
+            return out[0]
+        if isinstance(self.keys[0], int):
+            return tuple(out)
+        return dict(zip(self.keys, out, strict=True))
+
+
+def block_arrays(block: Block, order: tuple[int, ...] | None = None
+                 ) -> tuple[sp.Matrix, sp.Matrix]:
+    """``(M, G)`` of a :class:`~nflag.paper.ledger.symbolic.Block`: its matrix and the
+    right-hand side as a matrix on its angles (in ``order``, indices into
+    ``block.angles``; default their own order)."""
+    angles = block.angles if order is None else tuple(block.angles[i] for i in order)
+    return block.matrix, block.rhs.jacobian(list(angles))
+
+
+#: The forms of :func:`numeric` that are not functions of this module (name -> builder).
+DERIVED: dict[str, Callable[..., Any]] = {
+    # The per-flagellum entries of eq:75 / Eq:ch02 (the summands of eq:76a-eq:76d and
+    # Eq:ch03a, the vector entries after eq:76d and Eq:ch03b), functions of Theta_i.
+    "eq75_entries": lambda: {**eq76_summands(), **eq_ch03a_summands(),
+                             **eq75_vector_entries(), **eq_ch03b_entries()},
+    # eq:90c2 per flagellum as a matrix on (theta_i, phi_i): column i and N + i of b.
+    "eq90c2_rates": lambda: eq90c2_summand().jacobian(list(sp.symbols("theta phi", real=True))),
+}
+
+
+def _build(form: str, options: tuple[tuple[str, Any], ...]) -> Any:
+    opts = dict(options)
+    order = opts.pop("order", None)
+    if form in DERIVED:
+        obj = DERIVED[form](**opts)
+    else:
+        obj = globals()[form](**opts)
+    if isinstance(obj, Block):
+        obj = block_arrays(obj, order)
+    return obj
+
+
+@cache
+def numeric(form: str, **options: Any) -> Numeric:
+    """The printed form ``form`` (a function of this module, or a key of :data:`DERIVED`)
+    as a NumPy function, compiled once per form and options.
+
+    ``options`` are passed to the form (e.g. ``numeric("eqT10a1", sign=-1)``); a
+    :class:`~nflag.paper.ledger.symbolic.Block` gives the tuple ``(M, G)`` of
+    :func:`block_arrays` (``order=`` reorders the angles of ``G``).  The absolute values
+    of the print are evaluated as ``abs``, as printed.
+    """
+    obj = _build(form, tuple(sorted(options.items())))
+    if isinstance(obj, dict):
+        keys, parts = tuple(obj), list(obj.values())
+    elif isinstance(obj, tuple):
+        keys, parts = tuple(range(len(obj))), list(obj)
+    else:
+        keys, parts = None, [obj]
+    flat, shapes = [], []
+    for part in parts:
+        if isinstance(part, sp.MatrixBase):
+            shapes.append(part.shape)
+            flat.extend(part)
+        else:
+            shapes.append(None)
+            flat.append(sp.sympify(part))
+    symbols = sorted(set().union(*(sp.sympify(e).free_symbols for e in flat)), key=str)
+    names = tuple(_arg_name(x) for x in symbols)
+    function = sp.lambdify(symbols, flat, modules="numpy")
+    return Numeric(names, keys, tuple(shapes), function)
+
+
+def latex(form: str, **options: Any) -> str:
+    """The LaTeX of a printed form: :func:`sympy.latex` of it (a dict form gives
+    ``name = value`` lines joined by ``\\\\``; a Block its matrix equation
+    :math:`M x = b`)."""
+    obj = globals()[form](**options) if form not in DERIVED else DERIVED[form](**options)
+    if isinstance(obj, Block):
+        return (f"{sp.latex(obj.matrix)} {sp.latex(sp.Matrix(obj.unknowns))} = "
+                f"{sp.latex(obj.rhs)}")
+    if isinstance(obj, ODE):
+        return (f"\\frac{{d}}{{dt}} {sp.latex(sp.Matrix(obj.variables))} = "
+                f"{sp.latex(obj.matrix)} {sp.latex(sp.Matrix(obj.variables))}")
+    if isinstance(obj, dict):
+        return " \\\\ ".join(f"{sp.latex(named(k)) if k in NAMED else k} = {sp.latex(v)}"
+                             for k, v in obj.items())
+    return sp.latex(obj)
