@@ -1,7 +1,10 @@
 """Named dimensional parameter sets for *E. coli*, each value with its source.
 
-A :class:`Preset` holds SI values (:class:`Value`), each tagged with where it comes
-from and with a status:
+The presets are data, in ``nflag/physical/data/presets.toml`` (:data:`DATA`): each value
+typed once with its unit, status and source, or named by the rule that derives it from
+the values before it (Stokes drag, rod RFT, RFT of the helix; ``_DERIVATIONS``).  A
+:class:`Preset` holds SI values (:class:`Value`), each tagged with where it comes from
+and with a status:
 
 * ``"measured"``: an experimental value from the cited work;
 * ``"estimate"``: a literature or order-of-magnitude estimate (not a direct measurement
@@ -51,9 +54,12 @@ regular-polygon problem only through :math:`C_{D1}, C_{D2}` (eq:96b) next to the
 from __future__ import annotations
 
 import math
+import tomllib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from functools import cache
+from pathlib import Path
+from types import MappingProxyType
 from typing import Any, Literal
 
 import numpy as np
@@ -94,10 +100,6 @@ K_C_REGULARISATION = 1e-12
 
 FLAGELLUM_SYMBOLS = ("k_C", "K_C", "k_T", "K_T", "k_D", "k_F", "K_F")
 
-#: The frequencies printed in the Discussion (Hz), for N = 4.
-PRINTED_FREQUENCIES: Mapping[str, float] = {
-    "nu0T": 0.36, "nu0T3": 0.29, "nu0R": 1.33, "nu0R3": 1.34,
-}
 
 # Which quantity of nflag.physical.units each preset symbol is (for its unit check); symbols not
 # listed are dimensionless.
@@ -108,16 +110,8 @@ _KIND = {
     **{s: s for s in FLAGELLUM_SYMBOLS},
 }
 
-# Short citations, used in the sources below.
-RILEY = "Riley, Das & Lauga, Sci. Rep. (2018)"
-SON = "Son, Guasto & Stocker, Nat. Phys. (2013)"
-LAUGA_POWERS = "Lauga & Powers, Rep. Prog. Phys. (2009)"
-CHATTOPADHYAY = "Chattopadhyay, Moldovan, Yeung & Wu, PNAS (2006)"
-SPAGNOLIE = "Spagnolie & Lauga, Phys. Fluids (2011)"
-TURNER = "Turner, Ryu & Berg, J. Bacteriol. (2000)"
-DARNTON = "Darnton, Turner, Rojevsky & Berg, J. Bacteriol. (2007)"
-LIGHTHILL = "Lighthill, SIAM Rev. (1976)"
-PAPER = "Ishimoto & Lauga, The N-flagella problem"
+#: The presets as data: values, units, statuses, sources and assumptions.
+DATA = Path(__file__).resolve().parent / "data" / "presets.toml"
 
 
 @dataclass(frozen=True)
@@ -289,51 +283,7 @@ class Preset:
 
 
 # --------------------------------------------------------------------------------------
-# The E. coli presets.
-
-_R, _MU, _N = 1e-6, 1e-3, 4
-_L = 10e-6
-_KAPPA = 5e-21
-_K_T_RILEY = -7.0e-16
-_C_PRIME = 0.13
-_GAMMA = 0.7
-_PITCH, _HELIX_RADIUS, _FILAMENT_RADIUS = 2.22e-6, 0.2e-6, 10e-9
-
-_KAPPA_SOURCE = (
-    f"{PAPER}, Discussion: chosen in the range 2.9-8.7e-21 N m estimated from the measured "
-    f"hook bending stiffness and length ({SON}; {RILEY})"
-)
-_K_T_SOURCE = (
-    f"{PAPER}, Discussion: |K_T| ~ 7.0e-16 N s from the propulsive force used by {RILEY}; "
-    "the sign is the paper's convention K_T k_T > 0, so that omega0 > 0 pushes"
-)
-_NONDIM_NOTE = "time unit 1 s, so nondimensional rates are rad/s"
-
-
-def _common() -> list[Value]:
-    """R, mu, L, kappa, body drag and the rod-like transverse constants of Section 3A."""
-    C_D, C_R = stokes_sphere_si(Scales(_R, _MU))
-    C_n = -4.0 * math.pi * _MU * _C_PRIME
-    return [
-        Value("R", _R, "m", "estimate",
-              f"{PAPER}, Discussion: typical E. coli body size ({LAUGA_POWERS}); "
-              "the body is modelled as a sphere"),
-        Value("mu", _MU, "Pa s", "measured", "viscosity of water near room temperature"),
-        Value("L", _L, "m", "estimate",
-              f"{PAPER}, Discussion and Section 3A: typical filament length ({LAUGA_POWERS})"),
-        Value("kappa", _KAPPA, "N m", "estimate", _KAPPA_SOURCE),
-        Value("C_D", C_D, "N s/m", "derived", "Stokes drag of the sphere, -6 pi mu R"),
-        Value("C_R", C_R, "N m s", "derived", "Stokes rotational drag of the sphere, -8 pi mu R^3"),
-        Value("c_prime", _C_PRIME, "1", "estimate",
-              f"{PAPER}, Sections 3A and Discussion: c' ~ 0.13, the helix-averaged (eq:82b) "
-              "slender-rod prefactor c = 1/(ln(2L/d) + 1/2) with d ~ 0.02 R"),
-        Value("C_n", C_n, "Pa s", "derived", "C_n' = -4 pi mu c' (Section 3A)"),
-        Value("k_C", C_n * _L, "N s/m", "derived", "k_C = C_n' L (rod RFT, Section 3A)"),
-        Value("k_T", C_n * _L**2 / 2.0, "N s", "derived",
-              "k_T = C_n' L^2 / 2 (rod RFT, Section 3A)"),
-        Value("k_F", C_n * _L**3 / 3.0, "N m s", "derived",
-              "k_F = C_n' L^3 / 3 (rod RFT, Section 3A)"),
-    ]
+# The presets: read from DATA; the derived values computed by the rules below.
 
 
 def rft_trace_identity(flagellum: FlagellumConstants) -> float:
@@ -347,184 +297,139 @@ def rft_trace_identity(flagellum: FlagellumConstants) -> float:
     return 2.0 * flagellum.k_D + flagellum.K_T
 
 
-def _helix_angle() -> float:
-    return math.atan(2.0 * math.pi * _HELIX_RADIUS / _PITCH)
+def _scales(v: Mapping[str, float]) -> Scales:
+    return Scales(v["R"], v["mu"])
 
 
-def _geometry() -> list[Value]:
-    return [
-        Value("pitch", _PITCH, "m", "measured",
-              f"normal E. coli filament: pitch ~ 2.22 um ({TURNER}; {DARNTON})"),
-        Value("helix_radius", _HELIX_RADIUS, "m", "measured",
-              f"normal E. coli filament: helix diameter ~ 0.4 um ({TURNER}; {DARNTON})"),
-        Value("helix_angle", _helix_angle(), "1", "derived",
-              "Psi = arctan(2 pi a / pitch) in radians (~29.5 deg; the paper uses ~30 deg, "
-              f"{SPAGNOLIE})"),
-    ]
+def _stokes(v: Mapping[str, float], symbol: str) -> float:
+    C_D, C_R = stokes_sphere_si(_scales(v))
+    return {"C_D": C_D, "C_R": C_R}[symbol]
 
 
-@cache
-def _ecoli_paper() -> Preset:
-    values = _common()
-    values += [
-        Value("K_C", 0.0, "N s/m", "assumption",
-              "K_C = 0: no axial (tangential) drag. Not stated in the paper, but its printed "
-              "nu0T ~ 0.36 Hz needs it: C_D1 = C_D + (N/2)(K_C + k_C) (eq:96b)"),
-        Value("K_T", _K_T_RILEY, "N s", "estimate", _K_T_SOURCE),
-        Value("k_D", 0.0, "N s", "assumption",
-              "k_D = 0: achiral (rod-like) flagellum, Sections 3-4"),
-        Value("K_F", 0.0, "N m s", "assumption",
-              f"K_F = 0: active rod with no axial rotational drag (Section 3A, {RILEY})"),
-    ]
-    return Preset(
-        name="ecoli-paper",
-        description=(
-            "The paper's Discussion estimate for E. coli with N = 4 rod-like active flagella; "
-            "reproduces the printed critical frequencies 0.36, 0.29, 1.33, 1.34 Hz"
-        ),
-        N=_N,
-        values=tuple(values),
-        assumptions=(
-            "spherical body of radius R with Stokes drag C_D = -6 pi mu R, C_R = -8 pi mu R^3",
-            "rod-like RFT of Section 3A for the transverse constants, with the helix-averaged "
-            "c' = 0.13 of eq:82b in place of c",
-            "K_C = 0 (no axial drag): unstated in the paper, required by its numbers; the "
-            f"engine receives K_C = -{K_C_REGULARISATION:g} |k_C| (relative effect < 1e-12)",
-            "K_F = 0 and k_D = 0 (active rod, no chirality), as in Sections 3-4",
-            "critical rates from the paper's closed forms eq:153a, eq:153b (model='paper')",
-            _NONDIM_NOTE,
-        ),
-        printed=dict(PRINTED_FREQUENCIES),
-    )
+def _rod(v: Mapping[str, float], symbol: str) -> float:
+    """Rod-like RFT of Section 3A with the helix-averaged prefactor c' (eq:82b)."""
+    C_n = -4.0 * math.pi * v["mu"] * v["c_prime"]
+    L = v["L"]
+    return {"C_n": C_n, "k_C": C_n * L, "k_T": C_n * L**2 / 2.0,
+            "k_F": C_n * L**3 / 3.0}[symbol]
 
 
-def _paper_filament_drag() -> DragCoefficients:
+def _helix_angle(v: Mapping[str, float], symbol: str) -> float:
+    return math.atan(2.0 * math.pi * v["helix_radius"] / v["pitch"])
+
+
+def _line(v: Mapping[str, float]):
+    R = v["R"]
+    return helix(v["L"] / R, v["pitch"] / R, v["helix_radius"] / R, handedness=-1)
+
+
+def _paper_filament_drag(v: Mapping[str, float]) -> DragCoefficients:
     """Filament coefficients whose helix-averaged normal drag is the paper's c' (eq:82b).
 
     :math:`C_n = C_n'/[1 - \\tfrac12(1-\\gamma)\\sin^2\\Psi]`, :math:`C_t = \\gamma C_n`, in
     nondimensional units (:math:`\\mu = 1`).
     """
-    Cn_prime = -4.0 * math.pi * _C_PRIME
-    Cn = Cn_prime / (1.0 - 0.5 * (1.0 - _GAMMA) * math.sin(_helix_angle()) ** 2)
-    return DragCoefficients(C_n=Cn, C_t=_GAMMA * Cn, source="paper c'=0.13, gamma=0.7 (eq:82b)")
+    Cn_prime = -4.0 * math.pi * v["c_prime"]
+    gamma = v["gamma"]
+    Cn = Cn_prime / (1.0 - 0.5 * (1.0 - gamma) * math.sin(v["helix_angle"]) ** 2)
+    return DragCoefficients(C_n=Cn, C_t=gamma * Cn,
+                            source=f"paper c'={v['c_prime']:g}, gamma={gamma:g} (eq:82b)")
+
+
+def _rft_paper_drag(v: Mapping[str, float], symbol: str) -> float:
+    rft = flagellum_constants(_line(v), _paper_filament_drag(v))
+    return to_si(symbol, getattr(rft, symbol), _scales(v))
+
+
+def _lighthill_drag(v: Mapping[str, float]) -> DragCoefficients:
+    R = v["R"]
+    return DragCoefficients.lighthill(v["pitch"] / R, v["filament_radius"] / R, v["helix_angle"])
+
+
+def _lighthill(v: Mapping[str, float], symbol: str) -> float:
+    drag = _lighthill_drag(v)
+    return to_si(symbol, {"C_n": drag.C_n, "C_t": drag.C_t}[symbol], _scales(v))
 
 
 @cache
-def _ecoli_complete() -> Preset:
-    scales = Scales(_R, _MU)
-    values = _common()
-    k_C = next(v.value for v in values if v.symbol == "k_C")
-    drag = _paper_filament_drag()
-    line = helix(_L / _R, _PITCH / _R, _HELIX_RADIUS / _R, handedness=-1)
-    rft = flagellum_constants(line, drag)
-    values += _geometry()
-    values += [
-        Value("gamma", _GAMMA, "1", "estimate",
-              f"C_t/C_n ~ 0.7 ({CHATTOPADHYAY}, as cited in Section 3A)"),
-        Value("K_C", _GAMMA * k_C, "N s/m", "derived",
-              "K_C = gamma C_n' L: rod RFT tangential drag C_t L with C_t = gamma C_n'"),
-        Value("K_T", _K_T_RILEY, "N s", "estimate", _K_T_SOURCE),
-        Value("k_D", -0.5 * _K_T_RILEY, "N s", "derived",
-              "k_D = -K_T/2: RFT makes K_TF traceless, 2 k_D + K_T = 0 (rft_trace_identity)"),
-        Value("K_F", to_si("K_F", rft.K_F, scales), "N m s", "derived",
-              "K_F from RFT of a left-handed helix of arc length L, pitch and helix radius "
-              "above (nflag.model.rft.helix, rotation-averaged), with filament coefficients "
-              "C_n = C_n'/[1 - (1-gamma) sin^2(Psi)/2], C_t = gamma C_n (eq:82b inverted)"),
-    ]
-    return Preset(
-        name="ecoli-complete",
-        description=(
-            "The ecoli-paper cell with the physics complete: axial drag K_C = gamma C_n' L, "
-            "helix axial rotational drag K_F from RFT, chirality k_D = -K_T/2 from RFT"
-        ),
-        N=_N,
-        values=tuple(values),
-        assumptions=(
-            "spherical body of radius R with Stokes drag C_D = -6 pi mu R, C_R = -8 pi mu R^3",
-            "rod-like RFT of Section 3A for k_C, k_T, k_F with c' = 0.13, as in ecoli-paper "
-            "(a helix of arc length L has axial extent L cos(Psi), which this neglects)",
-            "K_C = gamma C_n' L with gamma = 0.7 (rod RFT; a helix's own axial drag, "
-            "L (C_t cos^2 Psi + C_n sin^2 Psi), is about 15% larger)",
-            "K_T = -7.0e-16 N s kept from the paper (Riley et al.), not from RFT",
-            "k_D = -K_T/2, an exact identity of RFT (trace of K_TF vanishes)",
-            "K_F from RFT of the normal (left-handed) E. coli helix, averaged over the spin "
-            "phase (Section 2B); the helix starts one helix radius off its axis (the radial "
-            "link to the motor is not modelled)",
-            _NONDIM_NOTE,
-        ),
-    )
+def _rft_lighthill_constants(key: tuple[tuple[str, float], ...]) -> FlagellumConstants:
+    v = dict(key)
+    return flagellum_constants(_line(v), _lighthill_drag(v))
 
 
-@cache
-def _ecoli_rft() -> Preset:
-    scales = Scales(_R, _MU)
-    C_D, C_R = stokes_sphere_si(scales)
-    drag = DragCoefficients.lighthill(_PITCH / _R, _FILAMENT_RADIUS / _R, _helix_angle())
-    line = helix(_L / _R, _PITCH / _R, _HELIX_RADIUS / _R, handedness=-1)
-    rft = flagellum_constants(line, drag)
-    how = ("RFT of a left-handed helix (nflag.model.rft.helix, rotation-averaged, eq:m04, eq:20) "
-           "with Lighthill's coefficients")
-    values = [
-        Value("R", _R, "m", "estimate",
-              f"{PAPER}, Discussion: typical E. coli body size ({LAUGA_POWERS})"),
-        Value("mu", _MU, "Pa s", "measured", "viscosity of water near room temperature"),
-        Value("L", _L, "m", "estimate",
-              f"{PAPER}, Discussion: typical filament length ({LAUGA_POWERS}); arc length"),
-        Value("kappa", _KAPPA, "N m", "estimate", _KAPPA_SOURCE),
-        Value("C_D", C_D, "N s/m", "derived", "Stokes drag of the sphere, -6 pi mu R"),
-        Value("C_R", C_R, "N m s", "derived", "Stokes rotational drag of the sphere, -8 pi mu R^3"),
-        *_geometry(),
-        Value("filament_radius", _FILAMENT_RADIUS, "m", "estimate",
-              "commonly quoted filament radius ~ 10 nm (diameter ~ 20 nm); the paper's "
-              "d ~ 0.02 R of Section 3A is twice this"),
-        Value("C_n", to_si("C_n", drag.C_n, scales), "Pa s", "derived",
-              f"C_n = -4 pi mu / [ln(2q/a) + 1/2], q = 0.09 pitch / cos(Psi) ({LIGHTHILL})"),
-        Value("C_t", to_si("C_t", drag.C_t, scales), "Pa s", "derived",
-              f"C_t = -2 pi mu / ln(2q/a) ({LIGHTHILL})"),
-        *(Value(n, to_si(n, getattr(rft, n), scales),
-                {"k_C": "N s/m", "K_C": "N s/m", "k_T": "N s", "K_T": "N s", "k_D": "N s",
-                 "k_F": "N m s", "K_F": "N m s"}[n], "derived", f"{n}: {how}")
-          for n in FLAGELLUM_SYMBOLS),
-    ]
-    return Preset(
-        name="ecoli-rft",
-        description=(
-            "Every flagellum constant, K_T included, from RFT of the normal E. coli helix "
-            "with Lighthill's coefficients; no measured propulsion enters"
-        ),
-        N=_N,
-        values=tuple(values),
-        assumptions=(
-            "spherical body of radius R with Stokes drag C_D = -6 pi mu R, C_R = -8 pi mu R^3",
-            "a rigid left-handed helix (normal form) of arc length 10 um, pitch 2.22 um, "
-            "helix radius 0.2 um, filament radius 10 nm; local RFT with Lighthill's "
-            "coefficients (no hydrodynamic interactions between flagella or with the body)",
-            "tensors averaged over the spin phase (Section 2B); the helix starts one helix "
-            "radius off its axis (the radial link to the motor is not modelled)",
-            "K_T from RFT (about 1.5 times the 7.0e-16 N s the paper takes from Riley et al.)",
-            _NONDIM_NOTE,
-        ),
-    )
+def _rft_lighthill(v: Mapping[str, float], symbol: str) -> float:
+    rft = _rft_lighthill_constants(tuple(sorted(v.items())))
+    return to_si(symbol, getattr(rft, symbol), _scales(v))
 
 
-_REGISTRY: Mapping[str, Callable[[], Preset]] = {
-    "ecoli-paper": _ecoli_paper,
-    "ecoli-complete": _ecoli_complete,
-    "ecoli-rft": _ecoli_rft,
+#: How each ``derive`` rule of DATA computes a value from the values listed before it.
+_DERIVATIONS: Mapping[str, Callable[[Mapping[str, float], str], float]] = {
+    "stokes": _stokes,                    # -6 pi mu R, -8 pi mu R^3
+    "rod": _rod,                          # Section 3A
+    "helix_angle": _helix_angle,          # Psi = arctan(2 pi a / pitch)
+    "gamma_k_C": lambda v, s: v["gamma"] * v["k_C"],   # K_C = gamma C_n' L
+    "rft_trace": lambda v, s: -0.5 * v["K_T"],         # k_D = -K_T/2 (rft_trace_identity)
+    "rft_paper_drag": _rft_paper_drag,    # RFT of the helix with the paper's c', gamma
+    "lighthill": _lighthill,              # Lighthill's coefficients
+    "rft_lighthill": _rft_lighthill,      # RFT of the helix with Lighthill's coefficients
 }
+
+
+@cache
+def _data() -> dict[str, Any]:
+    try:
+        return tomllib.loads(DATA.read_text(encoding="utf-8"))
+    except (OSError, tomllib.TOMLDecodeError) as exc:
+        raise ParameterError(f"cannot read the presets file {DATA}: {exc}") from None
+
+
+def _text(template: str) -> str:
+    data = _data()
+    words = {**data["sources"], "K_C_REGULARISATION": f"{K_C_REGULARISATION:g}"}
+    words.update({k: v.format(**words) for k, v in data["texts"].items()})
+    return template.format(**words)
+
+
+def _build(entry: Mapping[str, Any]) -> Preset:
+    known: dict[str, float] = {}
+    values = []
+    for item in entry["values"]:
+        symbol = item["symbol"]
+        if "derive" in item:
+            rule = _DERIVATIONS.get(item["derive"])
+            if rule is None:
+                raise ParameterError(f"preset {entry['name']}: {symbol} has an unknown rule "
+                                     f"{item['derive']!r}; known: {', '.join(_DERIVATIONS)}")
+            value = rule(known, symbol)
+        else:
+            value = item["value"]
+        known[symbol] = float(value)
+        values.append(Value(symbol, float(value), item["unit"], item["status"],
+                            _text(item["source"])))
+    return Preset(name=entry["name"], description=entry["description"], N=entry["N"],
+                  values=tuple(values),
+                  assumptions=tuple(_text(a) for a in entry["assumptions"]),
+                  printed=dict(entry.get("printed", {})))
+
+
+@cache
+def _registry() -> dict[str, Preset]:
+    return {entry["name"]: _build(entry) for entry in _data()["preset"]}
 
 
 def names() -> tuple[str, ...]:
     """The preset names, in the order they are listed."""
-    return tuple(_REGISTRY)
+    return tuple(entry["name"] for entry in _data()["preset"])
 
 
 def get(name: str) -> Preset:
     """The preset called ``name``; raises :class:`ParameterError` naming the choices."""
-    try:
-        return _REGISTRY[name]()
-    except KeyError:
-        raise ParameterError(
-            f"unknown preset {name!r}; choose one of {', '.join(_REGISTRY)}"
-        ) from None
+    if name not in names():
+        raise ParameterError(f"unknown preset {name!r}; choose one of {', '.join(names())}")
+    return _registry()[name]
 
+
+
+#: The frequencies printed in the Discussion (Hz), for N = 4 (the ``ecoli-paper`` preset).
+PRINTED_FREQUENCIES: Mapping[str, float] = MappingProxyType(
+    dict(next(e for e in _data()["preset"] if e["name"] == "ecoli-paper")["printed"]))
