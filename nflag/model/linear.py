@@ -268,7 +268,7 @@ def printed_matrix(
     # (eq:75, Eq:ch02), compiled once; imported here as the ledger costs ~1 s to import.
     from nflag.paper.ledger import printed
 
-    e = printed.numeric("eq75_entries")(Theta_i=polygon_angles(N), **f.as_dict())
+    e = printed.numeric("eq75_entries")((N,), Theta_i=polygon_angles(N), **f.as_dict())
     CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
     CR = np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))
     rigid = dict(zip(printed.EQ75_DIAGONAL, (*CD, *CR), strict=True))
@@ -289,7 +289,7 @@ def printed_rhs(N: int, flagellum: FlagellumConstants, kappa: float, omega0: flo
     form = printed.numeric("eq90c2_rates")
     with np.errstate(over="ignore", invalid="ignore"):
         # (N, 8, 2): flagellum i's share of b as a matrix on (theta_i, phi_i).
-        b = form(Theta_i=polygon_angles(N), omega_0=omega0, kappa=kappa,
+        b = form((N,), Theta_i=polygon_angles(N), omega_0=omega0, kappa=kappa,
                  **flagellum.as_dict())
         B = np.zeros((2 * N + 6, 2 * N))
         i = np.arange(N)

@@ -208,6 +208,15 @@ def reverse_phi(p: Pair, name: str) -> Pair:
     return Pair(M=D @ p.M @ D, R=D @ p.R @ E, leak=p.leak)
 
 
+def _printed():
+    """The printed forms (:mod:`nflag.paper.ledger.printed`), the source of
+    :func:`printed_pairs` and :func:`printed_reduced`; imported on first use (the ledger
+    costs about a second to import)."""
+    from nflag.paper.ledger import printed
+
+    return printed
+
+
 def _coefficients(N: int, f: FlagellumConstants, kappa: float, omega0: float,
                   body: BodyDrag | None) -> dict[str, float]:
     """The coefficients of the printed pairs: the one place their inputs are checked."""
@@ -250,25 +259,18 @@ def printed_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
     ``N = 3`` gives the Section 4A forms; pass ``N`` > 3 for the general ones.
     """
     c = _coefficients(N, f, kappa, omega0, body)
-    kT, kF, kf, wT, wF, k = c["kT"], c["kF"], c["kf"], c["wT"], c["wF"], c["kappa"]
-    if N == 3:
-        s = np.sqrt(3.0)
-        out = {
-            "Tx": ([[c["C_D1"], -s / 2 * kT], [-s * kT, kF]], [[s / 2 * wT, 0.0], [k, 0.0]]),
-            "Rx": ([[c["C_R1"], -s / 2 * kf], [-s * kf, kF]],
-                   [[s / 2 * wF, -s / 2 * wT], [0.0, k]]),
-            "Tz": ([[c["C_D3"], -kT], [-kT, kF]], [[0.0, -wT], [0.0, k]]),
-            "Rz": ([[c["C_R3"], kf], [3 * kf, kF]], [[wT, -wF], [k, 0.0]]),
-        }
-    else:
-        S = N / 2
-        out = {
-            "Tx": ([[c["C_D1"], -kT], [-S * kT, kF]], [[wT, 0.0], [k, 0.0]]),
-            "Rx": ([[c["C_R1"], kf], [S * kf, kF]], [[wF, -wT], [0.0, k]]),
-            "Tz": ([[c["C_D3"], -kT], [-N * kT, kF]], [[0.0, wT], [0.0, k]]),
-            "Rz": ([[c["C_R3"], kf], [N * kf, kF]], [[-wT, wF], [k, 0.0]]),
-        }
-    return {n: Pair(np.array(M), np.array(R), 0.0) for n, (M, R) in out.items()}
+    printed = _printed()
+    values = dict(f.as_dict(), **c, N=N, omega_0=omega0)
+    out = {}
+    # pair_labels(N), also for N = 2 (the general forms at N = 2, as before).
+    labels = pair_labels(3) if N == 3 else pair_labels(4)
+    for name, label in labels.items():
+        # Columns (theta~_k, phi~_k): the angles of the pair's index k.
+        k = PAIRS[name][2]
+        angles = tuple(printed.angle_symbol(g, k, tilde=True) for g in ("theta", "phi"))
+        M, R = printed.numeric(label.replace(":", ""), angles=angles)(**values)
+        out[name] = Pair(M, R, 0.0)
+    return out
 
 
 def verified_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
@@ -324,22 +326,8 @@ def printed_reduced(N: int, f: FlagellumConstants, kappa: float, omega0: float,
     N = require_integer("N", N, 3)
     f = require_flagellum(f, "f")
     c = _coefficients(N, f, kappa, omega0, body)
-    S = N / 2
-    kT, kF, kf, KT, KF = c["kT"], c["kF"], c["kf"], f.K_T, f.K_F
-    D_T = c["C_D1"] * kF - S * kT**2
-    D_R3 = c["C_R1"] * kF - S * kf**2
-    D_T3 = c["C_D3"] * kF - N * kT**2
-    D_R = c["C_R3"] * kF - N * kf**2
-    w, k = omega0, c["kappa"]
-    A_T = (S * abs(KT * kT) * w - abs(c["C_D1"]) * k) / D_T
-    A_R3 = (S * abs(KT * kf) * w - abs(c["C_R1"]) * k) / D_R3
-    A_TR3 = S * abs(KF * kf) * w / D_R3
-    A_T3 = (N * abs(KT * kT) * w - abs(c["C_D3"]) * k) / D_T3
-    C_z = c["C_R1"] if literal else c["C_R3"]
-    A_R = (N * abs(KT * kf) * w - abs(C_z) * k) / D_R
-    A_RT3 = N * abs(KF * kf) * w / D_R
-    return {"x": np.array([[A_T, 0.0], [A_TR3, A_R3]]),
-            "z": np.array([[A_T3, 0.0], [-A_RT3, A_R]])}
+    values = dict(f.as_dict(), **c, N=N, omega_0=omega0)
+    return _printed().numeric("sec4_reduced", literal=literal)(**values)
 
 
 def block_modes(A: np.ndarray, G: np.ndarray, J: np.ndarray | None = None

@@ -347,14 +347,22 @@ def critical_torque(
     return float(sign * m_star), top(sign * m_star)
 
 
+def _ledger_printed():
+    """The printed forms (:mod:`nflag.paper.ledger.printed`), the source of the numeric
+    forms of Appendix B below; imported on first use (the ledger costs about a second)."""
+    from nflag.paper.ledger import printed
+
+    return printed
+
+
 def _primes(f: Mapping[str, np.ndarray], body: BodyDrag | None) -> dict[str, np.ndarray]:
     d = drag_sums(2, f, body)
-    kT, kF = f["k_T"], f["k_F"]
-    kf = kT + kF
     CDp = d["C_D3"]  # C_D + 2 k_C (the z and y entries coincide for N = 2)
     CRp = d["C_R3"]  # C_R + 2(k_C + 2k_T + k_F)
-    return {"CDp": CDp, "CRp": CRp, "Delta_D": CDp * kF - 2 * kT**2,
-            "Delta_R": CRp * kF - 2 * kf**2}
+    # Delta_D = C'_D k_F - 2k_T^2 (the determinant of eq:81d01), Delta_R = C'_R k_F - 2(k_T+k_F)^2.
+    det = _ledger_printed().numeric("eq81d2_determinants", corrected=True)(
+        Cp_D=CDp, Cp_R=CRp, **f)
+    return {"CDp": CDp, "CRp": CRp, "Delta_D": det[..., 0, 0], "Delta_R": det[..., 1, 0]}
 
 
 def appendix_b_systems(
@@ -382,28 +390,21 @@ def appendix_b_systems(
     M0 = require_real("M0", M0)
     require_broadcast(kappa=kappa, M0=M0, **f)
     w = M0 / np.abs(f["K_F"])  # eq:T09
-    kT, kF, KT, KF = f["k_T"], f["k_F"], f["K_T"], f["K_F"]
-    kf = kT + kF
-    s = 1.0 if printed else -1.0  # sign of the motor terms as printed in eq:T10
     shape = np.broadcast(kappa, M0, *f.values()).shape
-
-    def mat(rows):
-        return np.stack([np.stack([np.broadcast_to(e, shape) for e in r], -1) for r in rows], -2)
-
-    z = np.zeros(shape)
-    trans = mat([[p["CDp"], kT], [2 * kT, kF]])
-    rot_z = mat([[p["CRp"], kf], [2 * kf, kF]])
-    rot_y = mat([[p["CRp"], -kf], [-2 * kf, kF]])
-    if printed:
-        torque_row_a2 = [-w * KF, -w * KT]  # -w K_T phi+ - w K_F theta+ (as printed)
-    else:
-        torque_row_a2 = [-w * KT, -w * KF]  # eq:81d04
-    return {
-        "T10a1": (trans, mat([[z, -w * KT], [s * M0, kappa + z]])),
-        "T10a2": (rot_z, mat([torque_row_a2, [kappa + z, -s * M0]])),
-        "T10b1": (trans, mat([[-w * KT, z], [kappa + z, -s * M0]])),
-        "T10b2": (rot_y, mat([[-w * KF, w * KT], [s * M0, kappa + z]])),
+    values = dict(f, Cp_D=p["CDp"], Cp_R=p["CRp"], kappa=kappa, M_0=M0, omega_0=w)
+    # The printed forms (printed=True), or as the balance gives them: the motor terms with
+    # the opposite sign and, in eq:T10a2, the propulsion of eq:81d04.  The right-hand
+    # sides act on (theta, phi) of the pair: the printed blocks list (phi, theta) for
+    # eq:T10a1 and eq:T10b2.
+    forms = {
+        "T10a1": ("eqT10a1", {"sign": 1 if printed else -1}, (1, 0)),
+        "T10a2": ("eqT10a2", {"printed": printed}, (0, 1)),
+        "T10b1": ("eqT10b1", {"sign": -1 if printed else 1}, (0, 1)),
+        "T10b2": ("eqT10b2", {"sign": 1 if printed else -1}, (1, 0)),
     }
+    numeric = _ledger_printed().numeric
+    return {key: numeric(form, order=order, **opts)(shape, **values)
+            for key, (form, opts, order) in forms.items()}
 
 
 def appendix_b_matrix(
@@ -433,20 +434,10 @@ def appendix_b_matrix(
 
 
 def _appendix_b_matrix(f, p, kappa, M0, printed):
-    w = M0 / np.abs(f["K_F"])
-    kT, kF, KT, KF = f["k_T"], f["k_F"], f["K_T"], f["K_F"]
-    kf = kT + kF
-    DD, DR, CDp, CRp = p["Delta_D"], p["Delta_R"], p["CDp"], p["CRp"]
-    if printed:
-        A_T = (2 * w * np.abs(KT * kT) - kappa * np.abs(CDp)) / DD
-        A_R = (2 * w * np.abs(KT * kf) - kappa * np.abs(CRp)) / DR
-        A_RT = (2 * w * np.abs(KT * kf) + M0 * np.abs(CDp)) / DR
-        A_TR = -M0 * np.abs(CDp) / DD
-    else:
-        A_T = (2 * w * KT * kT + kappa * CDp) / DD
-        A_R = (2 * w * KT * kf + kappa * CRp) / DR
-        A_RT = (2 * w * KF * kf + M0 * CRp) / DR
-        A_TR = -M0 * CDp / DD
+    values = dict(f, Cp_D=p["CDp"], Cp_R=p["CRp"], Delta_D=p["Delta_D"], Delta_R=p["Delta_R"],
+                  kappa=kappa, M_0=M0, omega_0=M0 / np.abs(f["K_F"]))
+    out = _ledger_printed().numeric("eqT11b_entries", printed=printed)(**values)
+    A_T, A_R, A_RT, A_TR = out["A_T"], out["A_R"], out["A_RT"], out["A_TR"]
     shape = np.broadcast(A_T, A_R, A_RT, A_TR).shape
     matrix = np.stack([np.stack([np.broadcast_to(A_R, shape), np.broadcast_to(A_RT, shape)], -1),
                        np.stack([np.broadcast_to(A_TR, shape), np.broadcast_to(A_T, shape)], -1)], -2)

@@ -70,6 +70,7 @@ __all__ = [
     "named",
     "numeric",
     "place",
+    "signed",
 ]
 
 #: :math:`\Theta_i` of a generic flagellum.
@@ -736,14 +737,15 @@ class Numeric:
 
     Call it with the values of its symbols as keywords (``names``; extra keywords are
     ignored, so a form can be given every constant at once).  Each part of the form
-    comes back as an array broadcast to the common shape of the arguments it uses (or
-    ``shape``): a scalar part of shape ``shape``, a matrix part of shape
+    comes back as an array broadcast to the common shape of the arguments that part
+    uses (or to ``shape``): a scalar part of that shape, a matrix part of shape
     ``shape + (rows, cols)``.  A dict form gives a dict, a tuple form a tuple.
     """
 
     names: tuple[str, ...]
     keys: tuple[Any, ...] | None
     shapes: tuple[tuple[int, int] | None, ...]
+    uses: tuple[tuple[int, ...], ...]
     function: Callable[..., Any]
 
     def __call__(self, shape: tuple[int, ...] | None = None, **values: Any) -> Any:
@@ -752,20 +754,19 @@ class Numeric:
         except KeyError as exc:
             raise TypeError(f"missing the value of {exc.args[0]!r}; the form takes "
                             f"{', '.join(self.names)}") from None
-        if shape is None:
-            shape = np.broadcast_shapes(*(a.shape for a in args))
         flat = self.function(*args)
         out, pos = [], 0
-        for part in self.shapes:
+        for part, uses in zip(self.shapes, self.uses, strict=True):
+            where = shape if shape is not None else np.broadcast_shapes(
+                *(args[i].shape for i in uses))
+            size = 1 if part is None else part[0] * part[1]
+            entries = [np.broadcast_to(np.asarray(v, dtype=float), where)
+                       for v in flat[pos:pos + size]]
+            pos += size
             if part is None:
-                out.append(np.broadcast_to(np.asarray(flat[pos], dtype=float), shape).copy())
-                pos += 1
-                continue
-            rows, cols = part
-            entries = [np.broadcast_to(np.asarray(v, dtype=float), shape)
-                       for v in flat[pos:pos + rows * cols]]
-            pos += rows * cols
-            out.append(np.stack(entries, axis=-1).reshape(*shape, rows, cols))
+                out.append(entries[0].copy())
+            else:
+                out.append(np.stack(entries, axis=-1).reshape(*where, *part))
         if self.keys is None:
             return out[0]
         if isinstance(self.keys[0], int):
@@ -773,13 +774,26 @@ class Numeric:
         return dict(zip(self.keys, out, strict=True))
 
 
-def block_arrays(block: Block, order: tuple[int, ...] | None = None
-                 ) -> tuple[sp.Matrix, sp.Matrix]:
+def block_arrays(block: Block, order: tuple[int, ...] | None = None,
+                 angles: tuple[sp.Symbol, ...] | None = None) -> tuple[sp.Matrix, sp.Matrix]:
     """``(M, G)`` of a :class:`~nflag.paper.ledger.symbolic.Block`: its matrix and the
     right-hand side as a matrix on its angles (in ``order``, indices into
-    ``block.angles``; default their own order)."""
-    angles = block.angles if order is None else tuple(block.angles[i] for i in order)
+    ``block.angles``; default their own order), or on ``angles`` if given."""
+    if angles is None:
+        angles = block.angles if order is None else tuple(block.angles[i] for i in order)
     return block.matrix, block.rhs.jacobian(list(angles))
+
+
+def signed(expr: Any) -> Any:
+    """``expr`` with its :math:`|x|` evaluated under the sign convention of eq:90a1 (every
+    constant negative, so :math:`|K_Tk_T| = K_Tk_T`); the primed drags
+    :math:`C'_D, C'_R` are sums of such constants and are negative too.
+
+    The numeric forms that are "what the balance gives" for the paper's signs use this.
+    """
+    neg = {Cp_D: sp.Symbol(str(Cp_D), negative=True), Cp_R: sp.Symbol(str(Cp_R), negative=True)}
+    back = {v: k for k, v in neg.items()}
+    return sp.sympify(expr).xreplace(neg).doit().xreplace(back)
 
 
 #: The forms of :func:`numeric` that are not functions of this module (name -> builder).
@@ -793,15 +807,42 @@ DERIVED: dict[str, Callable[..., Any]] = {
 }
 
 
+def _sec4_reduced(*, literal: bool = False) -> dict[str, sp.Matrix]:
+    """eq:131a (``"x"``) and eq:133 (``"z"``) with the coefficients typed after them, for
+    any N (:math:`S = N/2`), the determinants substituted.  The diagonal entry
+    :math:`A_R` of eq:133 is the closed form eq:152d (with :math:`|C_{R3}|`); with
+    ``literal=True`` it is the expression typed after eq:133 (with :math:`|C_{R1}|`)."""
+    ip, nr = in_plane_rates(N / 2), normal_rates(N)
+    dets = {named(k): v for k, v in {**ip, **nr}.items() if k.startswith("Delta")}
+    rates = {named(k): v.xreplace(dets) for k, v in {**ip, **nr}.items()
+             if not k.startswith("Delta")}
+    if not literal:
+        rates[named("A_R")] = eq152d().xreplace(dets)
+    return {"x": in_plane_ode(1).matrix.xreplace(rates), "z": normal_ode().matrix.xreplace(rates)}
+
+
+DERIVED["sec4_reduced"] = _sec4_reduced
+
+
+def _eqT11b_entries(*, printed: bool = True) -> dict[str, sp.Expr]:
+    """The entries of eq:T11b: eq:T12a-eq:T13b as printed (``printed=True``), or their
+    corrected forms (:func:`eqT13a`, :func:`eqT13b` with ``corrected=True``) evaluated
+    under the sign convention (:func:`signed`), which is what the balance gives."""
+    if printed:
+        return {"A_R": eq81d2b(), "A_RT": eqT13a(), "A_TR": eqT13b(), "A_T": eq81d2a()}
+    return {"A_R": signed(eq81d2b()), "A_RT": signed(eqT13a(corrected=True)),
+            "A_TR": signed(eqT13b(corrected=True)), "A_T": signed(eq81d2a())}
+
+
+DERIVED["eqT11b_entries"] = _eqT11b_entries
+
+
 def _build(form: str, options: tuple[tuple[str, Any], ...]) -> Any:
     opts = dict(options)
-    order = opts.pop("order", None)
-    if form in DERIVED:
-        obj = DERIVED[form](**opts)
-    else:
-        obj = globals()[form](**opts)
+    order, angles = opts.pop("order", None), opts.pop("angles", None)
+    obj = DERIVED[form](**opts) if form in DERIVED else globals()[form](**opts)
     if isinstance(obj, Block):
-        obj = block_arrays(obj, order)
+        obj = block_arrays(obj, order, angles)
     return obj
 
 
@@ -812,8 +853,8 @@ def numeric(form: str, **options: Any) -> Numeric:
 
     ``options`` are passed to the form (e.g. ``numeric("eqT10a1", sign=-1)``); a
     :class:`~nflag.paper.ledger.symbolic.Block` gives the tuple ``(M, G)`` of
-    :func:`block_arrays` (``order=`` reorders the angles of ``G``).  The absolute values
-    of the print are evaluated as ``abs``, as printed.
+    :func:`block_arrays` (``order=`` or ``angles=`` choose the columns of ``G``).  The
+    absolute values of the print are evaluated as ``abs``, as printed.
     """
     obj = _build(form, tuple(sorted(options.items())))
     if isinstance(obj, dict):
@@ -822,18 +863,16 @@ def numeric(form: str, **options: Any) -> Numeric:
         keys, parts = tuple(range(len(obj))), list(obj)
     else:
         keys, parts = None, [obj]
-    flat, shapes = [], []
+    parts = [p if isinstance(p, sp.MatrixBase) else sp.sympify(p) for p in parts]
+    symbols = sorted(set().union(*(p.free_symbols for p in parts)), key=str)
+    flat, shapes, uses = [], [], []
     for part in parts:
-        if isinstance(part, sp.MatrixBase):
-            shapes.append(part.shape)
-            flat.extend(part)
-        else:
-            shapes.append(None)
-            flat.append(sp.sympify(part))
-    symbols = sorted(set().union(*(sp.sympify(e).free_symbols for e in flat)), key=str)
+        shapes.append(part.shape if isinstance(part, sp.MatrixBase) else None)
+        flat.extend(part if isinstance(part, sp.MatrixBase) else [part])
+        uses.append(tuple(i for i, x in enumerate(symbols) if x in part.free_symbols))
     names = tuple(_arg_name(x) for x in symbols)
     function = sp.lambdify(symbols, flat, modules="numpy")
-    return Numeric(names, keys, tuple(shapes), function)
+    return Numeric(names, keys, tuple(shapes), tuple(uses), function)
 
 
 def latex(form: str, **options: Any) -> str:
