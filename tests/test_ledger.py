@@ -355,3 +355,62 @@ def test_used_in_names_chapters_that_use_the_equation():
             assert cid in chapters, f"{label}: {cid} is not a chapter of book/manifest.yml"
             text = (ROOT / "notebooks" / f"{cid}.md").read_text(encoding="utf-8")
             assert _mention(label).search(text), f"{cid} does not mention {label}"
+
+
+# ---------------------------------------------------------------------------------
+# The printed forms are the one source of their numeric and LaTeX forms
+
+
+def test_numeric_forms_are_compiled_once():
+    from nflag.paper.ledger import printed as P
+
+    assert P.numeric("eq81d01") is P.numeric("eq81d01")
+    assert P.numeric("eqT10a1", sign=-1, order=(1, 0)) is P.numeric("eqT10a1", sign=-1,
+                                                                    order=(1, 0))
+    with pytest.raises(TypeError, match="missing the value"):
+        P.numeric("eq81d2a")(kappa=1.0)
+
+
+def test_printed_matrix_is_the_sympy_eq75_evaluated():
+    """printed_matrix is the SymPy eq:75 / Eq:ch02 (and printed_rhs eq:90c2) evaluated."""
+    from nflag.model.linear import printed_matrix, printed_rhs
+    from nflag.paper.ledger import printed as P
+    from nflag.physical import presets
+
+    f = presets.get("ecoli-rft").nondimensional().flagellum
+    body = BodyDrag()
+    CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
+    CR = np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))
+    consts = {getattr(S, k): v for k, v in f.as_dict().items()}
+    for n in (3, 4):
+        for chirality in (False, True):
+            ctx = {P.named(k): v.xreplace({S.C_D: CD[int(k[-1]) - 1] if k[2] == "D" else 0,
+                                           S.C_R: CR[int(k[-1]) - 1] if k[2] == "R" else 0})
+                   for k, v in ((str(s), e) for s, e in P.polygon_coefficients(n).items())}
+            form = P.eq_ch02(n) if chirality else P.eq75(n)
+            expected = np.array(form.xreplace(ctx).xreplace(consts).evalf(), dtype=float)
+            np.testing.assert_allclose(printed_matrix(n, f, body, chirality=chirality),
+                                       expected, rtol=1e-13, atol=1e-13 * np.abs(expected).max())
+    B = printed_rhs(2, f, 2.0, 3.0)
+    th, ph = sp.symbols("theta phi", real=True)
+    share = P.eq90c2_summand().jacobian([th, ph]).xreplace(
+        {**consts, S.kappa: 2.0, S.omega0: 3.0, P.Theta: sp.pi})
+    expected = np.array(share.evalf(), dtype=float)  # flagellum 2 (Theta = pi), theta_2
+    np.testing.assert_allclose(B[[0, 1, 2, 3, 4, 5, 7], 1], expected[:7, 0], atol=1e-12)
+
+
+def test_latex_of_a_printed_form():
+    from nflag.paper.ledger import printed as P
+
+    assert P.latex("eq81d2_determinants", part=0, lhs=r"\Delta_D") == (
+        r"\Delta_D = C'_{D} k_{F} - 2 k_{F}^{2}")
+    assert P.latex("eq81d2_determinants", part=0, corrected=True) == r"C'_{D} k_{F} - 2 k_{T}^{2}"
+    assert P.latex("eq81d01").startswith(r"\left[\begin{matrix}C'_{D} & k_{T}")
+    assert r"\frac{d}{dt}" in P.latex("eq81d")
+
+
+def test_signed_is_the_sign_convention():
+    from nflag.paper.ledger import printed as P
+
+    assert sp.simplify(P.signed(P.eqT13b()) - P.named("C'_D") * S.M0 / P.named("Delta_D")) == 0
+    assert sp.simplify(P.signed(P.ab(S.K_T * S.k_T)) - S.K_T * S.k_T) == 0

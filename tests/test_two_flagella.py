@@ -219,3 +219,19 @@ def test_ratio_limits_hold_for_every_c(c):
     """Section 3A's limits do not depend on c: r -> C_D/C_R = 3/4 and r L -> 2."""
     assert ratio_r(c, 1e-5) == pytest.approx(0.75, rel=1e-3)
     assert ratio_r(c, 1e5) * 1e5 == pytest.approx(2.0, rel=1e-3)
+
+
+def test_the_plus_minus_transform_has_one_home():
+    """theta+- = theta1 +- theta2, phi+- = phi1 +- phi2, in both stated orderings."""
+    from nflag.paper.two_flagella import PM_NAMES, PM_TRANSFORM
+    from nflag.paper.variables import pm_names, pm_transform
+
+    q = np.array([0.3, -0.1, 0.7, 0.2])  # (theta1, theta2, phi1, phi2)
+    values = {"theta+": 0.2, "theta-": 0.4, "phi+": 0.9, "phi-": 0.5}
+    for ordering in ("eq81d", "pairs"):
+        names = pm_names(ordering)
+        np.testing.assert_allclose(pm_transform(ordering) @ q, [values[n] for n in names])
+    assert PM_NAMES == pm_names("eq81d") == ("theta+", "phi+", "phi-", "theta-")
+    np.testing.assert_array_equal(PM_TRANSFORM, pm_transform("eq81d"))
+    with pytest.raises(ParameterError):
+        pm_transform("other")

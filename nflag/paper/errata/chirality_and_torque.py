@@ -19,6 +19,7 @@ from nflag.model.cell import Cell
 from nflag.model.linear import angle_frames, jacobian, linearise
 from nflag.model.rft import DragCoefficients, flagellum_constants, helix
 from nflag.paper.errata import Erratum
+from nflag.paper.ledger import printed as P
 from nflag.paper.variables import pm_transform
 from nflag.physical import presets
 from nflag.polygon.closed_form import critical_rates
@@ -325,8 +326,8 @@ ERRATA = [
         kind="typo",
         summary=r"$A_{TR}$ has the opposite sign; for pullers $A_{RT} > 0$ and $A_{TR} < 0$, "
         r"not '$A_{RT} < 0$ and $A_{TR} > 0$' as the text says.",
-        printed=r"A_{TR}=\Delta_D^{-1}(-M_0|C'_D|)",
-        corrected=r"A_{TR}=\Delta_D^{-1}M_0|C'_D|",
+        printed=P.latex("eqT13b", lhs="A_{TR}"),
+        corrected=P.latex("eqT13b", corrected=True, lhs="A_{TR}"),
         consequence="None for the conclusions: A_RT A_TR keeps its sign (negative for either "
         "sign of M0), so pullers stay stable and eq:T14 keeps its proof.",
         evidence=_t13_evidence,

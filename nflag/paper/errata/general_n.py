@@ -23,6 +23,7 @@ import numpy as np
 from nflag.model.cell import Cell
 from nflag.model.linear import linear_system
 from nflag.paper.errata import Erratum
+from nflag.paper.ledger import printed as P
 from nflag.paper.polygon_blocks import (
     PAIRS,
     adapted_variables,
@@ -333,8 +334,8 @@ ERRATA = [
         r"names: '$A_{R3} = \Delta_R^{-1}(N|K_T(k_T+k_F)|\omega_0 - |C_{R1}|\kappa)$' and "
         r"'$A_{TR3} = N\Delta_R^{-1}|K_F(k_T+k_F)|\omega_0$' should be $A_R$, with "
         r"$|C_{R3}|$, and $A_{RT3}$ (the matrix eq:133 and eq:152d use these).",
-        printed=r"A_{R3} = \Delta_R^{-1}\left(N|K_T(k_T+k_F)|\omega_0 - |C_{R1}|\kappa\right)",
-        corrected=r"A_{R} = \Delta_R^{-1}\left(N|K_T(k_T+k_F)|\omega_0 - |C_{R3}|\kappa\right)",
+        printed=P.latex("normal_rates", n=P.N, part="A_R", lhs="A_{R3}"),  # the print's name
+        corrected=P.latex("eq152d", lhs="A_{R}"),
         consequence="Read literally the formula is neither eigenvalue: it differs from "
         "A_R (eq:152d) and from A_R3 (eq:151d). Nothing else changes: eq:152d prints A_R "
         "correctly.",
@@ -348,8 +349,10 @@ ERRATA = [
         r"$\Delta_T = C_{D1}k_F - Nk_T^2$ and $\Delta_{R3} = C_{R1}k_F - N(k_T+k_F)^2$; "
         r"eq:152c-eq:152d divide by $\Delta_{T3} = C_{D3}k_F - Nk_T^2$ and "
         r"$\Delta_R = C_{R3}k_F - N(k_T+k_F)^2$ (as Section 4A and 4B have them).",
-        printed=r"\Delta_T = C_{D1}k_F - Nk_T^2,\quad \Delta_{R3} = C_{R1}k_F - N(k_T+k_F)^2",
-        corrected=r"\Delta_{T3} = C_{D3}k_F - Nk_T^2,\quad \Delta_R = C_{R3}k_F - N(k_T+k_F)^2",
+        printed=P.latex("eq152_determinants", part=0, lhs=r"\Delta_T") + r",\quad "
+        + P.latex("eq152_determinants", part=1, lhs=r"\Delta_{R3}"),
+        corrected=P.latex("normal_rates", n=P.N, part="Delta_T3", lhs=r"\Delta_{T3}")
+        + r",\quad " + P.latex("normal_rates", n=P.N, part="Delta_R", lhs=r"\Delta_R"),
         consequence="Read literally, A_T3 is off by tens of percent, and the printed "
         "Delta_R3 is negative for long flagella (E. coli included), which would make the "
         "pure rotation about z unstable at rest and stable above omega0R. The critical "

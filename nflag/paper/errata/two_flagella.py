@@ -25,6 +25,7 @@ from nflag.model.linear import (
     printed_rhs,
 )
 from nflag.paper.errata import Erratum
+from nflag.paper.ledger import printed as P
 from nflag.paper.two_flagella import block_modes, growth_rates_printed
 from nflag.physical import presets
 from nflag.polygon.closed_form import critical_rates
@@ -102,8 +103,8 @@ ERRATA = [
         summary="The determinant of the translation block is printed as "
         r"$\Delta_D = C_D'k_F - 2k_F^2$; the determinant of eq:81d01, which the growth rate "
         r"$A_T$ divides by, is $C_D'k_F - 2k_T^2$.",
-        printed=r"\Delta_D = C_D' k_F - 2k_F^2",
-        corrected=r"\Delta_D = C_D' k_F - 2k_T^2",
+        printed=P.latex("eq81d2_determinants", part=0, lhs=r"\Delta_D"),
+        corrected=P.latex("eq81d2_determinants", part=0, corrected=True, lhs=r"\Delta_D"),
         consequence="With the printed form Delta_D is negative for long flagella (L of a few "
         "R and more, E. coli included), which would make the translation mode unstable at "
         "rest and stable above omega0T; with the corrected form A_T is the eigenvalue of "

@@ -875,18 +875,27 @@ def numeric(form: str, **options: Any) -> Numeric:
     return Numeric(names, keys, tuple(shapes), tuple(uses), function)
 
 
-def latex(form: str, **options: Any) -> str:
-    """The LaTeX of a printed form: :func:`sympy.latex` of it (a dict form gives
-    ``name = value`` lines joined by ``\\\\``; a Block its matrix equation
-    :math:`M x = b`)."""
-    obj = globals()[form](**options) if form not in DERIVED else DERIVED[form](**options)
+def latex(form: str, *, part: Any = None, lhs: str | None = None, **options: Any) -> str:
+    """The LaTeX of a printed form: :func:`sympy.latex` of it.
+
+    ``form`` and ``options`` as for :func:`numeric`; ``part`` selects a key of a dict
+    form or an entry of a matrix form (an index); ``lhs`` (LaTeX) is prefixed as
+    ``lhs = ...``.  A whole dict form gives ``name = value`` lines joined by ``\\\\``, a
+    Block its matrix equation :math:`M x = b`, an ODE :math:`\\dot q = Jq`.
+    """
+    obj = DERIVED[form](**options) if form in DERIVED else globals()[form](**options)
+    if part is not None:
+        obj = obj[part]
     if isinstance(obj, Block):
-        return (f"{sp.latex(obj.matrix)} {sp.latex(sp.Matrix(obj.unknowns))} = "
+        text = (f"{sp.latex(obj.matrix)} {sp.latex(sp.Matrix(obj.unknowns))} = "
                 f"{sp.latex(obj.rhs)}")
-    if isinstance(obj, ODE):
-        return (f"\\frac{{d}}{{dt}} {sp.latex(sp.Matrix(obj.variables))} = "
-                f"{sp.latex(obj.matrix)} {sp.latex(sp.Matrix(obj.variables))}")
-    if isinstance(obj, dict):
-        return " \\\\ ".join(f"{sp.latex(named(k)) if k in NAMED else k} = {sp.latex(v)}"
-                             for k, v in obj.items())
-    return sp.latex(obj)
+    elif isinstance(obj, ODE):
+        q = sp.latex(sp.Matrix(obj.variables))
+        text = f"\\frac{{d}}{{dt}} {q} = {sp.latex(obj.matrix)} {q}"
+    elif isinstance(obj, dict):
+        text = " \\\\ ".join(
+            f"{sp.latex(named(k)) if k in NAMED else sp.latex(k)} = {sp.latex(v)}"
+            for k, v in obj.items())
+    else:
+        text = sp.latex(obj)
+    return text if lhs is None else f"{lhs} = {text}"
