@@ -1,5 +1,8 @@
 """What the paper prints, and where the two routes meet it.
 
+``numbering``
+    the numbers the paper prints (equations, figures, sections, theorems), counted from
+    its LaTeX as LaTeX counts them: the label ``eq:75`` is the paper's eq. (31);
 ``ledger``
     every printed equation as SymPy (the one source of its numeric and LaTeX forms),
     checked against both routes;
@@ -16,5 +19,5 @@
 
 from nflag._lazy import submodules
 
-__all__ = ["errata", "ledger", "polygon_blocks", "two_flagella", "variables"]
+__all__ = ["errata", "ledger", "numbering", "polygon_blocks", "two_flagella", "variables"]
 __getattr__, __dir__ = submodules(__name__, __all__)

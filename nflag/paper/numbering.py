@@ -1,0 +1,239 @@
+r"""The numbers the paper prints, read from its LaTeX source.
+
+A reader holds the paper's PDF, which numbers equations (1), (2), ... in one sequence
+through the text and the appendices, figures 1, 2, ..., sections in Roman numerals
+(II, III A, ...) and theorems by section (IV.1).  The source knows its equations only by
+labels (``eq:75``, ``Eq:ch02``), and some labels look like numbers they are not
+(``eq:75`` is printed as (31)).  This module counts what LaTeX counts, so the book can
+say "eq. (31)" and keep the label only as an anchor.
+
+The rules are REVTeX's (``aps``, ``pra``), as LaTeX applies them:
+
+* ``equation`` is one numbered equation, unless it holds ``\nonumber``/``\notag``;
+* each row of ``align``, ``eqnarray``, ``gather`` (rows end at a top-level ``\\``) is
+  numbered unless it holds ``\nonumber``/``\notag``; starred environments number nothing;
+* ``\label`` inside a numbered row names that row's number; a label in inline math names
+  no equation (LaTeX would give it the current sectioning number): it is reported as
+  unnumbered, with the equation before it;
+* ``\section``, ``\subsection``, ``\subsubsection`` step Roman / letter / arabic counters
+  (``\section*`` steps nothing, and a label after it names the last numbered section,
+  as in LaTeX; the appendices' equations run on in the same sequence); figures are
+  numbered in order; theorems as ``<section>.<n>``, the counter reset at each section.
+
+:func:`numbering` parses a source; :func:`paper_numbering` reads the table stored in
+``data/numbering.json`` (made by ``python -m nflag.paper.numbering SOURCE``), which
+:mod:`tests.test_numbering` checks against the source and, where TeX is installed,
+against the ``.aux`` file LaTeX writes.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import re
+import sys
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+
+__all__ = ["DATA", "Numbering", "equation_name", "numbering", "paper_numbering"]
+
+#: The stored table of the paper's numbers.
+DATA = Path(__file__).resolve().parent / "data" / "numbering.json"
+
+_ROWED = {"align", "eqnarray", "gather", "flalign", "alignat"}
+_SINGLE = {"equation", "multline"}
+_TOKEN = re.compile(
+    r"\\begin\{(?P<begin>[A-Za-z*]+)\}|\\end\{(?P<end>[A-Za-z*]+)\}"
+    r"|\\label\{(?P<label>[^}]*)\}|(?P<nonumber>\\nonumber|\\notag)"
+    r"|(?P<row>\\\\)|\\(?P<sec>section|subsection|subsubsection)(?P<star>\*?)\s*[\[{]"
+    r"|(?P<appendix>\\appendix\b)|(?P<dollar>\$)"
+)
+_ROMAN = ["", "I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X", "XI", "XII"]
+
+
+@dataclass
+class Numbering:
+    """The printed numbers of one source, by label.
+
+    Attributes
+    ----------
+    equations : dict
+        Label -> equation number (an int, as printed in parentheses).
+    unnumbered : dict
+        Label of math that has no number of its own -> the number of the equation
+        before it (``None`` before the first).
+    figures, sections, theorems : dict
+        Label -> "2", "III A", "IV.1".
+    count : int
+        How many numbered equations the source has.
+    sha256 : str
+        Of the source text, to tell which source a stored table belongs to.
+    """
+
+    equations: dict[str, int] = field(default_factory=dict)
+    unnumbered: dict[str, int | None] = field(default_factory=dict)
+    figures: dict[str, str] = field(default_factory=dict)
+    sections: dict[str, str] = field(default_factory=dict)
+    theorems: dict[str, str] = field(default_factory=dict)
+    count: int = 0
+    sha256: str = ""
+
+    def as_dict(self) -> dict:
+        return {"sha256": self.sha256, "count": self.count, "equations": self.equations,
+                "unnumbered": self.unnumbered, "figures": self.figures,
+                "sections": self.sections, "theorems": self.theorems}
+
+
+def _strip_comments(text: str) -> str:
+    """Drop ``%`` comments (not ``\\%``) and ``comment`` environments."""
+    text = re.sub(r"(?<!\\)%[^\n]*", "", text)
+    return re.sub(r"\\begin\{comment\}.*?\\end\{comment\}", "", text, flags=re.S)
+
+
+class _Counter:
+    """LaTeX's equation, figure, sectioning and theorem counters while scanning."""
+
+    def __init__(self) -> None:
+        self.equation = self.figure = self.theorem = 0
+        self.section = self.subsection = self.subsubsection = 0
+
+    def step_section(self, level: str) -> None:
+        if level == "section":
+            self.section += 1
+            self.subsection = self.subsubsection = self.theorem = 0
+        elif level == "subsection":
+            self.subsection += 1
+            self.subsubsection = 0
+        else:
+            self.subsubsection += 1
+
+    @property
+    def section_name(self) -> str:
+        parts = [_ROMAN[self.section]]
+        if self.subsection:
+            parts.append(chr(ord("A") + self.subsection - 1))
+            if self.subsubsection:
+                parts.append(str(self.subsubsection))
+        return " ".join(parts)
+
+
+def numbering(source: str) -> Numbering:
+    """The printed numbers of a LaTeX ``source`` (module docstring for the rules)."""
+    out = Numbering(sha256=hashlib.sha256(source.encode("utf-8")).hexdigest())
+    text = _strip_comments(source)
+    text = text[text.find(r"\begin{document}"):] if r"\begin{document}" in text else text
+    n = _Counter()
+    stack: list[str] = []
+    row_labels: list[str] = []
+    row_suppressed = False
+    inline = False
+
+    def close_row(env: str) -> None:
+        nonlocal row_labels, row_suppressed
+        numbered = not env.endswith("*") and not row_suppressed
+        if numbered:
+            n.equation += 1
+        for label in row_labels:
+            if numbered:
+                out.equations[label] = n.equation
+            else:
+                out.unnumbered[label] = n.equation or None
+        row_labels, row_suppressed = [], False
+
+    def display() -> str | None:
+        for env in reversed(stack):
+            if env.rstrip("*") in _ROWED | _SINGLE:
+                return env
+        return None
+
+    for m in _TOKEN.finditer(text):
+        kind = "sec" if m.group("sec") else m.lastgroup
+        if kind == "dollar" and display() is None:
+            inline = not inline
+        elif kind == "begin":
+            env = m.group("begin")
+            stack.append(env)
+            if env.rstrip("*") in _ROWED | _SINGLE and display() == env:
+                row_labels, row_suppressed = [], False
+            elif env == "figure" or env == "figure*":
+                n.figure += 1
+            elif env == "theorem":
+                n.theorem += 1
+        elif kind == "end":
+            env = m.group("end")
+            if stack and stack[-1] == env:
+                stack.pop()
+            if env.rstrip("*") in _ROWED | _SINGLE and display() is None:
+                close_row(env)
+        elif kind == "row":
+            env = display()
+            # A row break of the display itself, not of a matrix inside it.
+            if env is not None and env.rstrip("*") in _ROWED and stack[-1] == env:
+                close_row(env)
+        elif kind == "nonumber":
+            row_suppressed = True
+        elif kind == "label":
+            label = m.group("label")
+            if display() is not None:
+                row_labels.append(label)
+            elif inline:
+                out.unnumbered[label] = n.equation or None
+            elif stack and stack[-1].startswith("figure"):
+                out.figures[label] = str(n.figure)
+            elif stack and stack[-1] == "theorem":
+                out.theorems[label] = f"{n.section_name.split()[0]}.{n.theorem}"
+            else:
+                out.sections[label] = n.section_name
+        elif kind == "sec":
+            if not m.group("star"):
+                n.step_section(m.group("sec"))
+        elif kind == "appendix":
+            # REVTeX's \appendix with starred appendix headings steps no counter: the
+            # equations run on in one sequence, and a label there names the last section.
+            pass
+    out.count = n.equation
+    return out
+
+
+@cache
+def paper_numbering() -> Numbering:
+    """The stored table of the paper's numbers (``data/numbering.json``)."""
+    data = json.loads(DATA.read_text(encoding="utf-8"))
+    return Numbering(**{k: data[k] for k in ("equations", "unnumbered", "figures",
+                                               "sections", "theorems", "count", "sha256")})
+
+
+def equation_name(label: str) -> str:
+    """How the paper names the equation ``label``: ``"(31)"``, or for math without a
+    number of its own, ``"the equation after (10)"``.
+
+    Raises
+    ------
+    KeyError
+        For a label the paper does not have.
+    """
+    table = paper_numbering()
+    if label in table.equations:
+        return f"({table.equations[label]})"
+    if label in table.unnumbered:
+        before = table.unnumbered[label]
+        return "the first equation" if before is None else f"the equation after ({before})"
+    raise KeyError(f"the paper has no equation labelled {label!r}")
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m nflag.paper.numbering SOURCE``: write the table of SOURCE to DATA."""
+    args = sys.argv[1:] if argv is None else argv
+    if len(args) != 1:
+        print("usage: python -m nflag.paper.numbering SOURCE.tex", file=sys.stderr)
+        return 2
+    table = numbering(Path(args[0]).read_text(encoding="utf-8"))
+    DATA.parent.mkdir(parents=True, exist_ok=True)
+    DATA.write_text(json.dumps(table.as_dict(), indent=1) + "\n", encoding="utf-8")
+    print(f"{table.count} numbered equations, {len(table.figures)} figures -> {DATA}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,109 @@
+"""The paper's printed numbers (nflag.paper.numbering): the counting rules on small
+sources, the stored table against the paper's source, and both against LaTeX itself."""
+
+from __future__ import annotations
+
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from nflag.paper.numbering import equation_name, numbering, paper_numbering
+
+ROOT = Path(__file__).resolve().parents[1]
+# The paper's LaTeX lies beside the checkout (shared/ in development and in CI).
+SOURCES = sorted((ROOT.parent / "shared" / "paper").glob("*.txt"))
+needs_source = pytest.mark.skipif(not SOURCES, reason="the paper's source is not beside the "
+                                  "checkout (../shared/paper)")
+
+
+def doc(body: str) -> str:
+    return "\\documentclass{revtex4-1}\n\\begin{document}\n" + body + "\n\\end{document}\n"
+
+
+RULES = [
+    # (source body, expected equations, expected unnumbered)
+    (r"\begin{equation} a \label{a} \end{equation} \begin{equation} b \label{b}\end{equation}",
+     {"a": 1, "b": 2}, {}),
+    (r"\begin{align} a \label{a}\\ b \nonumber \\ c \label{c} \end{align}",
+     {"a": 1, "c": 2}, {}),
+    # Row breaks of a matrix inside a display are not rows of the display.
+    (r"\begin{align} \begin{pmatrix} 1 \\ 2 \end{pmatrix} \label{m} \\ d \label{d}\end{align}",
+     {"m": 1, "d": 2}, {}),
+    (r"\begin{eqnarray} x &=& 1 \label{x} \\ y &=& 2 \nonumber \end{eqnarray}"
+     r"\begin{equation} z \label{z} \end{equation}", {"x": 1, "z": 2}, {}),
+    # Starred environments and comments number nothing.
+    ("\\begin{equation*} s \\end{equation*}\n% \\begin{equation} c \\label{c} \\end{equation}\n"
+     r"\begin{equation} e \label{e} \end{equation}", {"e": 1}, {}),
+    # A label in inline math names no equation: it follows equation (1).
+    (r"\begin{equation} a \label{a} \end{equation} text $x = 1 \label{inline}$ more",
+     {"a": 1}, {"inline": 1}),
+    (r"\begin{equation} a \label{a} \nonumber \end{equation}", {}, {"a": None}),
+]
+
+
+@pytest.mark.parametrize(("body", "equations", "unnumbered"), RULES)
+def test_counting_rules(body, equations, unnumbered):
+    table = numbering(doc(body))
+    assert table.equations == equations
+    assert table.unnumbered == unnumbered
+
+
+def test_sections_figures_theorems():
+    body = (r"\section{One}\label{s1}\section{Two}\subsection{Sub}\label{s2a}"
+            r"\begin{theorem}\label{t}x\end{theorem}\section*{Appendix}\label{app}"
+            r"\begin{figure}\caption{c}\label{f1}\end{figure}"
+            r"\begin{figure}\caption{d}\label{f2}\end{figure}")
+    table = numbering(doc(body))
+    assert table.sections == {"s1": "I", "s2a": "II A", "app": "II A"}
+    assert table.theorems == {"t": "II.1"}
+    assert table.figures == {"f1": "1", "f2": "2"}
+
+
+def test_names_the_reader_sees():
+    """The label eq:75 is the paper's equation (31): a label is not a number."""
+    assert equation_name("eq:75") == "(31)"
+    assert equation_name("Eq:ch02") == "(77)"
+    assert equation_name("eq:153a") == "(74)"
+    assert equation_name("eq:21b") == "the equation after (11)"
+    with pytest.raises(KeyError, match="no equation labelled"):
+        equation_name("eq:nope")
+    table = paper_numbering()
+    assert table.count == 110
+    assert sorted(table.equations.values()) == sorted(set(table.equations.values()))
+
+
+@needs_source
+def test_stored_table_is_the_papers():
+    """data/numbering.json is what the counting gives for the paper's source today."""
+    source = SOURCES[0].read_text(encoding="utf-8")
+    fresh = numbering(source)
+    assert fresh.as_dict() == paper_numbering().as_dict()
+
+
+@needs_source
+@pytest.mark.skipif(shutil.which("pdflatex") is None,
+                    reason="pdflatex not installed (Debian: texlive-publishers, "
+                           "texlive-latex-recommended, texlive-latex-extra)")
+def test_latex_agrees(tmp_path):
+    """Compile the paper and compare every label of its .aux with the table (the check
+    does not need the figures or the bibliography; mathrsfs is dropped because its font
+    is a large extra package and the paper never uses \\mathscr)."""
+    source = SOURCES[0].read_text(encoding="utf-8")
+    assert "\\mathscr" not in source
+    (tmp_path / "paper.tex").write_text(source.replace("\\usepackage{mathrsfs}", ""))
+    subprocess.run(["pdflatex", "-interaction=nonstopmode", "-draftmode", "paper.tex"],
+                   cwd=tmp_path, capture_output=True, timeout=300, check=False)
+    aux = (tmp_path / "paper.aux").read_text(encoding="utf-8", errors="replace")
+    assert "LastPage" in aux, "LaTeX did not reach the end of the paper"
+    printed = {m.group(1): m.group(2).replace("\\,", " ")
+               for m in re.finditer(r"\\newlabel\{([^}]*)\}\{\{([^}]*)\}", aux)}
+    table = paper_numbering()
+    for kind in (table.equations, table.figures, table.sections, table.theorems):
+        for label, number in kind.items():
+            assert printed[label] == str(number), label
+    ours = {*table.equations, *table.figures, *table.sections, *table.theorems,
+            *table.unnumbered}
+    assert set(printed) - {"LastPage", "FirstPage"} == ours
