@@ -386,7 +386,7 @@ def radius_window(d: float, N: int = 2) -> tuple[float, float] | None:
         return math.log(2.0 * x / d) + 0.5 - 1.0 / float(unity_contour(x, N))
 
     # d*(L) rises from 0 at L = 1/2 to one maximum and then decays like L exp(-2L^2/3):
-    # golden-section search for the maximum, then bisection on each side.
+    # golden-section search for the maximum, then Brent's method on each side.
     a, b = 0.5 + 1e-9, 10.0
     g = (math.sqrt(5.0) - 1.0) / 2.0
     for _ in range(200):
@@ -399,15 +399,11 @@ def radius_window(d: float, N: int = 2) -> tuple[float, float] | None:
     if log_ratio(L_peak) <= 0:
         return None
 
+    from scipy.optimize import brentq  # imported here: scipy.optimize costs ~0.3 s
+
     def root(lo: float, hi: float) -> float:
-        rising = log_ratio(lo) < 0
-        for _ in range(200):
-            mid = 0.5 * (lo + hi)
-            if (log_ratio(mid) < 0) == rising:
-                lo = mid
-            else:
-                hi = mid
-        return 0.5 * (lo + hi)
+        # Brent's method to round-off (log_ratio changes sign once on [lo, hi]).
+        return brentq(log_ratio, lo, hi, xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=500)
 
     hi_L = 2.0 * L_peak
     while log_ratio(hi_L) > 0:

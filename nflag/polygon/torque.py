@@ -542,22 +542,18 @@ SAMPLE_BOX = {"L": (0.3, 20.0), "pitch": (0.5, 5.0), "radius": (0.05, 0.5), "c":
 def _halton(n: int, dims: int, skip: int = 1) -> np.ndarray:
     """The first ``n`` points (after ``skip``) of the Halton sequence in ``[0, 1)^dims``.
 
-    Radical inverses in the first ``dims`` primes: deterministic and evenly spread, and
-    cheaper to import than :mod:`scipy.stats.qmc` (which costs seconds on a cold start).
+    :class:`scipy.stats.qmc.Halton` unscrambled (radical inverses in the first ``dims``
+    primes): the same points, bit for bit, as the radical inverses typed here before.
+    Imported on first use (about 0.8 s).  At most 10 dimensions, as before.
     """
-    primes = [2, 3, 5, 7, 11, 13, 17, 19, 23, 29][:dims]
-    if len(primes) < dims:
+    if dims > 10:
         raise ParameterError(f"at most 10 dimensions, got {dims}")
-    idx = np.arange(skip, skip + n)
-    out = np.zeros((n, dims))
-    for d, base in enumerate(primes):
-        i = idx.copy()
-        f = 1.0
-        while np.any(i > 0):
-            f /= base
-            out[:, d] += f * (i % base)
-            i //= base
-    return out
+    from scipy.stats import qmc
+
+    sequence = qmc.Halton(d=dims, scramble=False)
+    if skip:
+        sequence.fast_forward(skip)
+    return sequence.random(n)
 
 
 def sample_helices(
