@@ -211,8 +211,8 @@ def test_figsize_is_in_columns():
 
 def test_figures_module_never_imports_book_tooling():
     code = (
-        "import sys, nflag.plot.figures; bad = [m for m in ('papermill', 'myst_nb', 'jupyter_book', "
-        "'nflag_book') if m in sys.modules]; print(bad)"
+        "import sys, nflag.plot.figures; bad = [m for m in ('papermill', 'myst_nb', "
+        "'jupyter_book', 'nflag_book') if m in sys.modules]; print(bad)"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "[]"
@@ -224,6 +224,20 @@ def test_git_commit_marks_a_dirty_tree(monkeypatch):
     assert commit == "unknown" or re.fullmatch(r"[0-9a-f]{40}(-dirty)?", commit)
     monkeypatch.setenv(figures.GIT_COMMIT_ENV, "feedface")
     assert figures.git_commit() == "feedface"
+
+
+def test_git_info_is_the_one_git_lookup(tmp_path):
+    """The book's runner asks git through nflag.plot.figures, not a copy of its own."""
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_tools"))
+    from nflag_book import runner
+
+    assert runner.git_info is figures.git_info
+    # Not a work tree, or not the top of one: no commit of its own.
+    assert figures.git_info(tmp_path) == figures.GitInfo("unknown", None)
+    inner = Path(figures.__file__).resolve().parent
+    assert figures.git_info(inner, toplevel=True) == figures.GitInfo("unknown", None)
+    info = figures.git_info(inner)
+    assert info.commit == "unknown" or re.fullmatch(r"[0-9a-f]{40}(-dirty)?", info.commit)
 
 
 def test_saved_paths_are_inside_outdir(fig, tmp_path):

@@ -39,10 +39,12 @@ __all__ = [
     "GIT_COMMIT_ENV",
     "PALETTE",
     "STYLE",
+    "GitInfo",
     "SavedFigure",
     "attach_data",
     "figsize",
     "git_commit",
+    "git_info",
     "nflag_version",
     "params_hash",
     "save",
@@ -201,34 +203,47 @@ def nflag_version() -> str:
         return "0+unknown"
 
 
+@dataclass(frozen=True)
+class GitInfo:
+    """A work tree's commit (``-dirty`` appended if it has changes) and commit year."""
+
+    commit: str
+    year: str | None
+
+
+def git_info(directory: str | os.PathLike[str], *, toplevel: bool = False) -> GitInfo:
+    """Commit and commit year of the git work tree holding ``directory``.
+
+    With ``toplevel=True`` the directory must be the top of its work tree (a copy of
+    the project inside some other repository has no commit of its own).  Returns
+    ``GitInfo("unknown", None)`` outside a git checkout or without git.  This is the
+    one place the project asks git; the book's runner uses it too.
+    """
+    where = Path(directory)
+
+    def git(*args: str) -> str:
+        return subprocess.run(
+            ["git", "-C", str(where), *args], capture_output=True, text=True, check=True, timeout=30
+        ).stdout.strip()
+
+    try:
+        if toplevel and Path(git("rev-parse", "--show-toplevel")).resolve() != where.resolve():
+            return GitInfo("unknown", None)
+        commit = git("rev-parse", "HEAD")
+        dirty = git("status", "--porcelain")
+        year = git("log", "-1", "--format=%cs")[:4] or None
+    except (OSError, subprocess.SubprocessError):
+        return GitInfo("unknown", None)
+    return GitInfo(commit + ("-dirty" if dirty else ""), year)
+
+
 def git_commit() -> str:
     """The git commit of the nflag source tree, ``-dirty`` appended if it has changes.
 
     :data:`GIT_COMMIT_ENV` overrides the lookup.  Returns ``"unknown"`` outside a git
     checkout or without git.
     """
-    env = os.environ.get(GIT_COMMIT_ENV)
-    if env:
-        return env
-    here = Path(__file__).resolve().parent
-    try:
-        head = subprocess.run(
-            ["git", "-C", str(here), "rev-parse", "HEAD"],
-            capture_output=True,
-            text=True,
-            check=True,
-            timeout=10,
-        ).stdout.strip()
-        dirty = subprocess.run(
-            ["git", "-C", str(here), "status", "--porcelain"],
-            capture_output=True,
-            text=True,
-            check=True,
-            timeout=30,
-        ).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        return "unknown"
-    return head + ("-dirty" if dirty else "")
+    return os.environ.get(GIT_COMMIT_ENV) or git_info(Path(__file__).resolve().parent).commit
 
 
 @dataclass(frozen=True)
@@ -282,6 +297,38 @@ def save(
         If ``fig`` is not a matplotlib figure or ``params`` cannot be hashed
         (see :func:`params_hash`).
     """
+    _check_names(fig, label, caption, chapter)
+    phash = params_hash(params)
+    out = _output_dir(outdir)
+    prov = {
+        "nflag_version": nflag_version(),
+        "git_commit": git_commit(),
+        "chapter": chapter,
+        "params_sha256": phash,
+    }
+    metadata = _file_metadata(label, caption, prov)
+    files: dict[str, Path] = {}
+    # The hash salt fixes the ids matplotlib writes into SVGs (otherwise random).
+    with mpl.rc_context({"svg.hashsalt": f"nflag:{label}"}):
+        for fmt in FORMATS:
+            path = out / f"{label}.{fmt}"
+            fig.savefig(path, format=fmt, metadata=metadata[fmt])
+            files[fmt] = path
+
+    sidecar = out / f"{label}.json"
+    record = {
+        "label": label,
+        "caption": caption,
+        "params": json.loads(json.dumps(dict(params), default=_to_json)),
+        **prov,
+        "files": {fmt: {"name": p.name, "sha256": _sha256(p)} for fmt, p in files.items()},
+    }
+    sidecar.write_text(json.dumps(record, indent=2, sort_keys=True) + "\n", encoding="utf-8")
+    return SavedFigure(label=label, files=files, sidecar=sidecar, provenance=prov)
+
+
+def _check_names(fig: Any, label: Any, caption: Any, chapter: Any) -> None:
+    """Refuse what :func:`save` cannot write or a paper could not cite."""
     from matplotlib.figure import Figure
 
     if not isinstance(fig, Figure):
@@ -295,7 +342,10 @@ def save(
         raise ValueError(f"save: figure {label!r} needs a non-empty caption")
     if not isinstance(chapter, str) or not _CHAPTER_RE.match(chapter):
         raise ValueError(f"save: chapter {chapter!r} must be a notebook stem such as '01_rft'")
-    phash = params_hash(params)
+
+
+def _output_dir(outdir: str | os.PathLike[str] | None) -> Path:
+    """``outdir``, else :data:`FIGURES_DIR_ENV`, created if need be."""
     if outdir is None:
         outdir = os.environ.get(FIGURES_DIR_ENV)
         if not outdir:
@@ -305,16 +355,14 @@ def save(
             )
     out = Path(outdir)
     out.mkdir(parents=True, exist_ok=True)
+    return out
 
-    prov = {
-        "nflag_version": nflag_version(),
-        "git_commit": git_commit(),
-        "chapter": chapter,
-        "params_sha256": phash,
-    }
+
+def _file_metadata(label: str, caption: str, prov: dict[str, str]) -> dict[str, dict[str, Any]]:
+    """The metadata each format carries: label, caption and provenance, no timestamp."""
     summary = "; ".join(f"{k}={v}" for k, v in prov.items())
     creator = f"nflag {prov['nflag_version']} (matplotlib {mpl.__version__})"
-    metadata = {
+    return {
         # PDF accepts only its fixed Info keys; provenance goes into Subject/Keywords.
         # CreationDate=None is what makes the PDF byte-stable.
         "pdf": {
@@ -340,25 +388,6 @@ def save(
             **{f"nflag:{k}": v for k, v in prov.items()},
         },
     }
-
-    files: dict[str, Path] = {}
-    # The hash salt fixes the ids matplotlib writes into SVGs (otherwise random).
-    with mpl.rc_context({"svg.hashsalt": f"nflag:{label}"}):
-        for fmt in FORMATS:
-            path = out / f"{label}.{fmt}"
-            fig.savefig(path, format=fmt, metadata=metadata[fmt])
-            files[fmt] = path
-
-    sidecar = out / f"{label}.json"
-    record = {
-        "label": label,
-        "caption": caption,
-        "params": json.loads(json.dumps(dict(params), default=_to_json)),
-        **prov,
-        "files": {fmt: {"name": p.name, "sha256": _sha256(p)} for fmt, p in files.items()},
-    }
-    sidecar.write_text(json.dumps(record, indent=2, sort_keys=True) + "\n", encoding="utf-8")
-    return SavedFigure(label=label, files=files, sidecar=sidecar, provenance=prov)
 
 
 def _sha256(path: Path) -> str:

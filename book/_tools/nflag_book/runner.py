@@ -4,6 +4,12 @@
 (profile ``quick``) run.  It prints, chapter by chapter, whether the chapter was
 executed or reused and why, and returns the process exit status.
 
+Under the tree's lock a build has three steps, each a function of its own:
+:func:`plan_build` decides for every chapter whether it is reused or runs, and
+why (a :class:`Plan`); :func:`execute_plan` runs the planned chapters in worker
+processes and accepts their outputs (:class:`Results`); :func:`publish` writes the
+generated pages and builds the site.
+
 Ctrl-C (SIGINT) or SIGTERM stops it within a second or two, workers and kernels
 included (see :mod:`nflag_book.cleanup`): a chapter is recorded as done only once
 its outputs are in place, so an interrupted build leaves the cache and the site as
@@ -21,45 +27,27 @@ import math
 import multiprocessing
 import os
 import shutil
-import subprocess
 import time
-from dataclasses import dataclass
+from collections.abc import Iterable
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from nflag.plot.figures import FIGURES_DIR_ENV, FORMATS, GIT_COMMIT_ENV, nflag_version, params_hash
+from nflag.plot.figures import (
+    FIGURES_DIR_ENV,
+    FORMATS,
+    GIT_COMMIT_ENV,
+    GitInfo,
+    git_info,
+    nflag_version,
+    params_hash,
+)
 from nflag_book import cachekey, cleanup, execute, manifest, pages, site
 from nflag_book.project import GENERATED_INCLUDES_DIR, Project, Tree
 
 
 def say(message: str) -> None:
     print(message, flush=True)
-
-
-@dataclass(frozen=True)
-class GitInfo:
-    commit: str
-    year: str | None
-
-
-def git_info(root: Path) -> GitInfo:
-    """Commit (``-dirty`` if the work tree has changes) and commit year of ``root``."""
-
-    def git(*args: str) -> str:
-        return subprocess.run(
-            ["git", "-C", str(root), *args], capture_output=True, text=True, check=True, timeout=30
-        ).stdout.strip()
-
-    try:
-        top = Path(git("rev-parse", "--show-toplevel")).resolve()
-        if top != root.resolve():
-            return GitInfo("unknown", None)
-        commit = git("rev-parse", "HEAD")
-        dirty = git("status", "--porcelain")
-        year = git("log", "-1", "--format=%cs")[:4] or None
-    except (OSError, subprocess.SubprocessError):
-        return GitInfo("unknown", None)
-    return GitInfo(commit + ("-dirty" if dirty else ""), year)
 
 
 def read_json(path: Path) -> dict[str, Any] | None:
@@ -193,6 +181,55 @@ def file_system_error(project: Project, exc: OSError) -> str | None:
     return f"ERROR: cannot write {project.rel(path)}: {_FS_ADVICE[exc.errno]} ({exc.strerror})"
 
 
+@dataclass(frozen=True)
+class Context:
+    """What every step of one build reads: the tree, the profile, the code it runs."""
+
+    project: Project
+    tree: Tree
+    profile: str
+    book: manifest.Manifest
+    git: GitInfo
+    version: str
+    # Hashed before any chapter runs: a module edited during the build is recorded
+    # with its old hash, so the next build sees the change.
+    nflag_files: dict[str, str]
+
+
+@dataclass(frozen=True)
+class Run:
+    """A chapter the plan executes, with its cache key and the reason it runs."""
+
+    chapter: manifest.Chapter
+    key: cachekey.CacheKey
+    reason: str
+
+
+@dataclass(frozen=True)
+class Plan:
+    """What the build does with each chapter of the manifest, and why.
+
+    ``reused`` holds the run records of the chapters whose cache key and outputs are
+    unchanged, in manifest order; ``runs`` the chapters to execute, longest first (by
+    the last run's time, unknown counts as long): with two workers this keeps one
+    long chapter from starting last and finishing alone.
+    """
+
+    reused: dict[str, dict[str, Any]]
+    runs: list[Run]
+
+
+@dataclass
+class Results:
+    """Where the chapters stand after :func:`execute_plan`."""
+
+    # Run record of every chapter that is done (reused or executed), by id.
+    records: dict[str, dict[str, Any]]
+    # ("reused" or "executed", the reason it ran) by chapter id.
+    statuses: dict[str, tuple[str, str]]
+    failures: list[str] = field(default_factory=list)
+
+
 def _build_locked(
     project: Project,
     tree: Tree,
@@ -203,181 +240,214 @@ def _build_locked(
     site_build: bool,
     signals: cleanup.Signals,
 ) -> int:
+    """The build proper, under the tree's lock: plan, execute, publish."""
     t0 = time.perf_counter()
     try:
         book = manifest.load(project)
     except manifest.ManifestError as exc:
         say(f"ERROR: {exc}")
         return 2
+    ctx = _prepare(project, tree, profile, book)
+    plan = plan_build(ctx, force=force)
+    results = execute_plan(ctx, plan, jobs, signals)
+    if results.failures:
+        say(
+            f"FAILED: {len(results.failures)} chapter(s) failed: "
+            f"{', '.join(sorted(results.failures))}. "
+            f"The site at {project.rel(tree.html)} was left untouched."
+        )
+        return 1
+    _remove_orphans(project, tree, book, results.records)
+    return publish(ctx, results, site_build=site_build, verbose=verbose, signals=signals, t0=t0)
 
+
+def _prepare(project: Project, tree: Tree, profile: str, book: manifest.Manifest) -> Context:
+    """Lay out the tree's sources and table of contents; fix what the build runs."""
     site.mirror_sources(project, tree)
     site.write_if_changed(tree.toc, book.toc_yaml())
     tree.chapters.mkdir(parents=True, exist_ok=True)
     tree.figures.mkdir(parents=True, exist_ok=True)
-
-    git = git_info(project.root)
-    version = nflag_version()
-    # Hashed before any chapter runs: a module edited during the build is recorded
-    # with its old hash, so the next build sees the change.
-    nflag_files = cachekey.package_files(project.package)
+    ctx = Context(
+        project=project,
+        tree=tree,
+        profile=profile,
+        book=book,
+        git=git_info(project.root, toplevel=True),
+        version=nflag_version(),
+        nflag_files=cachekey.package_files(project.package),
+    )
     say(
-        f"nflag book [{profile}]: {len(book.chapters)} chapter(s); nflag {version}, "
-        f"commit {pages.short_commit(git.commit)}"
+        f"nflag book [{profile}]: {len(book.chapters)} chapter(s); nflag {ctx.version}, "
+        f"commit {pages.short_commit(ctx.git.commit)}"
     )
+    return ctx
 
-    # ---- decide what to run -------------------------------------------------------
-    jobs_to_run: list[tuple[manifest.Chapter, cachekey.CacheKey, str]] = []
-    records: dict[str, dict[str, Any]] = {}
-    statuses: dict[str, tuple[str, str]] = {}
-    last_seconds: dict[str, float] = {}
-    for ch in book.chapters:
-        params = ch.params(profile)
-        key = cachekey.chapter_key(project, ch.id, params)
-        record = read_json(tree.record(ch.id))
-        if force:
-            reasons = ["--force"]
-        else:
-            reasons = cachekey.stale_reasons(
-                project, ch.id, record and record.get("cache_key"), key, nflag_files
-            )
-            if not reasons:
-                broken = outputs_intact(tree, record)
-                if broken is None:
-                    records[ch.id] = record
-                    statuses[ch.id] = ("reused", "")
-                    ran = pages.short_commit(record["git_commit"])
-                    digest = record["cache_key"]["digest"]
-                    say(
-                        f"  [{ch.id}] reused   -- cache key {digest[:12]} unchanged "
-                        f"(ran {record['seconds']:.1f} s at commit {ran})"
-                    )
-                    continue
-                reasons = [broken]
-        jobs_to_run.append((ch, key, "; ".join(reasons)))
-        last_seconds[ch.id] = float(record["seconds"]) if record else math.inf
 
-    # ---- execute ------------------------------------------------------------------
-    failures: list[str] = []
-    # Longest first (by the last run's time, unknown counts as long): with two workers
-    # this keeps one long chapter from starting last and finishing alone.
-    jobs_to_run.sort(key=lambda job: -last_seconds[job[0].id])
-    if jobs_to_run:
-        workers = max(1, min(jobs, len(jobs_to_run)))
-        say(f"  executing {len(jobs_to_run)} chapter(s) with {workers} worker(s)...")
-        base_env = dict(os.environ)
-        pythonpath = os.pathsep.join(
-            [str(project.root), str(project.tools)]
-            + ([base_env["PYTHONPATH"]] if base_env.get("PYTHONPATH") else [])
-        )
-        base_env[cleanup.OWNER_ENV] = str(os.getpid())
-        pending: dict[cf.Future, tuple[manifest.Chapter, cachekey.CacheKey, str]] = {}
-        ctx = multiprocessing.get_context("fork")
-        pool = cf.ProcessPoolExecutor(
-            max_workers=workers,
-            mp_context=ctx,
-            initializer=cleanup.worker_init,
-            initargs=(os.getpid(),),
-        )
-        try:
-            for ch, key, why in jobs_to_run:
-                work = tree.work / ch.id
-                shutil.rmtree(work, ignore_errors=True)
-                work.mkdir(parents=True)
-                env = execute.kernel_environment(
-                    base_env,
-                    {
-                        FIGURES_DIR_ENV: str(work / "figures"),
-                        GIT_COMMIT_ENV: git.commit,
-                        # The project's own nflag first: the code hashed is the code run.
-                        "PYTHONPATH": pythonpath,
-                    },
-                )
-                job = execute.Job(
-                    ch.id,
-                    project.notebook(ch.id),
-                    ch.params(profile),
-                    work,
-                    cwd=project.notebooks,
-                    env=env,
-                    timeout=ch.timeout or 600,
-                    package=project.package,
-                )
-                pending[pool.submit(execute.run, job)] = (ch, key, why)
-            for fut in cf.as_completed(pending):
-                ch, key, why = pending[fut]
-                try:
-                    outcome = fut.result()
-                except Exception as exc:  # the worker process itself died
-                    failures.append(ch.id)
-                    say(f"ERROR: chapter {ch.id}: its worker process failed: {exc!r}")
-                    continue
-                if outcome.ok:
-                    # Moving outputs and writing the record finish even if a signal
-                    # arrives: a record is written last and always describes files
-                    # that are in place.
-                    with signals.critical():
-                        problem = _accept(
-                            project,
-                            tree,
-                            ch,
-                            profile,
-                            cachekey.record_key(key, outcome.modules, nflag_files),
-                            outcome,
-                            records,
-                            git,
-                            version,
-                        )
-                    if problem is None:
-                        records[ch.id] = read_json(tree.record(ch.id))
-                        statuses[ch.id] = ("executed", why)
-                        say(f"  [{ch.id}] executed in {outcome.seconds:.1f} s -- {why}")
-                        continue
-                    message = f"ERROR: chapter {ch.id}: {problem}"
-                else:
-                    message = execute.format_failure(outcome, project.rel)
-                failures.append(ch.id)
-                say(message)
-        except BaseException:
-            signals.hold()
-            _stop_pool(pool)
-            finished = set(statuses) | set(failures)
-            unfinished = sorted(ch.id for ch, _, _ in pending.values() if ch.id not in finished)
-            for ch_id in unfinished:
-                shutil.rmtree(tree.work / ch_id, ignore_errors=True)
-            if unfinished:
-                say(f"  stopped {len(unfinished)} unfinished chapter(s): {', '.join(unfinished)}")
-            raise
-        pool.shutdown(wait=True)
+# ---- plan ------------------------------------------------------------------------------
 
-    if failures:
+
+def plan_build(ctx: Context, *, force: bool = False) -> Plan:
+    """Decide, chapter by chapter, whether to reuse it or run it (and say which)."""
+    reused: dict[str, dict[str, Any]] = {}
+    runs: list[tuple[float, Run]] = []
+    for ch in ctx.book.chapters:
+        key = cachekey.chapter_key(ctx.project, ch.id, ch.params(ctx.profile))
+        record = read_json(ctx.tree.record(ch.id))
+        reasons = ["--force"] if force else _stale_reasons(ctx, ch, key, record)
+        if reasons:
+            last = float(record["seconds"]) if record else math.inf
+            runs.append((last, Run(ch, key, "; ".join(reasons))))
+            continue
+        reused[ch.id] = record
+        ran = pages.short_commit(record["git_commit"])
+        digest = record["cache_key"]["digest"]
         say(
-            f"FAILED: {len(failures)} chapter(s) failed: {', '.join(sorted(failures))}. "
-            f"The site at {project.rel(tree.html)} was left untouched."
+            f"  [{ch.id}] reused   -- cache key {digest[:12]} unchanged "
+            f"(ran {record['seconds']:.1f} s at commit {ran})"
         )
-        return 1
+    runs.sort(key=lambda item: -item[0])
+    return Plan(reused=reused, runs=[run for _, run in runs])
 
-    _remove_orphans(project, tree, book, records)
 
-    # ---- generated pages ----------------------------------------------------------
-    cite = pages.Citation.load(project.citation)
-    figs = _figures_in_order(tree, book, records)
-    titles = {ch.id: chapter_title(project.notebook(ch.id)) for ch in book.chapters}
-    fig_md, fig_bib = pages.figure_index(figs, titles, cite, git.year)
-    gen = tree.src / GENERATED_INCLUDES_DIR
-    site.write_if_changed(tree.src / "figure-index.md", fig_md)
-    site.write_if_changed(gen / "figures.bib", fig_bib)
-    site.write_if_changed(
-        gen / "citation.md", pages.citation_include(cite, version, git.commit, git.year)
+def _stale_reasons(
+    ctx: Context, ch: manifest.Chapter, key: cachekey.CacheKey, record: dict[str, Any] | None
+) -> list[str]:
+    """Why the chapter must run again; empty when its record and outputs still hold."""
+    reasons = cachekey.stale_reasons(
+        ctx.project, ch.id, record and record.get("cache_key"), key, ctx.nflag_files
+    )
+    if reasons:
+        return reasons
+    broken = outputs_intact(ctx.tree, record)
+    return [] if broken is None else [broken]
+
+
+# ---- execute ---------------------------------------------------------------------------
+
+
+def execute_plan(ctx: Context, plan: Plan, jobs: int, signals: cleanup.Signals) -> Results:
+    """Run the planned chapters in worker processes; accept each one's outputs as it ends."""
+    results = Results(
+        records=dict(plan.reused), statuses={cid: ("reused", "") for cid in plan.reused}
+    )
+    if not plan.runs:
+        return results
+    workers = max(1, min(jobs, len(plan.runs)))
+    say(f"  executing {len(plan.runs)} chapter(s) with {workers} worker(s)...")
+    base_env = {**os.environ, cleanup.OWNER_ENV: str(os.getpid())}
+    pending: dict[cf.Future, Run] = {}
+    pool = cf.ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=multiprocessing.get_context("fork"),
+        initializer=cleanup.worker_init,
+        initargs=(os.getpid(),),
+    )
+    try:
+        for run in plan.runs:
+            pending[pool.submit(execute.run, _job(ctx, run.chapter, base_env))] = run
+        for fut in cf.as_completed(pending):
+            _collect(ctx, pending[fut], fut, results, signals)
+    except BaseException:
+        signals.hold()
+        _stop_pool(pool)
+        _discard_unfinished(ctx.tree, pending.values(), results)
+        raise
+    pool.shutdown(wait=True)
+    return results
+
+
+def _job(ctx: Context, ch: manifest.Chapter, base_env: dict[str, str]) -> execute.Job:
+    """A chapter's execution, in a fresh scratch directory of its own."""
+    work = ctx.tree.work / ch.id
+    shutil.rmtree(work, ignore_errors=True)
+    work.mkdir(parents=True)
+    pythonpath = os.pathsep.join(
+        [str(ctx.project.root), str(ctx.project.tools)]
+        + ([base_env["PYTHONPATH"]] if base_env.get("PYTHONPATH") else [])
+    )
+    env = execute.kernel_environment(
+        base_env,
+        {
+            FIGURES_DIR_ENV: str(work / "figures"),
+            GIT_COMMIT_ENV: ctx.git.commit,
+            # The project's own nflag first: the code hashed is the code run.
+            "PYTHONPATH": pythonpath,
+        },
+    )
+    return execute.Job(
+        ch.id,
+        ctx.project.notebook(ch.id),
+        ch.params(ctx.profile),
+        work,
+        cwd=ctx.project.notebooks,
+        env=env,
+        timeout=ch.timeout or 600,
+        package=ctx.project.package,
     )
 
-    extra = {
-        ch.id: [records[ch.id]["cache_key"]["digest"], records[ch.id]["git_commit"]]
-        for ch in book.chapters
-    }
-    extra["__build_commit__"] = [git.commit]
+
+def _collect(
+    ctx: Context, run: Run, fut: cf.Future, results: Results, signals: cleanup.Signals
+) -> None:
+    """Record a finished chapter: its outputs moved into the tree, or its failure."""
+    ch = run.chapter
+    try:
+        outcome = fut.result()
+    except Exception as exc:  # the worker process itself died
+        results.failures.append(ch.id)
+        say(f"ERROR: chapter {ch.id}: its worker process failed: {exc!r}")
+        return
+    if not outcome.ok:
+        results.failures.append(ch.id)
+        say(execute.format_failure(outcome, ctx.project.rel))
+        return
+    # Moving outputs and writing the record finish even if a signal arrives: a
+    # record is written last and always describes files that are in place.
+    with signals.critical():
+        cache_key = cachekey.record_key(run.key, outcome.modules, ctx.nflag_files)
+        problem = _accept(ctx, ch, cache_key, outcome, results.records)
+    if problem is not None:
+        results.failures.append(ch.id)
+        say(f"ERROR: chapter {ch.id}: {problem}")
+        return
+    results.records[ch.id] = read_json(ctx.tree.record(ch.id))
+    results.statuses[ch.id] = ("executed", run.reason)
+    say(f"  [{ch.id}] executed in {outcome.seconds:.1f} s -- {run.reason}")
+
+
+def _discard_unfinished(tree: Tree, runs: Iterable[Run], results: Results) -> None:
+    """After an interrupt: remove the scratch directories of chapters that did not end."""
+    finished = set(results.statuses) | set(results.failures)
+    unfinished = sorted(run.chapter.id for run in runs if run.chapter.id not in finished)
+    for ch_id in unfinished:
+        shutil.rmtree(tree.work / ch_id, ignore_errors=True)
+    if unfinished:
+        say(f"  stopped {len(unfinished)} unfinished chapter(s): {', '.join(unfinished)}")
+
+
+# ---- publish ---------------------------------------------------------------------------
+
+
+def publish(
+    ctx: Context,
+    results: Results,
+    *,
+    site_build: bool,
+    verbose: bool,
+    signals: cleanup.Signals,
+    t0: float,
+) -> int:
+    """Write the generated pages and build the site unless it is current (or not wanted)."""
+    project, tree = ctx.project, ctx.tree
+    _write_pages(ctx, results.records)
     if not site_build:
         say(f"  site not built (--no-site); done in {time.perf_counter() - t0:.1f} s")
         return 0
+    extra = {
+        ch.id: [results.records[ch.id]["cache_key"]["digest"], results.records[ch.id]["git_commit"]]
+        for ch in ctx.book.chapters
+    }
+    extra["__build_commit__"] = [ctx.git.commit]
     content_fp, config_fp = site.fingerprint(project, tree, extra)
     index = tree.html / "index.html"
     # The built files themselves are checked, not only the inputs: a site someone
@@ -389,25 +459,7 @@ def _build_locked(
         return 0
     if damaged is not None:
         say(f"  site damaged: {damaged} -- rebuilding it from scratch")
-
-    rows = []
-    for ch in book.chapters:
-        r = records[ch.id]
-        rows.append(
-            {
-                "chapter": ch.id,
-                "params": r["params"],
-                "status": statuses[ch.id][0],
-                "reason": statuses[ch.id][1],
-                "seconds": r["seconds"],
-                "cache_key": r["cache_key"]["digest"],
-                "nflag_version": r["nflag_version"],
-                "git_commit": r["git_commit"],
-            }
-        )
-    site.write_if_changed(
-        tree.src / "execution-report.md", pages.execution_report(rows, profile, git.commit)
-    )
+    _write_report(ctx, results)
 
     say("  building the site with Jupyter Book (-W)...")
     result = site.build(
@@ -432,52 +484,61 @@ def _build_locked(
     return 0
 
 
+def _write_pages(ctx: Context, records: dict[str, dict[str, Any]]) -> None:
+    """The Figures page, its BibTeX, and the citation include."""
+    project, tree, git = ctx.project, ctx.tree, ctx.git
+    cite = pages.Citation.load(project.citation)
+    figs = _figures_in_order(tree, ctx.book, records)
+    titles = {ch.id: chapter_title(project.notebook(ch.id)) for ch in ctx.book.chapters}
+    fig_md, fig_bib = pages.figure_index(figs, titles, cite, git.year)
+    gen = tree.src / GENERATED_INCLUDES_DIR
+    site.write_if_changed(tree.src / "figure-index.md", fig_md)
+    site.write_if_changed(gen / "figures.bib", fig_bib)
+    site.write_if_changed(
+        gen / "citation.md", pages.citation_include(cite, ctx.version, git.commit, git.year)
+    )
+
+
+def _write_report(ctx: Context, results: Results) -> None:
+    """The execution report: each chapter's parameters, status, time and provenance."""
+    rows = []
+    for ch in ctx.book.chapters:
+        r = results.records[ch.id]
+        status, reason = results.statuses[ch.id]
+        rows.append(
+            {
+                "chapter": ch.id,
+                "params": r["params"],
+                "status": status,
+                "reason": reason,
+                "seconds": r["seconds"],
+                "cache_key": r["cache_key"]["digest"],
+                "nflag_version": r["nflag_version"],
+                "git_commit": r["git_commit"],
+            }
+        )
+    site.write_if_changed(
+        ctx.tree.src / "execution-report.md",
+        pages.execution_report(rows, ctx.profile, ctx.git.commit),
+    )
+
+
 def _accept(
-    project: Project,
-    tree: Tree,
+    ctx: Context,
     ch: manifest.Chapter,
-    profile: str,
     cache_key: dict[str, Any],
     outcome: execute.Outcome,
     records: dict[str, dict],
-    git: GitInfo,
-    version: str,
 ) -> str | None:
     """Check a successful run's figures and move its outputs into the tree.
 
     Returns a description of what is wrong, or None once the outputs are in place.
     """
-    params = ch.params(profile)
-    expected = params_hash(params)
-    new_figs: dict[str, dict[str, str]] = {}
-    for sidecar in sorted(outcome.figures.glob("*.json")):
-        meta = pages.read_sidecar(sidecar)
-        label = meta.get("label")
-        if meta.get("chapter") != ch.id:
-            return (
-                f"figure {label!r} says it belongs to chapter {meta.get('chapter')!r}; "
-                f"pass Chapter({ch.id!r}, ...) in the notebook"
-            )
-        if meta.get("params_sha256") != expected:
-            return (
-                f"figure {label!r} was saved with parameters {meta.get('params')} that are not "
-                f"the ones the chapter ran with ({params}); build Chapter(..., params=...) from "
-                "every variable of the parameters cell, unchanged"
-            )
-        for other, rec in records.items():
-            if other != ch.id and label in rec.get("figures", {}):
-                return f"figure label {label!r} is already used by chapter {other}"
-        files = {}
-        for fmt in FORMATS:
-            path = outcome.figures / f"{label}.{fmt}"
-            if not path.is_file() or sha256(path) != meta["files"][fmt]["sha256"]:
-                return (
-                    f"figure {label!r}: {path.name} missing or not the file its sidecar describes"
-                )
-            files[fmt] = meta["files"][fmt]["sha256"]
-        files["json"] = sha256(sidecar)
-        new_figs[label] = files
-
+    tree = ctx.tree
+    params = ch.params(ctx.profile)
+    problem, new_figs = _check_figures(ch, params, outcome, records)
+    if problem is not None:
+        return problem
     old = read_json(tree.record(ch.id)) or {}
     # The old record goes first: from here until the new one is written, the chapter
     # has no record, so a crash in between means "run again", never "reuse".
@@ -492,12 +553,12 @@ def _accept(
     shutil.move(outcome.notebook, target)
     record = {
         "chapter": ch.id,
-        "profile": profile,
+        "profile": ctx.profile,
         "params": params,
         "cache_key": cache_key,
         "seconds": round(outcome.seconds, 3),
-        "nflag_version": version,
-        "git_commit": git.commit,
+        "nflag_version": ctx.version,
+        "git_commit": ctx.git.commit,
         "notebook_sha256": sha256(target),
         "figures": new_figs,
     }
@@ -505,6 +566,45 @@ def _accept(
     site.write_if_changed(tree.record(ch.id), json.dumps(record, indent=2, sort_keys=True) + "\n")
     shutil.rmtree(outcome.notebook.parent, ignore_errors=True)
     return None
+
+
+def _check_figures(
+    ch: manifest.Chapter,
+    params: dict[str, Any],
+    outcome: execute.Outcome,
+    records: dict[str, dict],
+) -> tuple[str | None, dict[str, dict[str, str]]]:
+    """What is wrong with the figures a run saved (or None), and their files' hashes."""
+    expected = params_hash(params)
+    new_figs: dict[str, dict[str, str]] = {}
+    for sidecar in sorted(outcome.figures.glob("*.json")):
+        meta = pages.read_sidecar(sidecar)
+        label = meta.get("label")
+        if meta.get("chapter") != ch.id:
+            return (
+                f"figure {label!r} says it belongs to chapter {meta.get('chapter')!r}; "
+                f"pass Chapter({ch.id!r}, ...) in the notebook"
+            ), {}
+        if meta.get("params_sha256") != expected:
+            return (
+                f"figure {label!r} was saved with parameters {meta.get('params')} that are not "
+                f"the ones the chapter ran with ({params}); build Chapter(..., params=...) from "
+                "every variable of the parameters cell, unchanged"
+            ), {}
+        for other, rec in records.items():
+            if other != ch.id and label in rec.get("figures", {}):
+                return f"figure label {label!r} is already used by chapter {other}", {}
+        files = {}
+        for fmt in FORMATS:
+            path = outcome.figures / f"{label}.{fmt}"
+            if not path.is_file() or sha256(path) != meta["files"][fmt]["sha256"]:
+                return (
+                    f"figure {label!r}: {path.name} missing or not the file its sidecar describes"
+                ), {}
+            files[fmt] = meta["files"][fmt]["sha256"]
+        files["json"] = sha256(sidecar)
+        new_figs[label] = files
+    return None, new_figs
 
 
 def _stop_pool(pool: cf.ProcessPoolExecutor) -> None:
