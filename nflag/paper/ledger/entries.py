@@ -207,7 +207,7 @@ def two_ode(drive: str = "rotation", *, chirality: bool = False) -> S.ODE:
     tp, tm, pp, pm = _pm("theta", "+"), _pm("theta", "-"), _pm("phi", "+"), _pm("phi", "-")
     y = sysm.block(["F_y", "M_y", "theta[-]", "phi[-]"], [tm, pm])
     z = sysm.block(["F_z", "M_z", "theta[+]", "phi[+]"], [tp, pp])
-    return S.ode([y, z], (tp, pp, pm, tm))
+    return S.ode([y, z], P.pm_symbols("eq81d"))
 
 
 def _order(axis: str) -> tuple[sp.Symbol, sp.Symbol]:

@@ -54,6 +54,7 @@ from nflag.paper.ledger.symbolic import (
     polygon_trig,
     rate_symbol,
 )
+from nflag.paper.variables import ORDERINGS
 
 __all__ = [
     "CH02_COUPLINGS",
@@ -70,6 +71,7 @@ __all__ = [
     "named",
     "numeric",
     "place",
+    "pm_symbols",
     "signed",
 ]
 
@@ -304,6 +306,12 @@ def _pm(group: str, sign: str) -> sp.Symbol:
     return angle_symbol(group, sign)
 
 
+def pm_symbols(ordering: str = "eq81d") -> tuple[sp.Symbol, ...]:
+    """:math:`\\theta_\\pm, \\phi_\\pm` as symbols, in an ordering of
+    :data:`nflag.paper.variables.ORDERINGS`."""
+    return tuple(angle_symbol(group, sign) for group, sign in ORDERINGS[ordering])
+
+
 def _rate(group: str, sign: object, tilde: bool = False) -> sp.Symbol:
     return rate_symbol(group, sign, tilde=tilde)
 
@@ -342,7 +350,7 @@ def eq81d() -> ODE:
     """eq:81d over :math:`(\\theta_+, \\phi_+, \\phi_-, \\theta_-)`."""
     A_R, A_RT, A_T = named("A_R"), named("A_RT"), named("A_T")
     J = sp.Matrix([[A_R, A_RT, 0, 0], [0, A_T, 0, 0], [0, 0, A_R, -A_RT], [0, 0, 0, A_T]])
-    return ODE(J, (_pm("theta", "+"), _pm("phi", "+"), _pm("phi", "-"), _pm("theta", "-")))
+    return ODE(J, pm_symbols("eq81d"))
 
 
 def eq81d2a() -> sp.Expr:
