@@ -1,29 +1,29 @@
-"""The nonlinear force and torque balance of Section 2 (eq:30a, eq:31c, eq:42a-eq:42c).
+r"""The nonlinear force and torque balance of Section 2 (eq:30a, eq:31c, eq:42a-eq:42c).
 
 Given the current flagellum frames :math:`R_i` (body frame), the balance is linear in
-the velocities: the body's :math:`U, \\Omega` and each flagellum's angular velocity
-relative to the body, :math:`\\omega^{(i)} = R_i w_i`.  With
-:math:`A'_i = -[x^{(i)}]_\\times` and the body-frame tensors
-:math:`K_\\bullet^{(i)} = R_i K_\\bullet^{(0)} R_i^T`,
+the velocities: the body's :math:`U, \Omega` and each flagellum's angular velocity
+relative to the body, :math:`\omega^{(i)} = R_i w_i`.  With
+:math:`A'_i = -[x^{(i)}]_\times` and the body-frame tensors
+:math:`K_\bullet^{(i)} = R_i K_\bullet^{(0)} R_i^T`,
 
-* flagellum force (eq:m04): :math:`F_i = K_C U + (K_C A' + K_{TF})\\Omega + K_{TF}\\omega`,
+* flagellum force (eq:m04): :math:`F_i = K_C U + (K_C A' + K_{TF})\Omega + K_{TF}\omega`,
 * flagellum torque about the body centre (eq:10):
-  :math:`M_i = (A'^T K_C + K_{FT})U + (A'^T K_C A' + A'^T K_{TF} + K_{FT} A' + K_{FF})\\Omega
-  + (A'^T K_{TF} + K_{FF})\\omega`,
+  :math:`M_i = (A'^T K_C + K_{FT})U + (A'^T K_C A' + A'^T K_{TF} + K_{FT} A' + K_{FF})\Omega
+  + (A'^T K_{TF} + K_{FF})\omega`,
 * hydrodynamic torque on the flagellum about its base (eq:20):
-  :math:`\\tilde M_i = K_{FT} U + (K_{FT} A' + K_{FF})\\Omega + K_{FF}\\omega`,
+  :math:`\tilde M_i = K_{FT} U + (K_{FT} A' + K_{FF})\Omega + K_{FF}\omega`,
 
-and the equations are :math:`C_D U + \\sum F_i = 0` (eq:06), :math:`C_R\\Omega + \\sum M_i = 0`
-(eq:11) and, per flagellum, :math:`\\tilde M_i + M^{(i)}_{elast} (+ M^{(i)}_{motor}) = 0`.  With
+and the equations are :math:`C_D U + \sum F_i = 0` (eq:06), :math:`C_R\Omega + \sum M_i = 0`
+(eq:11) and, per flagellum, :math:`\tilde M_i + M^{(i)}_{elast} (+ M^{(i)}_{motor}) = 0`.  With
 a rotation drive only the two components perpendicular to the flagellum axis are imposed
 (eq:21a) and the spin :math:`w_{i,z}` is given; with a torque drive (Appendix B, eq:T01)
 all three are imposed and the spin is solved for.
 
-The hook torque is :math:`M_{elast} = -\\kappa\\,\\vartheta\\,e_\\perp` with
-:math:`\\vartheta` the angle between rest and current axis and
-:math:`e_\\perp \\parallel e_{rest}\\times e` (Section 2A).
+The hook torque is :math:`M_{elast} = -\kappa\,\vartheta\,e_\perp` with
+:math:`\vartheta` the angle between rest and current axis and
+:math:`e_\perp \parallel e_{rest}\times e` (Section 2A).
 
-The per-flagellum unknowns couple only through :math:`U, \\Omega`, so the system is
+The per-flagellum unknowns couple only through :math:`U, \Omega`, so the system is
 solved by a 6x6 Schur complement in :math:`O(N)`; ``method="dense"`` solves the full
 :math:`(mN+6)`-dimensional system instead (the reference).
 """
@@ -58,11 +58,11 @@ __all__ = [
 
 @dataclass(frozen=True, eq=False)
 class Motion:
-    """The solution of the balance for one configuration.
+    r"""The solution of the balance for one configuration.
 
     ``w[i]`` holds flagellum ``i``'s angular velocity relative to the body in its own
-    frame: ``w[i, :2]`` is the bending rate :math:`\\tilde\\omega_n^{(i)}` and
-    ``w[i, 2]`` the spin :math:`\\tilde\\omega_t^{(i)}`.  ``omega`` is the same in the
+    frame: ``w[i, :2]`` is the bending rate :math:`\tilde\omega_n^{(i)}` and
+    ``w[i, 2]`` the spin :math:`\tilde\omega_t^{(i)}`.  ``omega`` is the same in the
     body frame.
     """
 
@@ -128,7 +128,7 @@ class BalanceSystem:
 
 
 def elastic_torque(rest_axes: np.ndarray, axes: np.ndarray, kappa: np.ndarray) -> np.ndarray:
-    """Hook torques :math:`-\\kappa\\vartheta e_\\perp` on the flagella, shape (N, 3)."""
+    r"""Hook torques :math:`-\kappa\vartheta e_\perp` on the flagella, shape (N, 3)."""
     rest_axes = require_shape("rest_axes", rest_axes, (None, 3))
     N = rest_axes.shape[0]
     axes = require_shape("axes", axes, (N, 3))
@@ -258,7 +258,7 @@ def contributions(
     *,
     small_angle_hooks: bool = False,
 ):
-    """Each flagellum's share of the residual at given unknowns, unsummed.
+    r"""Each flagellum's share of the residual at given unknowns, unsummed.
 
     ``w`` (N, 3) are the flagellar angular velocities in the flagellum frames ``frames``
     (so that holding ``w`` fixed while the frames move is holding the unknowns of
@@ -271,7 +271,7 @@ def contributions(
     Each row depends on flagellum ``i``'s frame only, which the linearisation exploits.
 
     ``small_angle_hooks=True`` replaces the hook torque by its first-order form
-    :math:`-\\kappa\\, e_{rest}\\times e` (same value and first derivative at an unbent
+    :math:`-\kappa\, e_{rest}\times e` (same value and first derivative at an unbent
     hook), which is analytic and so lets ``frames`` be complex for complex-step
     differentiation.
     """
