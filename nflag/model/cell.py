@@ -33,9 +33,9 @@ __all__ = ["Cell", "RotationDrive", "TorqueDrive"]
 
 @dataclass(frozen=True, eq=False)
 class RotationDrive:
-    """Motors that prescribe each flagellum's spin rate relative to the body.
+    r"""Motors that prescribe each flagellum's spin rate relative to the body.
 
-    ``rates[i]`` is :math:`\\tilde\\omega_t^{(i)}` of Section 2B: the angular velocity
+    ``rates[i]`` is :math:`\tilde\omega_t^{(i)}` of Section 2B: the angular velocity
     about the flagellum's own axis.  The axial torque needed to keep it is whatever the
     balance requires; only the bending part of the flagellum torque balance is imposed
     (eq:21a).  Positive rates with ``K_T < 0`` push (pushers, Section 3).
@@ -77,7 +77,7 @@ Drive = RotationDrive | TorqueDrive
 
 @dataclass(frozen=True, eq=False)
 class Cell:
-    """A cell body with ``N`` flagella.
+    r"""A cell body with ``N`` flagella.
 
     Parameters
     ----------
@@ -90,7 +90,7 @@ class Cell:
     flagella : sequence of FlagellumConstants
         One set of constants per flagellum (identical flagella are the common case).
     kappa : float or (N,) array
-        Hook spring constants :math:`\\kappa^{(i)} > 0`.
+        Hook spring constants :math:`\kappa^{(i)} > 0`.
     drive : RotationDrive or TorqueDrive
     body : BodyDrag
     """
