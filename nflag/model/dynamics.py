@@ -1,41 +1,41 @@
-"""Time integration of the nonlinear model of Section 2, beyond the linear theory.
+r"""Time integration of the nonlinear model of Section 2, beyond the linear theory.
 
 State
 -----
 Everything that enters the balance lives in the body frame (the body is a sphere, so
 its drag does not depend on its orientation, Section 2A): the frame
-:math:`R_i \\in SO(3)` of each flagellum.  At every instant :func:`nflag.model.balance.solve`
-gives the body's :math:`U, \\Omega` (body-frame components) and each flagellum's
-angular velocity relative to the body, :math:`\\omega^{(i)} = R_i w_i` (eq:30a with the
+:math:`R_i \in SO(3)` of each flagellum.  At every instant :func:`nflag.model.balance.solve`
+gives the body's :math:`U, \Omega` (body-frame components) and each flagellum's
+angular velocity relative to the body, :math:`\omega^{(i)} = R_i w_i` (eq:30a with the
 hook torques of eq:21a, or eq:T01 for a torque drive).  The frames then evolve as
 
-.. math:: \\dot R_i = [\\omega_\\perp^{(i)}]_\\times R_i,\\qquad
-          \\omega_\\perp^{(i)} = \\omega^{(i)} - (\\omega^{(i)}\\cdot e^{(i)})\\,e^{(i)},
+.. math:: \dot R_i = [\omega_\perp^{(i)}]_\times R_i,\qquad
+          \omega_\perp^{(i)} = \omega^{(i)} - (\omega^{(i)}\cdot e^{(i)})\,e^{(i)},
 
 i.e. the spin about the flagellum's own axis :math:`e^{(i)} = R_i e_z` is dropped.  This
 changes nothing physical: the tensors :math:`R_i K^{(0)} R_i^T` of eq:90a1 are invariant
 under a rotation of the frame about :math:`e_z` (they are diagonal, or
-:math:`k_D\\mathsf 1 + k_T[e_z]_\\times` in the transverse block, eq:52a-eq:52b), and the
+:math:`k_D\mathsf 1 + k_T[e_z]_\times` in the transverse block, eq:52a-eq:52b), and the
 hook (eq:21a) and motor torques (Appendix B) depend on the axis only; so only the axis
 moves the cell, and the frame's turning about its axis is a gauge.  Keeping the spin would
-force the integrator to resolve the fast rotation :math:`\\omega_0` for nothing.
+force the integrator to resolve the fast rotation :math:`\omega_0` for nothing.
 
 The body's position :math:`X` and orientation :math:`Q` (lab from body) do not enter the
 balance; they are integrated for the trajectory only:
-:math:`\\dot X = Q U`, :math:`\\dot Q = Q[\\Omega]_\\times`.
+:math:`\dot X = Q U`, :math:`\dot Q = Q[\Omega]_\times`.
 
 Rotations are integrated as unit quaternions (scalar last, as :mod:`scipy.spatial`):
-:math:`\\dot q_i = \\tfrac12 (\\omega_\\perp^{(i)}, 0)\\otimes q_i` for a flagellum (angular
-velocity in the body frame, left product) and :math:`\\dot q_B = \\tfrac12 q_B\\otimes(\\Omega, 0)`
+:math:`\dot q_i = \tfrac12 (\omega_\perp^{(i)}, 0)\otimes q_i` for a flagellum (angular
+velocity in the body frame, left product) and :math:`\dot q_B = \tfrac12 q_B\otimes(\Omega, 0)`
 for the body (angular velocity in the body's own frame, right product).  Both preserve
 :math:`|q|` exactly; the integrator's truncation error does not, so the rotation matrices
 are always built from :math:`q/|q|` (orthonormal to round-off) and the quaternions are
 renormalised at the end of every integration segment.  :attr:`Trajectory.quaternion_drift`
-records :math:`\\max_i ||q_i| - 1|` before each renormalisation.
+records :math:`\max_i ||q_i| - 1|` before each renormalisation.
 
 Integration uses :func:`scipy.integrate.solve_ivp` (adaptive, error-controlled; DOP853
 by default).  The balance is linear in the drive and the hook stiffness together, so
-scaling :math:`\\kappa` and :math:`\\omega_0` (or :math:`M_0`) by one factor only rescales
+scaling :math:`\kappa` and :math:`\omega_0` (or :math:`M_0`) by one factor only rescales
 time: the cost per e-folding does not depend on it.
 """
 
@@ -99,13 +99,13 @@ def _pure(v: np.ndarray) -> np.ndarray:
 
 
 def bending_velocity(motion: Motion, frames: np.ndarray) -> np.ndarray:
-    """:math:`\\omega_\\perp^{(i)}`: the flagellar angular velocity without its spin, (N, 3)."""
+    r""":math:`\omega_\perp^{(i)}`: the flagellar angular velocity without its spin, (N, 3)."""
     return np.einsum("nij,nj->ni", frames[:, :, :2], motion.w[:, :2])
 
 
 @dataclass(frozen=True, eq=False)
 class Trajectory:
-    """A solution of the nonlinear model, sampled at every accepted integrator step.
+    r"""A solution of the nonlinear model, sampled at every accepted integrator step.
 
     All arrays have the samples along their first axis (``n`` samples, ``N`` flagella).
 
@@ -124,11 +124,11 @@ class Trajectory:
         Flagellar angular velocity relative to the body in each flagellum's frame
         (``[..., :2]`` bending, ``[..., 2]`` spin), as :class:`nflag.model.balance.Motion`.
     residual : (n,)
-        Largest of :math:`|C_D U + \\sum F_i|`, :math:`|C_R\\Omega + \\sum M_i|` and the imposed
+        Largest of :math:`|C_D U + \sum F_i|`, :math:`|C_R\Omega + \sum M_i|` and the imposed
         components of the flagellar torque balances, relative to the largest single force
         or torque: the force-free and torque-free conditions, checked at every sample.
     quaternion_drift : (k,)
-        :math:`\\max||q| - 1|` over all quaternions at the end of each of the ``k``
+        :math:`\max||q| - 1|` over all quaternions at the end of each of the ``k``
         segments, before renormalisation.
     nfev : int
         Number of evaluations of the balance by the integrator.
@@ -169,7 +169,7 @@ class Trajectory:
 
     @property
     def Omega_lab(self) -> np.ndarray:
-        """Body angular velocity in the lab frame, :math:`Q\\Omega`, (n, 3)."""
+        r"""Body angular velocity in the lab frame, :math:`Q\Omega`, (n, 3)."""
         return np.einsum("tij,tj->ti", self.orientation, self.Omega)
 
     @property
@@ -179,7 +179,7 @@ class Trajectory:
 
     @property
     def rotation_rate(self) -> np.ndarray:
-        """:math:`|\\Omega|`, (n,)."""
+        r""":math:`|\Omega|`, (n,)."""
         return np.linalg.norm(self.Omega, axis=-1)
 
     @property
@@ -190,11 +190,11 @@ class Trajectory:
 
 
 def chart_angles(cell: Cell, frames: np.ndarray) -> np.ndarray:
-    """The angles :math:`(\\theta_i, \\phi_i)` of each axis in the chart of angle_frames, (N, 2).
+    r"""The angles :math:`(\theta_i, \phi_i)` of each axis in the chart of angle_frames, (N, 2).
 
-    :func:`~nflag.model.linear.angle_frames` sets :math:`e = R(\\theta; e_x^0)R^0(\\sin\\phi, 0,
-    \\cos\\phi)`, whose components on the rest frame are
-    :math:`(\\sin\\phi, -\\cos\\phi\\sin\\theta, \\cos\\phi\\cos\\theta)`; inverting them gives the
+    :func:`~nflag.model.linear.angle_frames` sets :math:`e = R(\theta; e_x^0)R^0(\sin\phi, 0,
+    \cos\phi)`, whose components on the rest frame are
+    :math:`(\sin\phi, -\cos\phi\sin\theta, \cos\phi\cos\theta)`; inverting them gives the
     chart in which :func:`nflag.model.linear.jacobian` is written, for any frame of the axis.
     """
     e = np.einsum("nji,nj->ni", cell.rest_frames, np.asarray(frames)[:, :, 2])
@@ -257,7 +257,7 @@ def simulate(
     atol: float = 1e-11,
     t_eval: np.ndarray | None = None,
 ) -> Trajectory:
-    """Integrate the nonlinear model from the flagellum frames ``frames0`` (body frame).
+    r"""Integrate the nonlinear model from the flagellum frames ``frames0`` (body frame).
 
     Parameters
     ----------
@@ -266,7 +266,7 @@ def simulate(
     frames0 : (N, 3, 3)
         Initial flagellum frames; ``cell.rest_frames`` is the unbent state.
     t_end : float
-        Final time (units of the cell: :math:`R = \\mu = 1` and the drive's time unit).
+        Final time (units of the cell: :math:`R = \mu = 1` and the drive's time unit).
     position0, orientation0 :
         Initial lab position (default 0) and orientation :math:`Q` (default identity).
     segments : int
@@ -354,7 +354,7 @@ def _sample(cell: Cell, t: np.ndarray, Y: np.ndarray, drift: np.ndarray, nfev: i
 
 
 def fit_growth_rate(t: np.ndarray, amplitude: np.ndarray, lo: float, hi: float) -> float:
-    """Least-squares slope of :math:`\\log` ``amplitude`` against ``t`` for lo <= amplitude <= hi.
+    r"""Least-squares slope of :math:`\log` ``amplitude`` against ``t`` for lo <= amplitude <= hi.
 
     For a decaying perturbation give the window the same way (``lo < hi``); the slope is
     then negative.  Raises if fewer than three samples fall in the window.
@@ -368,10 +368,10 @@ def fit_growth_rate(t: np.ndarray, amplitude: np.ndarray, lo: float, hi: float) 
 
 @dataclass(frozen=True, eq=False)
 class SteadyState:
-    """A configuration whose flagella do not move relative to the body.
+    r"""A configuration whose flagella do not move relative to the body.
 
-    The body then translates and rotates steadily, :math:`U, \\Omega` constant in the body
-    frame: a straight or helical path in the lab frame whose axis is :math:`\\Omega`.
+    The body then translates and rotates steadily, :math:`U, \Omega` constant in the body
+    frame: a straight or helical path in the lab frame whose axis is :math:`\Omega`.
 
     ``eigenvalues`` are those of the bending-rate Jacobian in the tangent chart
     (``2N`` of them); the state is linearly stable when all have negative real part.
@@ -389,7 +389,7 @@ class SteadyState:
 
     @property
     def swimming_speed(self) -> float:
-        """Speed along the mean path, :math:`|U\\cdot\\hat\\Omega|` (:math:`|U|` if no rotation)."""
+        r"""Speed along the mean path, :math:`|U\cdot\hat\Omega|` (:math:`|U|` if no rotation)."""
         o = np.linalg.norm(self.motion.Omega)
         if o == 0:
             return float(np.linalg.norm(self.motion.U))
@@ -397,7 +397,7 @@ class SteadyState:
 
     @property
     def alignment(self) -> float:
-        """:math:`|\\hat U\\cdot\\hat\\Omega|`: 1 when the cell swims along its rotation axis."""
+        r""":math:`|\hat U\cdot\hat\Omega|`: 1 when the cell swims along its rotation axis."""
         u, o = np.linalg.norm(self.motion.U), np.linalg.norm(self.motion.Omega)
         return float(abs(self.motion.U @ self.motion.Omega) / (u * o)) if u * o > 0 else 0.0
 
@@ -416,12 +416,12 @@ def tangent_frames(frames: np.ndarray, a: np.ndarray) -> np.ndarray:
 def steady_state(
     cell: Cell, guess: np.ndarray, *, tol: float = 1e-12, step: float = 1e-6
 ) -> SteadyState:
-    """Polish ``guess`` (N, 3, 3) into a steady state: all bending rates zero.
+    r"""Polish ``guess`` (N, 3, 3) into a steady state: all bending rates zero.
 
     ``converged`` is true when the largest bending rate, relative to
-    :math:`\\max|\\omega_0| + \\max\\kappa`, is below :math:`10^{-9}`.
+    :math:`\max|\omega_0| + \max\kappa`, is below :math:`10^{-9}`.
 
-    Solves :math:`w_i^\\perp(R) = 0` for the :math:`2N` tangent angles of the axes by
+    Solves :math:`w_i^\perp(R) = 0` for the :math:`2N` tangent angles of the axes by
     Powell's hybrid method (:func:`scipy.optimize.root`), then linearises the bending
     rates there by central differences (``step``) for the stability.
     """
