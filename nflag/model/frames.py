@@ -1,21 +1,21 @@
-"""Rotations, cross-product matrices and the flagellum frames of the regular polygon.
+r"""Rotations, cross-product matrices and the flagellum frames of the regular polygon.
 
 Conventions.  A flagellum frame is a rotation matrix :math:`R_i` whose columns are
 :math:`e_x^{(i)}, e_y^{(i)}, e_z^{(i)} = e^{(i)}` written in the body frame (eq:50a);
 a tensor :math:`K^{(0)}` of the flagellum frame reads :math:`R_i K^{(0)} R_i^T` in the
 body frame.  ``skew(v) @ w == cross(v, w)``, so the paper's
-:math:`\\mathsf{A}_i = -[x^{(i)} + \\xi^{(i)}]_\\times` (eq:m05).
+:math:`\mathsf{A}_i = -[x^{(i)} + \xi^{(i)}]_\times` (eq:m05).
 
 The regular polygon (Section 2C): flagellum :math:`i` sits at
-:math:`\\Theta_i = 2\\pi(i-1)/N` in the :math:`x`-:math:`y` plane.  The perturbed frame is
+:math:`\Theta_i = 2\pi(i-1)/N` in the :math:`x`-:math:`y` plane.  The perturbed frame is
 
-.. math:: R_i = R(\\Theta_i + \\theta_i; e_z)\\cdot B\\cdot R(\\phi_i; e_y),\\qquad
-          B = \\begin{pmatrix}0&0&1\\\\0&-1&0\\\\1&0&0\\end{pmatrix},
+.. math:: R_i = R(\Theta_i + \theta_i; e_z)\cdot B\cdot R(\phi_i; e_y),\qquad
+          B = \begin{pmatrix}0&0&1\\0&-1&0\\1&0&0\end{pmatrix},
 
-i.e. :math:`\\theta_i` turns the flagellum in the plane about :math:`e_x^{(i)} = e_z` and
-:math:`\\phi_i` tilts it out of the plane about its own :math:`e_y^{(i)}`.  This is the
+i.e. :math:`\theta_i` turns the flagellum in the plane about :math:`e_x^{(i)} = e_z` and
+:math:`\phi_i` tilts it out of the plane about its own :math:`e_y^{(i)}`.  This is the
 composition whose first-order expansion is the one the paper prints in eq:90a0; the
-composition printed on its first line, :math:`R(\\phi_i; e_y)\\cdot R(\\Theta_i+\\theta_i; e_x)\\cdot B`,
+composition printed on its first line, :math:`R(\phi_i; e_y)\cdot R(\Theta_i+\theta_i; e_x)\cdot B`,
 does not have that expansion (see :func:`printed_polygon_frames` and the errata).
 """
 
@@ -81,7 +81,7 @@ def rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
 
 
 def polygon_angles(N: int) -> np.ndarray:
-    """:math:`\\Theta_i = 2\\pi(i-1)/N`, ``i = 1..N`` (Section 2C)."""
+    r""":math:`\Theta_i = 2\pi(i-1)/N`, ``i = 1..N`` (Section 2C)."""
     N = require_integer("N", N, 2)
     return 2.0 * np.pi * np.arange(N) / N
 
@@ -101,7 +101,7 @@ def _angles(N: int, theta, phi) -> tuple[np.ndarray, np.ndarray]:
 def polygon_frames(
     N: int, theta: np.ndarray | float = 0.0, phi: np.ndarray | float = 0.0
 ) -> np.ndarray:
-    """Frames :math:`R_i = R(\\Theta_i+\\theta_i; e_z)\\,B\\,R(\\phi_i; e_y)`, shape ``(N, 3, 3)``."""
+    r"""Frames :math:`R_i = R(\Theta_i+\theta_i; e_z)\,B\,R(\phi_i; e_y)`, shape ``(N, 3, 3)``."""
     Theta = polygon_angles(N)
     theta, phi = _angles(len(Theta), theta, phi)
     ez = np.array([0.0, 0.0, 1.0])
@@ -112,11 +112,11 @@ def polygon_frames(
 def printed_polygon_frames(
     N: int, theta: np.ndarray | float = 0.0, phi: np.ndarray | float = 0.0
 ) -> np.ndarray:
-    """The composition as printed on the first line of eq:90a0.
+    r"""The composition as printed on the first line of eq:90a0.
 
-    :math:`R(\\phi_i; e_y)\\cdot R(\\Theta_i+\\theta_i; e_x)\\cdot B` with lab-frame axes.
+    :math:`R(\phi_i; e_y)\cdot R(\Theta_i+\theta_i; e_x)\cdot B` with lab-frame axes.
     Kept only to document the erratum: it maps every flagellum onto :math:`e_x`
-    at :math:`\\phi = 0`, whereas the expansion printed on the second line of eq:90a0
+    at :math:`\phi = 0`, whereas the expansion printed on the second line of eq:90a0
     is that of :func:`polygon_frames`.
     """
     Theta = polygon_angles(N)
