@@ -1,14 +1,14 @@
-"""Eigenmodes of the linearised problem and the rigid-body motion each one carries.
+r"""Eigenmodes of the linearised problem and the rigid-body motion each one carries.
 
 An eigenvector :math:`v` of :math:`J` is a pattern of hook angles; the linearised balance
-maps it to a body velocity :math:`(U, \\Omega) = [\\mathcal{A}^{-1}\\mathsf{B}v]_{1..6}`
+maps it to a body velocity :math:`(U, \Omega) = [\mathcal{A}^{-1}\mathsf{B}v]_{1..6}`
 (eq:90c).  A mode is classified by that motion:
 
-* ``"none"``: no force or torque (the :math:`2N-6` modes at :math:`\\kappa/k_F`, Theorem 4.1);
+* ``"none"``: no force or torque (the :math:`2N-6` modes at :math:`\kappa/k_F`, Theorem 4.1);
 * ``"rotation"``: pure rotation (:math:`U = 0`), e.g. the :math:`A_R, A_{R3}` modes;
-* ``"translation"``: pure translation (:math:`\\Omega = 0`);
-* ``"translation+rotation"``: both (the :math:`A_T` modes with :math:`K_F \\ne 0`, and
-  every rigid-body mode once :math:`k_D \\ne 0`, Section 5, or once the :math:`K_T`
+* ``"translation"``: pure translation (:math:`\Omega = 0`);
+* ``"translation+rotation"``: both (the :math:`A_T` modes with :math:`K_F \ne 0`, and
+  every rigid-body mode once :math:`k_D \ne 0`, Section 5, or once the :math:`K_T`
   couplings :math:`C_{C1}, C_{C2}` of Eq:ch03a are kept).
 
 Magnitudes alone do not say which of the paper's branches a mode belongs to (the
@@ -47,7 +47,7 @@ class Mode:
 
     @property
     def translation_per_rotation(self) -> float:
-        """:math:`|U| / |\\Omega|` (inf for a pure translation, nan for ``kind == "none"``)."""
+        r""":math:`|U| / |\Omega|` (inf for a pure translation, nan for ``kind == "none"``)."""
         u, o = float(np.linalg.norm(self.U)), float(np.linalg.norm(self.Omega))
         if self.kind == "none":
             return float("nan")
@@ -80,9 +80,9 @@ def classify(
 
 
 def _eigenspace_basis(J: np.ndarray, value: complex, rank: int, tol: float) -> np.ndarray | None:
-    """An orthonormal real basis of the eigenspace of the real eigenvalue ``value``.
+    r"""An orthonormal real basis of the eigenspace of the real eigenvalue ``value``.
 
-    Taken from the right singular vectors of :math:`J - \\lambda 1` (its numerical null
+    Taken from the right singular vectors of :math:`J - \lambda 1` (its numerical null
     space), not from the eigenvectors LAPACK returns: those may be nearly parallel for a
     repeated eigenvalue, and which near-parallel pair comes back depends on the BLAS
     kernel.  ``None`` when the null space is smaller than ``rank`` (a defective
