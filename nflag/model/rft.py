@@ -1,27 +1,27 @@
-"""Resistive-force theory for one rigid filament of arbitrary centreline.
+r"""Resistive-force theory for one rigid filament of arbitrary centreline.
 
 A segment of a filament with unit tangent :math:`t` moving with velocity :math:`u`
 feels the force (eq:m01)
 
-.. math:: dF = \\left[C_t\\, t t + C_n (1 - t t)\\right]\\cdot u\\, ds,
+.. math:: dF = \left[C_t\, t t + C_n (1 - t t)\right]\cdot u\, ds,
 
 with negative drag coefficients :math:`C_t, C_n`.  Writing the position along the
-filament relative to its base as :math:`\\xi(s)` (eq:m03) and
-:math:`\\tilde A = -[\\xi]_\\times` (eq:m05, so that :math:`\\tilde A\\cdot\\omega = \\omega\\times\\xi`),
+filament relative to its base as :math:`\xi(s)` (eq:m03) and
+:math:`\tilde A = -[\xi]_\times` (eq:m05, so that :math:`\tilde A\cdot\omega = \omega\times\xi`),
 the flagellum-frame tensors of eq:m04, eq:10 and eq:20 are
 
 .. math::
 
-    K_C^{(0)} = \\int C\\,ds,\\qquad
-    K_{TF}^{(0)} = \\int C\\cdot\\tilde A\\,ds,\\qquad
-    K_{FF}^{(0)} = \\int \\tilde A^T\\cdot C\\cdot\\tilde A\\,ds .
+    K_C^{(0)} = \int C\,ds,\qquad
+    K_{TF}^{(0)} = \int C\cdot\tilde A\,ds,\qquad
+    K_{FF}^{(0)} = \int \tilde A^T\cdot C\cdot\tilde A\,ds .
 
 They are computed here by composite Gauss-Legendre quadrature along the centreline.
 A helix is not axisymmetric; following Section 2B the tensors are averaged over the
 rotation phase about the flagellum axis (:func:`rotation_average`), which yields the
 form of eq:90a1 and so the seven constants of :class:`~nflag.constants.FlagellumConstants`.
 
-Units: lengths in cell radii, viscosity :math:`\\mu = 1`.
+Units: lengths in cell radii, viscosity :math:`\mu = 1`.
 """
 
 from __future__ import annotations
@@ -53,9 +53,9 @@ __all__ = [
 
 @dataclass(frozen=True)
 class DragCoefficients:
-    """The RFT drag coefficients :math:`C_n, C_t` (both < 0, units of :math:`\\mu`).
+    r"""The RFT drag coefficients :math:`C_n, C_t` (both < 0, units of :math:`\mu`).
 
-    The paper writes :math:`C_n = -4\\pi\\mu c` (Section 3A); ``c`` is available as
+    The paper writes :math:`C_n = -4\pi\mu c` (Section 3A); ``c`` is available as
     :attr:`c` and ``gamma = C_t / C_n`` as :attr:`gamma`.
     """
 
@@ -71,17 +71,17 @@ class DragCoefficients:
 
     @property
     def gamma(self) -> float:
-        """Drag anisotropy :math:`\\gamma = C_t / C_n` (eq:82a)."""
+        r"""Drag anisotropy :math:`\gamma = C_t / C_n` (eq:82a)."""
         return self.C_t / self.C_n
 
     @property
     def c(self) -> float:
-        """The paper's prefactor :math:`c = -C_n/(4\\pi)` (Section 3A)."""
+        r"""The paper's prefactor :math:`c = -C_n/(4\pi)` (Section 3A)."""
         return -self.C_n / (4.0 * math.pi)
 
     @classmethod
     def from_prefactor(cls, c: float, gamma: float = 0.5) -> DragCoefficients:
-        """:math:`C_n = -4\\pi c`, :math:`C_t = \\gamma C_n` (Section 3A notation)."""
+        r""":math:`C_n = -4\pi c`, :math:`C_t = \gamma C_n` (Section 3A notation)."""
         require_positive("c", c)
         require_positive("gamma", gamma)
         return cls(C_n=-4.0 * math.pi * c, C_t=-4.0 * math.pi * c * gamma,
@@ -89,26 +89,26 @@ class DragCoefficients:
 
     @classmethod
     def slender_rod(cls, length: float, radius: float) -> DragCoefficients:
-        """Slender straight rod (Lauga & Powers 2009), the paper's choice for Fig. 4.
+        r"""Slender straight rod (Lauga & Powers 2009), the paper's choice for Fig. 4.
 
-        :math:`C_n = -4\\pi c` with :math:`c = [\\ln(2L/d) + 1/2]^{-1}` (Section 3A,
-        ``radius`` is the paper's :math:`d`) and :math:`C_t = -2\\pi/[\\ln(2L/d) - 1/2]`.
+        :math:`C_n = -4\pi c` with :math:`c = [\ln(2L/d) + 1/2]^{-1}` (Section 3A,
+        ``radius`` is the paper's :math:`d`) and :math:`C_t = -2\pi/[\ln(2L/d) - 1/2]`.
         """
         return cls._log_law("length", length, radius, "slender rod (Lauga & Powers 2009)")
 
     @classmethod
     def gray_hancock(cls, pitch: float, radius: float) -> DragCoefficients:
-        """Gray & Hancock (1955): :math:`C_n = -4\\pi/[\\ln(2\\lambda/a)+1/2]`,
-        :math:`C_t = -2\\pi/[\\ln(2\\lambda/a)-1/2]`, with :math:`\\lambda` the helical
+        r"""Gray & Hancock (1955): :math:`C_n = -4\pi/[\ln(2\lambda/a)+1/2]`,
+        :math:`C_t = -2\pi/[\ln(2\lambda/a)-1/2]`, with :math:`\lambda` the helical
         pitch and :math:`a` the filament radius."""
         return cls._log_law("pitch", pitch, radius, "Gray & Hancock (1955)")
 
     @classmethod
     def _log_law(cls, name: str, scale: float, radius: float, source: str) -> DragCoefficients:
-        """:math:`C_n = -4\\pi/[\\ln(2\\ell/a)+1/2]`, :math:`C_t = -2\\pi/[\\ln(2\\ell/a)-1/2]`.
+        r""":math:`C_n = -4\pi/[\ln(2\ell/a)+1/2]`, :math:`C_t = -2\pi/[\ln(2\ell/a)-1/2]`.
 
         The slender-rod and Gray-Hancock coefficients share this form; they differ in
-        the length :math:`\\ell` (rod length or helical pitch).
+        the length :math:`\ell` (rod length or helical pitch).
         """
         require_positive(name, scale)
         require_positive("radius", radius)
@@ -123,9 +123,9 @@ class DragCoefficients:
 
     @classmethod
     def lighthill(cls, pitch: float, radius: float, helix_angle: float) -> DragCoefficients:
-        """Lighthill (1976): :math:`C_n = -4\\pi/[\\ln(2q/a)+1/2]`,
-        :math:`C_t = -2\\pi/\\ln(2q/a)`, with :math:`q = 0.09\\Lambda` and
-        :math:`\\Lambda = \\lambda/\\cos\\Psi` the wavelength measured along the filament."""
+        r"""Lighthill (1976): :math:`C_n = -4\pi/[\ln(2q/a)+1/2]`,
+        :math:`C_t = -2\pi/\ln(2q/a)`, with :math:`q = 0.09\Lambda` and
+        :math:`\Lambda = \lambda/\cos\Psi` the wavelength measured along the filament."""
         require_positive("pitch", pitch)
         require_positive("radius", radius)
         if not 0.0 <= helix_angle < math.pi / 2:
@@ -151,10 +151,10 @@ class DragCoefficients:
 
 @dataclass(frozen=True)
 class Centreline:
-    """A filament centreline :math:`\\xi(p)`, :math:`p \\in [0, 1]`, relative to its base.
+    r"""A filament centreline :math:`\xi(p)`, :math:`p \in [0, 1]`, relative to its base.
 
     ``position(p)`` and ``derivative(p)`` map an array of parameters of shape ``(n,)``
-    to arrays of shape ``(n, 3)``; arc length is :math:`ds = |\\xi'(p)|\\,dp`.
+    to arrays of shape ``(n, 3)``; arc length is :math:`ds = |\xi'(p)|\,dp`.
     ``panels`` is the number of Gauss-Legendre panels that resolve one wiggle of the
     shape (e.g. one per helical turn).  The flagellum axis is :math:`e_z`.
     """
@@ -179,7 +179,7 @@ class Centreline:
         return np.asarray(self.position(p), dtype=float), d / speed[:, None], wp * speed
 
     def length(self, per_panel: int = 16) -> float:
-        """Arc length :math:`L = \\int ds`."""
+        r"""Arc length :math:`L = \int ds`."""
         return float(self.nodes(per_panel)[2].sum())
 
 
@@ -203,17 +203,17 @@ def helix(
     *,
     taper: float | None = None,
 ) -> Centreline:
-    """A helix of arc ``length`` about the axis :math:`e_z` through the base.
+    r"""A helix of arc ``length`` about the axis :math:`e_z` through the base.
 
     The centreline is
-    :math:`\\xi = (a(z)\\cos kz,\\; h\\,a(z)\\sin kz,\\; z)` with :math:`k = 2\\pi/\\lambda`,
+    :math:`\xi = (a(z)\cos kz,\; h\,a(z)\sin kz,\; z)` with :math:`k = 2\pi/\lambda`,
     ``h = handedness`` (+1 right-handed, -1 left-handed: the normal form of an
-    *E. coli* filament) and :math:`z \\in [0, Z]`, :math:`Z` chosen so that the arc
+    *E. coli* filament) and :math:`z \in [0, Z]`, :math:`Z` chosen so that the arc
     length is ``length``.  Without ``taper`` the amplitude is constant and the
     centreline starts one helix radius off the axis (the short radial link to the
     motor axis is not modelled); with ``taper = l`` the amplitude grows as
-    :math:`a(1 - e^{-(z/l)^2})` so that :math:`\\xi(0) = 0` exactly as in eq:m03.
-    The helix angle is :math:`\\Psi = \\arctan(2\\pi a/\\lambda)` (constant amplitude).
+    :math:`a(1 - e^{-(z/l)^2})` so that :math:`\xi(0) = 0` exactly as in eq:m03.
+    The helix angle is :math:`\Psi = \arctan(2\pi a/\lambda)` (constant amplitude).
     """
     require_positive("length", length)
     require_positive("pitch", pitch)
@@ -296,9 +296,9 @@ def flagellum_tensors(
 
 
 def rotation_average(tensor: np.ndarray) -> np.ndarray:
-    """Average a flagellum-frame tensor over rotations about :math:`e_z`.
+    r"""Average a flagellum-frame tensor over rotations about :math:`e_z`.
 
-    Returns :math:`\\frac{1}{2\\pi}\\int_0^{2\\pi} R(\\alpha; e_z)\\,K\\,R(\\alpha; e_z)^T d\\alpha`
+    Returns :math:`\frac{1}{2\pi}\int_0^{2\pi} R(\alpha; e_z)\,K\,R(\alpha; e_z)^T d\alpha`
     in closed form: the axial entry is kept, the transverse block becomes
     :math:`K_s 1 + K_{ss} J` (eq:52a, eq:52b) and the mixed entries vanish.  This is
     the time average of Section 2B for a filament spinning much faster than it bends.
@@ -339,9 +339,9 @@ def rod_constants(length: float, drag: DragCoefficients, K_T: float = 0.0) -> Fl
 
 
 def effective_normal_coefficient(C_n: float, gamma: float, helix_angle: float) -> float:
-    """Phase-averaged normal coefficient of a helix, eq:82b.
+    r"""Phase-averaged normal coefficient of a helix, eq:82b.
 
-    :math:`C_n' = [1 - \\tfrac12 (1-\\gamma)\\sin^2\\Psi]\\,C_n`.
+    :math:`C_n' = [1 - \tfrac12 (1-\gamma)\sin^2\Psi]\,C_n`.
     """
     require_negative("C_n", C_n)
     require_positive("gamma", gamma)
