@@ -1,10 +1,10 @@
-"""The Discussion's dimensional estimate: critical frequencies of a real cell, what they
+r"""The Discussion's dimensional estimate: critical frequencies of a real cell, what they
 assume, how sensitive they are, and the time scales they imply.
 
 The Discussion (search "Using typical parameter values for") turns the critical rates of
-eq:153a and eq:153b into frequencies :math:`\\nu_0 = \\omega_0/2\\pi` for *E. coli*
-(:math:`R = 1\\,\\mu m`, :math:`L = 10\\,\\mu m`, :math:`N = 4`, :math:`\\mu = 10^{-3}`
-Pa s, :math:`\\kappa = 5\\times10^{-21}` N m, :math:`|K_T| = 7.0\\times10^{-16}` N s,
+eq:153a and eq:153b into frequencies :math:`\nu_0 = \omega_0/2\pi` for *E. coli*
+(:math:`R = 1\,\mu m`, :math:`L = 10\,\mu m`, :math:`N = 4`, :math:`\mu = 10^{-3}`
+Pa s, :math:`\kappa = 5\times10^{-21}` N m, :math:`|K_T| = 7.0\times10^{-16}` N s,
 :math:`c' = 0.13`) and prints 0.36, 0.29, 1.33 and 1.34 Hz.  The parameter sets are the
 presets of :mod:`nflag.physical.presets`; this module adds
 
@@ -18,7 +18,7 @@ presets of :mod:`nflag.physical.presets`; this module adds
   prolate spheroid of :mod:`nflag.physical.spheroid`.
 
 Nondimensional units are those of :mod:`nflag.physical.units` with a time unit of 1 s, so rates
-are rad/s and :math:`\\nu = \\omega/2\\pi` is in Hz.
+are rad/s and :math:`\nu = \omega/2\pi` is in Hz.
 """
 
 from __future__ import annotations
@@ -84,7 +84,7 @@ def frequencies(
     body: BodyDrag | None = None,
     model: Model = "paper",
 ) -> dict[str, float]:
-    """The four critical frequencies :math:`\\nu_0 = \\omega_0/2\\pi` (Hz, time unit 1 s).
+    r"""The four critical frequencies :math:`\nu_0 = \omega_0/2\pi` (Hz, time unit 1 s).
 
     Keys ``nu0T, nu0T3, nu0R, nu0R3`` (eq:153a, eq:153b); ``model`` as in
     :func:`nflag.polygon.closed_form.critical_rates`.  Raises if an exact rate is complex
@@ -101,13 +101,13 @@ def frequencies(
 
 
 def preset_constants(name: str, length: float | None = None) -> tuple[FlagellumConstants, float]:
-    """Flagellum constants and :math:`\\kappa` of preset ``name`` in units of ``length``.
+    r"""Flagellum constants and :math:`\kappa` of preset ``name`` in units of ``length``.
 
     ``length`` (m) is the engine's unit of length, the distance of the flagellar bases
     from the body's centre; by default the preset's :math:`R`.  The flagellum constants
     of eq:90a1 are properties of the filament about its base, so a different body only
     changes their nondimensional values.  A zero :math:`K_C` is passed on as
-    :math:`-\\epsilon|k_C|` as in :meth:`nflag.physical.presets.Preset.nondimensional`.
+    :math:`-\epsilon|k_C|` as in :meth:`nflag.physical.presets.Preset.nondimensional`.
     """
     p = presets.get(name)
     s = Scales(length=p.value("R") if length is None else length, viscosity=p.value("mu"))
@@ -118,8 +118,8 @@ def preset_constants(name: str, length: float | None = None) -> tuple[FlagellumC
 
 
 def helix_geometry() -> dict[str, float]:
-    """The normal *E. coli* helix of the presets, in units of :math:`R` (pitch, helix and
-    filament radius, arc length) and its helix angle :math:`\\Psi` (rad)."""
+    r"""The normal *E. coli* helix of the presets, in units of :math:`R` (pitch, helix and
+    filament radius, arc length) and its helix angle :math:`\Psi` (rad)."""
     rft = presets.get("ecoli-rft")
     R = rft.value("R")
     return {
@@ -132,13 +132,13 @@ def helix_geometry() -> dict[str, float]:
 
 
 def filament_drag(name: str, geometry: Mapping[str, float] | None = None) -> DragCoefficients:
-    """Filament RFT coefficients of one of :data:`DRAG_SETS` (nondimensional, :math:`\\mu = 1`).
+    r"""Filament RFT coefficients of one of :data:`DRAG_SETS` (nondimensional, :math:`\mu = 1`).
 
     ``"gray-hancock"``: Gray & Hancock (1955) with the helical pitch;
     ``"lighthill"``: Lighthill (1976), as in the ``ecoli-rft`` preset;
     ``"paper"``: the coefficients whose helix average (eq:82b) is the paper's
-    :math:`c' = 0.13` with :math:`\\gamma = 0.7`, as in ``ecoli-complete``:
-    :math:`C_n = C_n'/[1 - \\tfrac12(1-\\gamma)\\sin^2\\Psi]`, :math:`C_t = \\gamma C_n`.
+    :math:`c' = 0.13` with :math:`\gamma = 0.7`, as in ``ecoli-complete``:
+    :math:`C_n = C_n'/[1 - \tfrac12(1-\gamma)\sin^2\Psi]`, :math:`C_t = \gamma C_n`.
     """
     g = dict(helix_geometry() if geometry is None else geometry)
     if name == "gray-hancock":
@@ -170,13 +170,13 @@ class Step:
 
 
 def ladder() -> tuple[Step, ...]:
-    """From the printed estimate to every constant from RFT, one assumption at a time.
+    r"""From the printed estimate to every constant from RFT, one assumption at a time.
 
     Each step changes one thing with respect to the previous one (``change``):
 
     0. ``paper``: preset ``ecoli-paper`` (:math:`K_C = K_F = k_D = 0`, rod formulas with
-       :math:`c' = 0.13`, :math:`|K_T| = 7.0\\times10^{-16}` N s), eq:153a-b;
-    1. ``axial-drag``: :math:`K_C = \\gamma k_C` (:math:`\\gamma = 0.7`);
+       :math:`c' = 0.13`, :math:`|K_T| = 7.0\times10^{-16}` N s), eq:153a-b;
+    1. ``axial-drag``: :math:`K_C = \gamma k_C` (:math:`\gamma = 0.7`);
     2. ``spin-drag``: :math:`K_F` of the helix (RFT);
     3. ``couplings``: the first-principles blocks, which keep :math:`C_{C1}, C_{C2}`
        (``model="exact"``);
@@ -208,13 +208,13 @@ def ladder() -> tuple[Step, ...]:
 
 
 def drag_sensitivity(kappa: float | None = None) -> list[dict[str, Any]]:
-    """The frequencies for each RFT coefficient set of :data:`DRAG_SETS`.
+    r"""The frequencies for each RFT coefficient set of :data:`DRAG_SETS`.
 
     For each set two estimates (Hz, at ``kappa`` in N m, by default the paper's):
     ``rod``: the paper's procedure (rod formulas with the helix-averaged :math:`c'` of
     that set, eq:82b, :math:`K_C = K_F = k_D = 0`, the paper's :math:`K_T`, eq:153a-b);
     ``helix``: all seven constants from RFT of the helix with that set (exact model).
-    Each row also gives ``c`` :math:`= -C_n/4\\pi`, ``c_prime``, ``gamma`` and the RFT
+    Each row also gives ``c`` :math:`= -C_n/4\pi`, ``c_prime``, ``gamma`` and the RFT
     ``K_T`` in N s.
     """
     p = presets.get("ecoli-paper")
@@ -251,12 +251,12 @@ def growth_rate(
     body: BodyDrag | None = None,
     model: Model = "exact",
 ) -> np.ndarray:
-    """Largest growth rate (real part, 1/time unit) of the 2N modes at rotation rate ``omega0``.
+    r"""Largest growth rate (real part, 1/time unit) of the 2N modes at rotation rate ``omega0``.
 
     ``model="paper"``: the largest of :math:`A_T, A_{R3}, A_{T3}, A_R` (eq:151c-eq:152d);
     ``"exact"``: the largest real eigenvalue part of the first-principles blocks of
     :func:`nflag.polygon.symmetry.reduced_matrices`.  The :math:`2N-6` hook modes relax at
-    :math:`\\kappa/k_F < 0` and never lead.  Broadcasts over ``omega0``.
+    :math:`\kappa/k_F < 0` and never lead.  Broadcasts over ``omega0``.
     """
     omega0 = np.asarray(omega0, dtype=float)
     if model == "paper":
@@ -318,12 +318,12 @@ def growth_crossover(
 def counter_rotation(
     N: int, flagellum: FlagellumConstants, omega0: Any, body: BodyDrag | None = None
 ) -> np.ndarray:
-    """Body rotation rate of a cell whose N flagella all point straight back along its axis.
+    r"""Body rotation rate of a cell whose N flagella all point straight back along its axis.
 
     A crude picture of the swimming state (a bundle along the body's symmetry axis
     :math:`e_z`, no interactions): torque balance about that axis,
-    :math:`C_{R,z}\\Omega + N K_F(\\Omega - \\omega_0) = 0`, gives the counter-rotation
-    :math:`|\\Omega| = N|K_F|\\,\\omega_0/(|C_{R,z}| + N|K_F|)`.  It vanishes for the
+    :math:`C_{R,z}\Omega + N K_F(\Omega - \omega_0) = 0`, gives the counter-rotation
+    :math:`|\Omega| = N|K_F|\,\omega_0/(|C_{R,z}| + N|K_F|)`.  It vanishes for the
     active rod (:math:`K_F = 0`).
     """
     body = body if body is not None else BodyDrag()
@@ -335,11 +335,11 @@ def counter_rotation(
 def ordering(
     N: int, flagellum: FlagellumConstants, kappa: float, body: BodyDrag | None = None
 ) -> dict[str, Any]:
-    """The drag ratio of the Discussion and the ordering eq:153c for ``body``.
+    r"""The drag ratio of the Discussion and the ordering eq:153c for ``body``.
 
-    eq:153a gives :math:`\\omega_{0T3} < \\omega_{0T} \\Leftrightarrow |C_{D3}| < 2|C_{D1}|`,
+    eq:153a gives :math:`\omega_{0T3} < \omega_{0T} \Leftrightarrow |C_{D3}| < 2|C_{D1}|`,
     i.e. :math:`C_{D3}/C_{D1} < 2`, and eq:153b gives
-    :math:`\\omega_{0R} < \\omega_{0R3} \\Leftrightarrow |C_{R3}| < 2|C_{R1}|`.  Returns the
+    :math:`\omega_{0R} < \omega_{0R3} \Leftrightarrow |C_{R3}| < 2|C_{R1}|`.  Returns the
     ratios ``CD1/CD3``, ``CD3/CD1``, ``CR3/CR1``, the truth of the printed condition
     ``CD1/CD3 > 2`` and of the orderings in both models.
     """
