@@ -1,4 +1,4 @@
-"""Named dimensional parameter sets for *E. coli*, each value with its source.
+r"""Named dimensional parameter sets for *E. coli*, each value with its source.
 
 The presets are data, in ``nflag/physical/data/presets.toml`` (:data:`DATA`): each value
 typed once with its unit, status and source, or named by the rule that derives it from
@@ -13,26 +13,26 @@ and with a status:
 * ``"assumption"``: a modelling choice that nobody measured (e.g. :math:`K_F = 0`).
 
 :meth:`Preset.nondimensional` converts to the engine's units (:mod:`nflag.physical.units`,
-:math:`R = \\mu = 1`, time unit 1 s) and returns the number of flagella, the validated
+:math:`R = \mu = 1`, time unit 1 s) and returns the number of flagella, the validated
 :class:`~nflag.constants.FlagellumConstants`, the :class:`~nflag.constants.BodyDrag` and
-:math:`\\kappa`.
+:math:`\kappa`.
 
 Presets
 -------
 ``ecoli-paper``
     The Discussion's estimate (search "Using typical parameter values for"):
-    :math:`R = 1\\,\\mu m`, :math:`L = 10\\,\\mu m`, :math:`N = 4`, :math:`\\mu = 10^{-3}` Pa s,
-    :math:`\\kappa = 5\\times10^{-21}` N m, :math:`|K_T| = 7.0\\times10^{-16}` N s, rod-like
-    RFT of Section 3A with :math:`C_n' = -4\\pi\\mu c'`, :math:`c' = 0.13`:
+    :math:`R = 1\,\mu m`, :math:`L = 10\,\mu m`, :math:`N = 4`, :math:`\mu = 10^{-3}` Pa s,
+    :math:`\kappa = 5\times10^{-21}` N m, :math:`|K_T| = 7.0\times10^{-16}` N s, rod-like
+    RFT of Section 3A with :math:`C_n' = -4\pi\mu c'`, :math:`c' = 0.13`:
     :math:`k_C = C_n'L`, :math:`k_T = C_n'L^2/2`, :math:`k_F = C_n'L^3/3`.  The printed
-    frequencies :math:`\\nu_{0T} \\approx 0.36`, :math:`\\nu_{0T3} \\approx 0.29`,
-    :math:`\\nu_{0R} \\approx 1.33`, :math:`\\nu_{0R3} \\approx 1.34` Hz (eq:153a, eq:153b)
+    frequencies :math:`\nu_{0T} \approx 0.36`, :math:`\nu_{0T3} \approx 0.29`,
+    :math:`\nu_{0R} \approx 1.33`, :math:`\nu_{0R3} \approx 1.34` Hz (eq:153a, eq:153b)
     are reproduced only with no axial drag, :math:`K_C = 0`, which the paper does not
     state: :math:`K_C` enters :math:`C_{D1} = C_D + (N/2)(K_C + k_C)` (eq:96b), and
-    :math:`K_C = \\gamma k_C` with :math:`\\gamma = 0.7` gives :math:`\\nu_{0T} = 0.52` Hz.
+    :math:`K_C = \gamma k_C` with :math:`\gamma = 0.7` gives :math:`\nu_{0T} = 0.52` Hz.
 ``ecoli-complete``
-    The same cell with the physics the estimate leaves out: :math:`K_C = \\gamma C_n' L`
-    (:math:`\\gamma = 0.7`), :math:`K_F` from RFT of the normal *E. coli* helix, and the
+    The same cell with the physics the estimate leaves out: :math:`K_C = \gamma C_n' L`
+    (:math:`\gamma = 0.7`), :math:`K_F` from RFT of the normal *E. coli* helix, and the
     chiral constant :math:`k_D = -K_T/2`, which RFT imposes exactly (see
     :func:`rft_trace_identity`).
 ``ecoli-rft``
@@ -44,11 +44,11 @@ Representing :math:`K_C = 0`
 :class:`~nflag.constants.FlagellumConstants` requires a strictly negative definite
 resistance, hence :math:`K_C < 0`.  ``ecoli-paper`` stores the paper's idealisation
 :math:`K_C = 0` in its SI values unchanged; :meth:`Preset.nondimensional` passes the
-engine :math:`K_C = -\\epsilon|k_C|` with :data:`K_C_REGULARISATION` :math:`\\epsilon =
+engine :math:`K_C = -\epsilon|k_C|` with :data:`K_C_REGULARISATION` :math:`\epsilon =
 10^{-12}` and says so in :attr:`Nondimensional.regularised`.  :math:`K_C` enters the
 regular-polygon problem only through :math:`C_{D1}, C_{D2}` (eq:96b) next to the body's
 :math:`C_D`, so every critical rate and eigenvalue moves by a relative amount below
-:math:`\\epsilon (N/2)|k_C|/|C_{D1}| < \\epsilon`.
+:math:`\epsilon (N/2)|k_C|/|C_{D1}| < \epsilon`.
 """
 
 from __future__ import annotations
@@ -155,7 +155,7 @@ class Value:
 
 @dataclass(frozen=True)
 class Nondimensional:
-    """A preset in the engine's units (:math:`R = \\mu = 1`, time unit 1 s).
+    r"""A preset in the engine's units (:math:`R = \mu = 1`, time unit 1 s).
 
     ``regularised`` names the constants that were idealised to zero in the preset but
     passed to the engine as a vanishing negative value (module docstring).
@@ -212,14 +212,14 @@ class Preset:
 
     @property
     def scales(self) -> Scales:
-        """Length :math:`R`, viscosity :math:`\\mu`, time 1 s."""
+        r"""Length :math:`R`, viscosity :math:`\mu`, time 1 s."""
         return Scales(length=self.value("R"), viscosity=self.value("mu"))
 
     def nondimensional(self) -> Nondimensional:
-        """N, the nondimensional flagellum constants, body drag and :math:`\\kappa`.
+        r"""N, the nondimensional flagellum constants, body drag and :math:`\kappa`.
 
         A zero axial drag :math:`K_C` (an idealisation the engine's validation does not
-        admit) is passed as :math:`-\\epsilon|k_C|`, :math:`\\epsilon` =
+        admit) is passed as :math:`-\epsilon|k_C|`, :math:`\epsilon` =
         :data:`K_C_REGULARISATION`, and reported in ``regularised``.
         """
         s = self.scales
@@ -240,7 +240,7 @@ class Preset:
     def critical_frequencies(
         self, model: Literal["paper", "exact"] = "paper", N: int | None = None
     ) -> dict[str, float]:
-        """Critical rotation frequencies :math:`\\nu_0 = \\omega_0/2\\pi` in Hz (eq:153a, eq:153b).
+        r"""Critical rotation frequencies :math:`\nu_0 = \omega_0/2\pi` in Hz (eq:153a, eq:153b).
 
         Keys ``nu0T, nu0T3, nu0R, nu0R3``.  Raises if a rate is complex (``model="exact"``
         with no real crossing) rather than returning NaN.
@@ -287,10 +287,10 @@ class Preset:
 
 
 def rft_trace_identity(flagellum: FlagellumConstants) -> float:
-    """:math:`2k_D + K_T`, which vanishes for every RFT filament.
+    r""":math:`2k_D + K_T`, which vanishes for every RFT filament.
 
-    :math:`K_{TF}^{(0)} = \\int C\\cdot\\tilde A\\,ds` (eq:20) with :math:`C` symmetric
-    (eq:m01) and :math:`\\tilde A` antisymmetric (eq:m05), so the integrand is traceless
+    :math:`K_{TF}^{(0)} = \int C\cdot\tilde A\,ds` (eq:20) with :math:`C` symmetric
+    (eq:m01) and :math:`\tilde A` antisymmetric (eq:m05), so the integrand is traceless
     pointwise; the rotation average keeps the trace, and the trace of the form eq:90a1
     is :math:`2k_D + K_T`.  Hence :math:`k_D = -K_T/2` within RFT.
     """
@@ -324,10 +324,10 @@ def _line(v: Mapping[str, float]):
 
 
 def _paper_filament_drag(v: Mapping[str, float]) -> DragCoefficients:
-    """Filament coefficients whose helix-averaged normal drag is the paper's c' (eq:82b).
+    r"""Filament coefficients whose helix-averaged normal drag is the paper's c' (eq:82b).
 
-    :math:`C_n = C_n'/[1 - \\tfrac12(1-\\gamma)\\sin^2\\Psi]`, :math:`C_t = \\gamma C_n`, in
-    nondimensional units (:math:`\\mu = 1`).
+    :math:`C_n = C_n'/[1 - \tfrac12(1-\gamma)\sin^2\Psi]`, :math:`C_t = \gamma C_n`, in
+    nondimensional units (:math:`\mu = 1`).
     """
     Cn_prime = -4.0 * math.pi * v["c_prime"]
     gamma = v["gamma"]
