@@ -1,62 +1,62 @@
-"""Stokes resistance of a spheroidal cell body in closed form (the Discussion's extension).
+r"""Stokes resistance of a spheroidal cell body in closed form (the Discussion's extension).
 
 The Discussion notes that the model extends to a spheroidal body when the flagella are
 arranged in its *equatorial plane*; only the body's drag changes.  This module gives
-the four resistance coefficients of a spheroid with semi-axis :math:`a_\\parallel` along
-its symmetry axis and equatorial radius :math:`a_\\perp`, and the per-axis
+the four resistance coefficients of a spheroid with semi-axis :math:`a_\parallel` along
+its symmetry axis and equatorial radius :math:`a_\perp`, and the per-axis
 :class:`~nflag.constants.BodyDrag` of the model with the symmetry axis along the lab
-:math:`e_z`: the normal of the flagellar plane, so that ``C_D = (C_\\perp, C_\\perp,
-C_\\parallel)``.
+:math:`e_z`: the normal of the flagellar plane, so that ``C_D = (C_\perp, C_\perp,
+C_\parallel)``.
 
 Closed forms
 ------------
-With :math:`a` the *major* semi-axis (:math:`a_\\parallel` for a prolate spheroid,
-:math:`a_\\perp` for an oblate one), the eccentricity
-:math:`e = \\sqrt{1 - (\\text{minor}/\\text{major})^2}`, the force and torque on the body
-moving with velocity :math:`U` and angular velocity :math:`\\Omega` are
+With :math:`a` the *major* semi-axis (:math:`a_\parallel` for a prolate spheroid,
+:math:`a_\perp` for an oblate one), the eccentricity
+:math:`e = \sqrt{1 - (\text{minor}/\text{major})^2}`, the force and torque on the body
+moving with velocity :math:`U` and angular velocity :math:`\Omega` are
 
-.. math:: F = -6\\pi\\mu a\\,X^A U_\\parallel - 6\\pi\\mu a\\,Y^A U_\\perp,\\qquad
-          T = -8\\pi\\mu a^3\\,X^C \\Omega_\\parallel - 8\\pi\\mu a^3\\,Y^C \\Omega_\\perp
+.. math:: F = -6\pi\mu a\,X^A U_\parallel - 6\pi\mu a\,Y^A U_\perp,\qquad
+          T = -8\pi\mu a^3\,X^C \Omega_\parallel - 8\pi\mu a^3\,Y^C \Omega_\perp
 
 (Chwang & Wu 1975; Kim & Karrila 1991, Table 3.4).  Prolate, with
-:math:`L = \\ln[(1+e)/(1-e)]`:
+:math:`L = \ln[(1+e)/(1-e)]`:
 
 .. math::
 
-    X^A = \\tfrac83 e^3 [-2e + (1+e^2)L]^{-1},\\quad
-    Y^A = \\tfrac{16}3 e^3 [2e + (3e^2-1)L]^{-1},
+    X^A = \tfrac83 e^3 [-2e + (1+e^2)L]^{-1},\quad
+    Y^A = \tfrac{16}3 e^3 [2e + (3e^2-1)L]^{-1},
 
-    X^C = \\tfrac43 e^3(1-e^2) [2e - (1-e^2)L]^{-1},\\quad
-    Y^C = \\tfrac43 e^3(2-e^2) [-2e + (1+e^2)L]^{-1}.
+    X^C = \tfrac43 e^3(1-e^2) [2e - (1-e^2)L]^{-1},\quad
+    Y^C = \tfrac43 e^3(2-e^2) [-2e + (1+e^2)L]^{-1}.
 
-Oblate, with :math:`S = \\arcsin e` and :math:`q = e\\sqrt{1-e^2}`:
+Oblate, with :math:`S = \arcsin e` and :math:`q = e\sqrt{1-e^2}`:
 
 .. math::
 
-    X^A = \\tfrac43 e^3 [(2e^2-1)S + q]^{-1},\\quad
-    Y^A = \\tfrac83 e^3 [(2e^2+1)S - q]^{-1},
+    X^A = \tfrac43 e^3 [(2e^2-1)S + q]^{-1},\quad
+    Y^A = \tfrac83 e^3 [(2e^2+1)S - q]^{-1},
 
-    X^C = \\tfrac23 e^3 [S - q]^{-1},\\quad
-    Y^C = \\tfrac23 e^3(2-e^2) [q - (1-2e^2)S]^{-1}.
+    X^C = \tfrac23 e^3 [S - q]^{-1},\quad
+    Y^C = \tfrac23 e^3(2-e^2) [q - (1-2e^2)S]^{-1}.
 
-Every factor tends to 1 as :math:`e \\to 0` (the Stokes sphere).  The closed forms lose
+Every factor tends to 1 as :math:`e \to 0` (the Stokes sphere).  The closed forms lose
 digits there (numerator and denominator are both :math:`O(e^3)`), so below
 :data:`SERIES_BELOW` the Taylor series to :math:`O(e^8)` is used instead (relative
 error below :math:`10^{-10}`).  Limits checked by the tests: the sphere; the flat disk
-(oblate, :math:`e \\to 1`: :math:`16\\mu a`, :math:`\\tfrac{32}3\\mu a`, and
-:math:`\\tfrac{32}3\\mu a^3` for both rotations); the slender prolate body
-(:math:`F_\\parallel \\to 4\\pi\\mu a/[\\ln(2a/b) - \\tfrac12]`,
-:math:`F_\\perp \\to 8\\pi\\mu a/[\\ln(2a/b) + \\tfrac12]`).
+(oblate, :math:`e \to 1`: :math:`16\mu a`, :math:`\tfrac{32}3\mu a`, and
+:math:`\tfrac{32}3\mu a^3` for both rotations); the slender prolate body
+(:math:`F_\parallel \to 4\pi\mu a/[\ln(2a/b) - \tfrac12]`,
+:math:`F_\perp \to 8\pi\mu a/[\ln(2a/b) + \tfrac12]`).
 
 Rod-shaped cells
 ----------------
-:meth:`Spheroid.from_rod` takes a rod-shaped cell of measured length :math:`\\ell` and
+:meth:`Spheroid.from_rod` takes a rod-shaped cell of measured length :math:`\ell` and
 width :math:`w` to the prolate spheroid with the same length and width,
-:math:`a_\\parallel = \\ell/2`, :math:`a_\\perp = w/2`.  When a single sphere has to stand
+:math:`a_\parallel = \ell/2`, :math:`a_\perp = w/2`.  When a single sphere has to stand
 for the body (the paper's model), :func:`equivalent_sphere_radius` gives the radius of
 the sphere with the same orientation-averaged translational mobility (the Stokes, or
 hydrodynamic, radius),
-:math:`1/(6\\pi\\mu R) = \\tfrac13\\,(1/|C_\\parallel| + 2/|C_\\perp|)`, or, with
+:math:`1/(6\pi\mu R) = \tfrac13\,(1/|C_\parallel| + 2/|C_\perp|)`, or, with
 ``rule="volume"``, the sphere of the same volume.
 """
 
@@ -144,13 +144,13 @@ class Spheroid:
 
     @property
     def eccentricity(self) -> float:
-        """:math:`e = \\sqrt{1 - (\\text{minor}/\\text{major})^2}`."""
+        r""":math:`e = \sqrt{1 - (\text{minor}/\text{major})^2}`."""
         ratio = min(self.axial, self.equatorial) / self.major
         return math.sqrt((1.0 - ratio) * (1.0 + ratio))
 
     @property
     def volume(self) -> float:
-        """:math:`\\tfrac43\\pi a_\\parallel a_\\perp^2`."""
+        r""":math:`\tfrac43\pi a_\parallel a_\perp^2`."""
         return 4.0 / 3.0 * math.pi * self.axial * self.equatorial**2
 
 
@@ -175,12 +175,12 @@ def _series(coefficients: tuple[float, ...], e: float) -> float:
 
 
 def shape_factors(spheroid: Spheroid) -> dict[str, float]:
-    """The dimensionless factors ``X_A, Y_A, X_C, Y_C`` (module docstring).
+    r"""The dimensionless factors ``X_A, Y_A, X_C, Y_C`` (module docstring).
 
     They multiply the drag of the sphere whose radius is the *major* semi-axis.  The
     closed forms are evaluated through the axis ratio :math:`r` = minor/major
-    (:math:`1 - e^2 = r^2`, :math:`L = 2\\ln[(1+e)/r]`,
-    :math:`\\arcsin e = \\operatorname{atan2}(e, r)`), so that they stay accurate for
+    (:math:`1 - e^2 = r^2`, :math:`L = 2\ln[(1+e)/r]`,
+    :math:`\arcsin e = \operatorname{atan2}(e, r)`), so that they stay accurate for
     very slender or very flat bodies.
     """
     r = min(spheroid.axial, spheroid.equatorial) / spheroid.major
@@ -209,9 +209,9 @@ def shape_factors(spheroid: Spheroid) -> dict[str, float]:
 
 
 def resistance(spheroid: Spheroid, viscosity: float = 1.0) -> SpheroidDrag:
-    """Translational and rotational resistance of ``spheroid`` in a fluid of ``viscosity``.
+    r"""Translational and rotational resistance of ``spheroid`` in a fluid of ``viscosity``.
 
-    In the units of the inputs (SI in, SI out; or :math:`\\mu = 1` and lengths in cell
+    In the units of the inputs (SI in, SI out; or :math:`\mu = 1` and lengths in cell
     radii for the engine).  Signs follow the paper: the force on the body is
     :math:`C_D U` with :math:`C_D < 0`.
     """
@@ -249,11 +249,11 @@ def body_drag(spheroid: Spheroid, length_unit: float, viscosity: float = 1.0) ->
 def equivalent_sphere_radius(
     spheroid: Spheroid, rule: Literal["mobility", "volume"] = "mobility"
 ) -> float:
-    """Radius of the sphere that stands for ``spheroid`` (module docstring, "Rod-shaped cells").
+    r"""Radius of the sphere that stands for ``spheroid`` (module docstring, "Rod-shaped cells").
 
     ``"mobility"``: same orientation-averaged translational mobility,
-    :math:`1/R = \\tfrac13\\,[1/(aX^A) + 2/(aY^A)]`; ``"volume"``: same volume,
-    :math:`R = (a_\\parallel a_\\perp^2)^{1/3}`.
+    :math:`1/R = \tfrac13\,[1/(aX^A) + 2/(aY^A)]`; ``"volume"``: same volume,
+    :math:`R = (a_\parallel a_\perp^2)^{1/3}`.
     """
     if rule == "volume":
         return (spheroid.axial * spheroid.equatorial**2) ** (1.0 / 3.0)
