@@ -1,30 +1,30 @@
-"""Dimensional (SI) <-> nondimensional conversion for the model of Section 2A.
+r"""Dimensional (SI) <-> nondimensional conversion for the model of Section 2A.
 
 The engine works in units where the cell radius and the viscosity are one
-(:math:`R = 1`, :math:`\\mu = 1`), so that the Stokes drag of the spherical body is
-:math:`C_D = -6\\pi` and :math:`C_R = -8\\pi` (Section 3A).  The third unit is a time
+(:math:`R = 1`, :math:`\mu = 1`), so that the Stokes drag of the spherical body is
+:math:`C_D = -6\pi` and :math:`C_R = -8\pi` (Section 3A).  The third unit is a time
 :math:`T`, one second by default, so that nondimensional rates *are* rad/s.
 
 A quantity of SI dimension :math:`M^m L^l T^t` is measured in the unit
 
-.. math:: [q] = \\mu^{m}\\,R^{\\,l+m}\\,T^{\\,t+m},
+.. math:: [q] = \mu^{m}\,R^{\,l+m}\,T^{\,t+m},
 
-the only product of :math:`\\mu` (dimension :math:`M L^{-1} T^{-1}`), :math:`R` and
+the only product of :math:`\mu` (dimension :math:`M L^{-1} T^{-1}`), :math:`R` and
 :math:`T` with that dimension.  This gives the scales of the brief and of eq:90a1:
 
 =====================================  ==================  =========================
 quantity                               SI unit             nondimensionalised by
 =====================================  ==================  =========================
-:math:`C_D, k_C, K_C`                  N s / m             :math:`\\mu R`
-:math:`k_T, K_T, k_D`                  N s                 :math:`\\mu R^2`
-:math:`C_R, k_F, K_F`                  N m s               :math:`\\mu R^3`
-:math:`\\kappa`, motor torque M0       N m                 :math:`\\mu R^3 / T`
-:math:`\\omega_0`, growth rates        rad / s             :math:`1 / T`
-:math:`C_n, C_t` (drag per length)     Pa s                :math:`\\mu`
+:math:`C_D, k_C, K_C`                  N s / m             :math:`\mu R`
+:math:`k_T, K_T, k_D`                  N s                 :math:`\mu R^2`
+:math:`C_R, k_F, K_F`                  N m s               :math:`\mu R^3`
+:math:`\kappa`, motor torque M0       N m                 :math:`\mu R^3 / T`
+:math:`\omega_0`, growth rates        rad / s             :math:`1 / T`
+:math:`C_n, C_t` (drag per length)     Pa s                :math:`\mu`
 lengths :math:`L`, pitch, radii        m                   :math:`R`
 =====================================  ==================  =========================
 
-Frequencies are :math:`\\nu = \\omega / (2\\pi)` in Hz.  Unit strings such as
+Frequencies are :math:`\nu = \omega / (2\pi)` in Hz.  Unit strings such as
 ``"N s/m"`` or ``"um"`` are parsed by :func:`parse_unit`, so that a value declared in
 the wrong unit (a :math:`k_F` given in N s, say) is rejected rather than converted.
 """
@@ -122,15 +122,15 @@ def _symbol(token: str, text: str) -> tuple[float, Dimension]:
 
 
 def parse_unit(text: str) -> tuple[float, Dimension]:
-    """SI factor and dimension of a unit string.
+    r"""SI factor and dimension of a unit string.
 
     Factors are separated by spaces or ``*``; everything after the first ``/`` is in
     the denominator; exponents are written ``^2`` or ``^-1``; SI prefixes p, n, u (µ),
     m, c, k apply to a symbol (``"um"``, ``"mPa s"``).  ``"1"`` is dimensionless.
 
-    Hz is not accepted: a frequency :math:`\\nu` and an angular rate
-    :math:`\\omega = 2\\pi\\nu` share the dimension :math:`T^{-1}` but differ by
-    :math:`2\\pi`, so they are converted explicitly with :func:`frequency_from_rate`.
+    Hz is not accepted: a frequency :math:`\nu` and an angular rate
+    :math:`\omega = 2\pi\nu` share the dimension :math:`T^{-1}` but differ by
+    :math:`2\pi`, so they are converted explicitly with :func:`frequency_from_rate`.
 
     Examples
     --------
@@ -205,17 +205,17 @@ def _lookup(name: str) -> Quantity:
 
 @dataclass(frozen=True)
 class Scales:
-    """The units of the nondimensional model, in SI.
+    r"""The units of the nondimensional model, in SI.
 
     Parameters
     ----------
     length : float
         Cell radius :math:`R` in metres (> 0).
     viscosity : float
-        Dynamic viscosity :math:`\\mu` in Pa s (> 0).
+        Dynamic viscosity :math:`\mu` in Pa s (> 0).
     time : float, default 1.0
         Time unit :math:`T` in seconds (> 0).  With the default, nondimensional rates
-        are rad/s and frequencies :math:`\\nu = \\omega/2\\pi` are Hz.
+        are rad/s and frequencies :math:`\nu = \omega/2\pi` are Hz.
 
     Raises
     ------
@@ -236,8 +236,8 @@ class Scales:
             object.__setattr__(self, name, float(value))
 
     def unit(self, dimension: Dimension) -> float:
-        """SI size of the nondimensional unit of ``dimension``:
-        :math:`\\mu^{m} R^{l+m} T^{t+m}` (module docstring)."""
+        r"""SI size of the nondimensional unit of ``dimension``:
+        :math:`\mu^{m} R^{l+m} T^{t+m}` (module docstring)."""
         m, l, t = dimension.mass, dimension.length, dimension.time
         return self.viscosity**m * self.length ** (l + m) * self.time ** (t + m)
 
@@ -261,10 +261,10 @@ def _check_unit(name: str, unit: str | None) -> float:
 
 
 def to_nondimensional(name: str, value: float, scales: Scales, unit: str | None = None) -> float:
-    """Nondimensional value of the quantity ``name`` given in ``unit`` (SI if omitted).
+    r"""Nondimensional value of the quantity ``name`` given in ``unit`` (SI if omitted).
 
-    :math:`\\hat q = q / [q]` with :math:`[q]` from :meth:`Scales.unit`; e.g.
-    :math:`\\hat C_D = C_D/(\\mu R)` so that :math:`-6\\pi\\mu R \\mapsto -6\\pi`.
+    :math:`\hat q = q / [q]` with :math:`[q]` from :meth:`Scales.unit`; e.g.
+    :math:`\hat C_D = C_D/(\mu R)` so that :math:`-6\pi\mu R \mapsto -6\pi`.
     """
     require_finite(name, value)
     factor = _check_unit(name, unit)
@@ -282,19 +282,19 @@ def to_si(name: str, value: float, scales: Scales, unit: str | None = None) -> f
 
 
 def frequency_from_rate(omega: float, scales: Scales) -> float:
-    """Frequency :math:`\\nu = \\omega/(2\\pi T)` in Hz of a nondimensional angular rate."""
+    r"""Frequency :math:`\nu = \omega/(2\pi T)` in Hz of a nondimensional angular rate."""
     require_finite("omega", omega)
     return float(omega) / (2.0 * math.pi * scales.time)
 
 
 def rate_from_frequency(nu: float, scales: Scales) -> float:
-    """Nondimensional angular rate :math:`\\omega = 2\\pi\\nu T` of a frequency in Hz."""
+    r"""Nondimensional angular rate :math:`\omega = 2\pi\nu T` of a frequency in Hz."""
     require_finite("nu", nu)
     return 2.0 * math.pi * float(nu) * scales.time
 
 
 def stokes_sphere_si(scales: Scales) -> tuple[float, float]:
-    """Stokes drag of a sphere of radius ``scales.length``: :math:`(-6\\pi\\mu R, -8\\pi\\mu R^3)`.
+    r"""Stokes drag of a sphere of radius ``scales.length``: :math:`(-6\pi\mu R, -8\pi\mu R^3)`.
 
     Signs follow the paper: the force on the body is :math:`C_D U` (Section 2A).
     """
