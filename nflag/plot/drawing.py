@@ -1,4 +1,4 @@
-"""Schematic drawings of the model cell and of its eigenmodes (matplotlib only).
+r"""Schematic drawings of the model cell and of its eigenmodes (matplotlib only).
 
 The drawings are orthographic projections of the three-dimensional model of Section 2
 onto an ordinary 2-D :class:`matplotlib.axes.Axes` (equal aspect, no axes frame).  They
@@ -11,19 +11,19 @@ is hidden when the opaque unit sphere lies between it and the viewer), not by z-
 Conventions
 -----------
 Body frame as in the paper: the flagella lie in the :math:`x`-:math:`y` plane at
-:math:`\\Theta_i = 2\\pi(i-1)/N`; :math:`\\theta_i` turns flagellum :math:`i` in that plane
-(about :math:`e_x^{(i)} = e_z`), :math:`\\phi_i` tilts it out of the plane (about its own
+:math:`\Theta_i = 2\pi(i-1)/N`; :math:`\theta_i` turns flagellum :math:`i` in that plane
+(about :math:`e_x^{(i)} = e_z`), :math:`\phi_i` tilts it out of the plane (about its own
 :math:`e_y^{(i)}`), so that at first order its axis is
-:math:`e^{(i)} \\simeq e_r(\\Theta_i) + \\theta_i e_\\Theta + \\phi_i e_z` (eq:90a0).
+:math:`e^{(i)} \simeq e_r(\Theta_i) + \theta_i e_\Theta + \phi_i e_z` (eq:90a0).
 An angle pattern is a vector ``q`` of length :math:`2N` ordered
-:math:`(\\theta_1..\\theta_N, \\phi_1..\\phi_N)`, as in eq:90c and
+:math:`(\theta_1..\theta_N, \phi_1..\phi_N)`, as in eq:90c and
 :func:`nflag.model.linear.jacobian`, so an eigenvector of the Jacobian can be drawn as it is.
 Lengths are in cell radii (:math:`R = 1`).
 
 API
 ---
 Views (:class:`View`): ``View(elevation, azimuth)`` in degrees puts the camera in the
-direction :math:`(\\cos e\\cos a, \\cos e\\sin a, \\sin e)`; :meth:`View.project` maps
+direction :math:`(\cos e\cos a, \cos e\sin a, \sin e)`; :meth:`View.project` maps
 points ``(..., 3)`` to the screen ``(..., 2)`` and :meth:`View.depth` gives their distance
 towards the viewer.  Ready-made: :data:`TOP` (looking down :math:`-z`: :math:`x` right,
 :math:`y` up), :data:`SIDE` (looking along :math:`+y`: :math:`x` right, :math:`z` up),
@@ -51,7 +51,7 @@ nothing unless stated):
   turning about it in the right-handed sense;
 * :func:`draw_triad` -- a frame's three axes, labelled;
 * :func:`angle_arc` -- the arc between two directions about a point, labelled (for
-  :math:`\\Theta_i`, :math:`\\theta_i`, :math:`\\phi_i`);
+  :math:`\Theta_i`, :math:`\theta_i`, :math:`\phi_i`);
 * :func:`label` -- text at a 3-D point.
 
 Composites:
@@ -59,7 +59,7 @@ Composites:
 * :func:`draw_cell` ``(ax, N, theta=0, phi=0, view=..., shape="rod" | "helix", rest=...)``
   -- the body and its :math:`N` flagella (optionally the rest positions dashed); returns
   the :class:`CellGeometry` drawn, for further annotation;
-* :func:`annotate_polygon` -- the :math:`\\Theta_i` arcs and flagellum numbers;
+* :func:`annotate_polygon` -- the :math:`\Theta_i` arcs and flagellum numbers;
 * :func:`draw_motion` ``(ax, U, Omega, view)`` -- the body's translation (thick arrow
   from the centre) and rotation (:func:`draw_rotation`), scaled together;
 * :func:`draw_mode` ``(ax, N, q, U, Omega, view=OBLIQUE)`` -- a mode: rest flagella
@@ -135,15 +135,15 @@ _Z_TEXT = 6.0
 
 @dataclass(frozen=True)
 class View:
-    """An orthographic camera.
+    r"""An orthographic camera.
 
     Parameters
     ----------
     elevation, azimuth : float
         Degrees.  The camera sits in the direction
-        :math:`c = (\\cos e\\cos a, \\cos e\\sin a, \\sin e)` from the origin and looks
-        back at it; the screen's horizontal axis is :math:`r = (-\\sin a, \\cos a, 0)` and
-        its vertical axis :math:`u = c\\times r` (so :math:`r\\times u = c`: a right-handed
+        :math:`c = (\cos e\cos a, \cos e\sin a, \sin e)` from the origin and looks
+        back at it; the screen's horizontal axis is :math:`r = (-\sin a, \cos a, 0)` and
+        its vertical axis :math:`u = c\times r` (so :math:`r\times u = c`: a right-handed
         screen).
     """
 
@@ -220,7 +220,7 @@ class CellGeometry:
 
     @property
     def rest_axes(self) -> np.ndarray:
-        """Axes at zero angles, :math:`(\\cos\\Theta_i, \\sin\\Theta_i, 0)`."""
+        r"""Axes at zero angles, :math:`(\cos\Theta_i, \sin\Theta_i, 0)`."""
         return polygon_frames(self.N)[:, :, 2]
 
     def tips(self, length: float) -> np.ndarray:
@@ -239,11 +239,11 @@ def _angles(N: int, value: Any, name: str) -> np.ndarray:
 
 
 def polygon_geometry(N: int, theta: Any = 0.0, phi: Any = 0.0) -> CellGeometry:
-    """The regular-polygon cell of Section 2C at in-plane angles ``theta`` and out-of-plane
+    r"""The regular-polygon cell of Section 2C at in-plane angles ``theta`` and out-of-plane
     angles ``phi`` (radians, scalars or N values).
 
     The frames are :func:`nflag.model.frames.polygon_frames` (finite angles, not the
-    linearisation), the attachment points :math:`(\\cos\\Theta_i, \\sin\\Theta_i, 0)`.
+    linearisation), the attachment points :math:`(\cos\Theta_i, \sin\Theta_i, 0)`.
     """
     N = require_integer("N", N, 2)
     theta, phi = _angles(N, theta, "theta"), _angles(N, phi, "phi")
@@ -486,10 +486,10 @@ def draw_rotation(
     zorder: float = _Z_MOTION,
     fontsize: float = 9,
 ) -> None:
-    """An angular velocity ``omega`` about ``center``.
+    r"""An angular velocity ``omega`` about ``center``.
 
     Its axis is drawn dash-dot from ``center`` out to beyond ``reach`` along
-    :math:`\\hat\\Omega`, and a curved arrow of radius ``ring`` circles the axis at
+    :math:`\hat\Omega`, and a curved arrow of radius ``ring`` circles the axis at
     ``reach``, turning in the right-handed sense about ``omega`` (so the picture shows the
     sense of rotation in any view).  :func:`draw_motion` sets ``ring`` by the magnitude.
     """
@@ -659,7 +659,7 @@ def annotate_polygon(
     step: float = 0.3,
     fontsize: float = 8,
 ) -> None:
-    """Label the flagella ``1..N`` near their tips and draw the arcs :math:`\\Theta_i`
+    r"""Label the flagella ``1..N`` near their tips and draw the arcs :math:`\Theta_i`
     from :math:`+x` for the (0-based) flagella in ``which`` (default: the second), the
     k-th of them at ``radius + k * step`` from the centre (outside the body, so that
     they are not drawn over it)."""
@@ -714,11 +714,11 @@ def draw_motion(
     ring: float = 0.42,
     texts: tuple[str, str] = ("$U$", r"$\Omega$"),
 ) -> tuple[float, float]:
-    """The rigid-body motion: translation ``U`` as a thick arrow from the centre, rotation
+    r"""The rigid-body motion: translation ``U`` as a thick arrow from the centre, rotation
     ``Omega`` as :func:`draw_rotation` about the centre (its ring at ``reach`` along the
     axis, of radius ``ring`` times the drawn fraction).
 
-    Lengths: ``scale="shared"`` compares :math:`|U|` with :math:`|\\Omega| R` (R = 1, the
+    Lengths: ``scale="shared"`` compares :math:`|U|` with :math:`|\Omega| R` (R = 1, the
     surface speed), the larger drawn ``motion_length`` long and the smaller in proportion
     but at least ``min_fraction`` of it (so that a small but nonzero part stays
     visible); a float is the magnitude drawn ``motion_length`` long; ``"separate"`` draws
@@ -770,14 +770,14 @@ def draw_mode(
     tol: float = 1e-6,
     numbers: bool = False,
 ) -> ModeDrawing:
-    """A mode of the linearised problem: the pattern of hook angles ``q`` (length 2N,
+    r"""A mode of the linearised problem: the pattern of hook angles ``q`` (length 2N,
     ordered as eq:90c) and the rigid-body motion ``(U, Omega)`` it drives.
 
     The rest flagella are dashed grey, the displaced ones solid; the angles are scaled
     so the largest is ``amplitude`` (:func:`mode_angles`: the picture exaggerates the
     infinitesimal mode).  An eigenvector's sign is arbitrary; with ``orient`` the
     pattern and the motion are flipped together so that the largest Cartesian
-    component of the dominant motion (:math:`U` or :math:`\\Omega R`) is positive, which
+    component of the dominant motion (:math:`U` or :math:`\Omega R`) is positive, which
     makes the picture independent of the eigen-solver.  ``U`` and ``Omega`` must be
     the motion of the *given* ``q`` (e.g. :attr:`nflag.model.modes.Mode.U`).
     """
