@@ -1,4 +1,4 @@
-"""Closed forms of Sections 3-5: growth rates, critical rotation rates and the ratio r.
+r"""Closed forms of Sections 3-5: growth rates, critical rotation rates and the ratio r.
 
 Two families, both vectorised (NumPy broadcasting over every argument):
 
@@ -9,16 +9,16 @@ Two families, both vectorised (NumPy broadcasting over every argument):
   translation-rotation couplings :math:`C_{Cj}` and the chirality :math:`k_D` are
   dropped, as eq:75 does.  They are written here with signs rather than the paper's
   absolute values; the two agree for the paper's sign convention :math:`K_T k_T > 0`
-  (pushers at :math:`\\omega_0 > 0`), and the signed form stays right for the other
+  (pushers at :math:`\omega_0 > 0`), and the signed form stays right for the other
   handedness.
 * the first-principles critical rates, ``model="exact"``: the rotation rate at which an
   eigenvalue of a reduced block of :mod:`nflag.polygon.symmetry` (couplings and chirality
   kept) crosses zero.  A zero eigenvalue needs a static solution
-  :math:`\\dot{\\tilde\\theta} = \\dot{\\tilde\\phi} = 0` of the 4x4 system, i.e.
-  :math:`\\kappa\\,\\mathsf{M}\\,\\mathsf{L}^{-1} x = \\omega_0\\mathsf{G}' x` with
-  :math:`\\mathsf{M}` the rigid-body block, :math:`\\mathsf{L}` the hook-row coupling and
-  :math:`\\omega_0\\mathsf{G}'` the propulsive part of the right-hand side: the two critical
-  rates of an axis are the eigenvalues of :math:`\\kappa\\,\\mathsf{G}'^{-1}\\mathsf{M}\\mathsf{L}^{-1}`.
+  :math:`\dot{\tilde\theta} = \dot{\tilde\phi} = 0` of the 4x4 system, i.e.
+  :math:`\kappa\,\mathsf{M}\,\mathsf{L}^{-1} x = \omega_0\mathsf{G}' x` with
+  :math:`\mathsf{M}` the rigid-body block, :math:`\mathsf{L}` the hook-row coupling and
+  :math:`\omega_0\mathsf{G}'` the propulsive part of the right-hand side: the two critical
+  rates of an axis are the eigenvalues of :math:`\kappa\,\mathsf{G}'^{-1}\mathsf{M}\mathsf{L}^{-1}`.
 
 In-plane quantities are computed on the y axis, which exists for every N (the x
 combinations vanish identically when N = 2; for N >= 3 the x and y axes are equivalent).
@@ -74,13 +74,13 @@ Flagellum = FlagellumConstants | Mapping[str, Any]
 def growth_rates(
     N: Any, flagellum: Flagellum, kappa: Any, omega0: Any, body: BodyDrag | None = None
 ) -> dict[str, np.ndarray]:
-    """The paper's growth rates and couplings (no :math:`C_{Cj}`, no :math:`k_D`).
+    r"""The paper's growth rates and couplings (no :math:`C_{Cj}`, no :math:`k_D`).
 
     Returns ``A_T`` (eq:151c / eq:81d2a), ``A_R3`` (eq:151d), ``A_T3`` (eq:152c),
     ``A_R`` (eq:152d / eq:81d2b), the in-plane coupling ``A_TR3`` (lower-left entry of
-    eq:131a, eq:151a-b: rate of :math:`\\tilde\\phi` driven by :math:`\\tilde\\theta`) and
-    the normal coupling ``A_RT3`` (rate of :math:`\\tilde\\theta_3` driven by
-    :math:`\\tilde\\phi_3`, eq:133), and the determinants ``Delta_T``, ``Delta_R3``,
+    eq:131a, eq:151a-b: rate of :math:`\tilde\phi` driven by :math:`\tilde\theta`) and
+    the normal coupling ``A_RT3`` (rate of :math:`\tilde\theta_3` driven by
+    :math:`\tilde\phi_3`, eq:133), and the determinants ``Delta_T``, ``Delta_R3``,
     ``Delta_T3``, ``Delta_R``.  For N = 2, ``A_T == A_T3`` and ``A_R == A_R3``.
     """
     f = as_arrays(flagellum)
@@ -124,10 +124,10 @@ def critical_rates(
     *,
     model: Literal["paper", "exact"] = "paper",
 ) -> dict[str, np.ndarray]:
-    """The critical rotation rates :math:`\\omega_{0T}, \\omega_{0T3}, \\omega_{0R}, \\omega_{0R3}`.
+    r"""The critical rotation rates :math:`\omega_{0T}, \omega_{0T3}, \omega_{0R}, \omega_{0R3}`.
 
     ``model="paper"``: eq:153a, eq:153b (eq:81e1, eq:81e2 for N = 2), signed:
-    :math:`\\omega_{0T} = -\\kappa C_{D1}/(S K_T k_T)` etc. with :math:`S = N/2` in plane.
+    :math:`\omega_{0T} = -\kappa C_{D1}/(S K_T k_T)` etc. with :math:`S = N/2` in plane.
     ``model="exact"``: the zero crossings of the first-principles blocks (module
     docstring); the rates are returned complex where a block has no real crossing (its
     onset is then oscillatory: see :func:`onset_rates`).
@@ -267,9 +267,9 @@ def most_unstable(rates: Mapping[str, Any]) -> np.ndarray:
 
 
 def rod_arrays(c: Any, L: Any, K_T: Any = -1.0, gamma: Any = 0.5) -> dict[str, np.ndarray]:
-    """Constants of a rod-like active flagellum on a grid (Section 3A).
+    r"""Constants of a rod-like active flagellum on a grid (Section 3A).
 
-    :math:`C_n = -4\\pi c`, :math:`k_C = C_n L`, :math:`K_C = \\gamma C_n L`,
+    :math:`C_n = -4\pi c`, :math:`k_C = C_n L`, :math:`K_C = \gamma C_n L`,
     :math:`k_T = C_n L^2/2`, :math:`k_F = C_n L^3/3`, :math:`k_D = K_F = 0`; ``K_T`` is the
     prescribed propulsion (it cancels in the ratio r).
     """
@@ -285,13 +285,13 @@ def rod_arrays(c: Any, L: Any, K_T: Any = -1.0, gamma: Any = 0.5) -> dict[str, n
 
 
 def ratio_r(c: Any, L: Any, N: Any = 2, body: BodyDrag | None = None) -> np.ndarray:
-    """:math:`r = \\omega_{0T}/\\omega_{0R}` for rod-like flagella (Section 3A, Fig. 4).
+    r""":math:`r = \omega_{0T}/\omega_{0R}` for rod-like flagella (Section 3A, Fig. 4).
 
     For N = 2 this is eq:81e1 over eq:81e2,
-    :math:`r = |C_D + 2k_C|\\,|k_T + k_F| / (|C_R + 2k_C + 4k_T + 2k_F|\\,|k_T|)`.  For
+    :math:`r = |C_D + 2k_C|\,|k_T + k_F| / (|C_R + 2k_C + 4k_T + 2k_F|\,|k_T|)`.  For
     N >= 3 it is the ratio of the lowest translation and rotation thresholds,
-    :math:`\\omega_{0T3}/\\omega_{0R}` (eq:153c), i.e. the N = 2 ratio with
-    :math:`c \\mapsto (N/2)c` (Section 4D).  r < 1: translation goes unstable first.
+    :math:`\omega_{0T3}/\omega_{0R}` (eq:153c), i.e. the N = 2 ratio with
+    :math:`c \mapsto (N/2)c` (Section 4D).  r < 1: translation goes unstable first.
     """
     rates = critical_rates(N, rod_arrays(c, L), 1.0, body, model="paper")
     return np.asarray(rates["omega0T3"] / rates["omega0R"])
