@@ -1,19 +1,19 @@
-"""Symmetry-adapted variables and the O(N) spectrum of the regular polygon (Sections 3-5).
+r"""Symmetry-adapted variables and the O(N) spectrum of the regular polygon (Sections 3-5).
 
 With the combinations of eq:150a and eq:150b,
 
-.. math:: \\tilde\\theta_1 = \\sum_i \\theta_i\\sin\\Theta_i,\\;
-          \\tilde\\theta_2 = \\sum_i \\theta_i\\cos\\Theta_i,\\;
-          \\tilde\\theta_3 = \\sum_i \\theta_i
+.. math:: \tilde\theta_1 = \sum_i \theta_i\sin\Theta_i,\;
+          \tilde\theta_2 = \sum_i \theta_i\cos\Theta_i,\;
+          \tilde\theta_3 = \sum_i \theta_i
 
-(and likewise :math:`\\tilde\\phi_j`), the linearised balance of the regular polygon splits
-exactly into three :math:`4\\times4` systems, one per body axis :math:`j`,
+(and likewise :math:`\tilde\phi_j`), the linearised balance of the regular polygon splits
+exactly into three :math:`4\times4` systems, one per body axis :math:`j`,
 
-.. math:: \\mathsf{A}_j\\,(U_j, \\Omega_j, \\dot{\\tilde\\theta}_j, \\dot{\\tilde\\phi}_j)^T
-          = \\mathsf{G}_j\\,(\\tilde\\theta_j, \\tilde\\phi_j)^T,
+.. math:: \mathsf{A}_j\,(U_j, \Omega_j, \dot{\tilde\theta}_j, \dot{\tilde\phi}_j)^T
+          = \mathsf{G}_j\,(\tilde\theta_j, \tilde\phi_j)^T,
 
-plus :math:`2N-6` combinations orthogonal to :math:`1, \\cos\\Theta_i, \\sin\\Theta_i` that
-exert no force or torque and relax at :math:`\\kappa/k_F` (Theorems 4.1 and 5.1).  The
+plus :math:`2N-6` combinations orthogonal to :math:`1, \cos\Theta_i, \sin\Theta_i` that
+exert no force or torque and relax at :math:`\kappa/k_F` (Theorems 4.1 and 5.1).  The
 blocks below are derived from the first-principles balance of :mod:`nflag.model.balance`
 (not from eq:75): they keep the translation-rotation couplings
 :math:`C_{C1}, C_{C2}, C_{C3}` of Eq:ch03a, which contain :math:`K_T` and which eq:75 drops,
@@ -77,9 +77,9 @@ def as_arrays(flagellum: FlagellumConstants | Mapping[str, Any]) -> dict[str, np
 
 
 def polygon_sums(N: int) -> tuple[float, float]:
-    """:math:`S_s = \\sum_i\\sin^2\\Theta_i` and :math:`S_c = \\sum_i\\cos^2\\Theta_i` (eq:79a).
+    r""":math:`S_s = \sum_i\sin^2\Theta_i` and :math:`S_c = \sum_i\cos^2\Theta_i` (eq:79a).
 
-    Both are :math:`N/2` for :math:`N \\ge 3`; for :math:`N = 2`, :math:`(0, 2)`.
+    Both are :math:`N/2` for :math:`N \ge 3`; for :math:`N = 2`, :math:`(0, 2)`.
     """
     N = require_integer("N", N, 2)
     if N == 2:
@@ -140,10 +140,10 @@ def block_systems(
     *,
     couplings: bool = True,
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """The three :math:`4\\times4` systems :math:`(\\mathsf{A}_j, \\mathsf{G}_j)`, j = x, y, z.
+    r"""The three :math:`4\times4` systems :math:`(\mathsf{A}_j, \mathsf{G}_j)`, j = x, y, z.
 
-    Unknowns :math:`(U_j, \\Omega_j, \\dot{\\tilde\\theta}_j, \\dot{\\tilde\\phi}_j)`, angles
-    :math:`(\\tilde\\theta_j, \\tilde\\phi_j)`.  ``couplings=False`` drops
+    Unknowns :math:`(U_j, \Omega_j, \dot{\tilde\theta}_j, \dot{\tilde\phi}_j)`, angles
+    :math:`(\tilde\theta_j, \tilde\phi_j)`.  ``couplings=False`` drops
     :math:`C_{C1}, C_{C2}, C_{C3}` as eq:75 does (the paper's approximation).
     Shapes ``(..., 4, 4)`` and ``(..., 4, 2)``.
     """
@@ -199,10 +199,10 @@ def reduced_matrices(
     *,
     couplings: bool = True,
 ) -> dict[str, np.ndarray]:
-    """The :math:`2\\times2` matrices :math:`d(\\tilde\\theta_j, \\tilde\\phi_j)/dt = J_j(\\tilde\\theta_j, \\tilde\\phi_j)`.
+    r"""The :math:`2\times2` matrices :math:`d(\tilde\theta_j, \tilde\phi_j)/dt = J_j(\tilde\theta_j, \tilde\phi_j)`.
 
     For the x axis with :math:`C_{C1} = k_D = 0` this is the matrix of eq:131a and
-    eq:151a-eq:151b; with :math:`k_D \\ne 0` it is the matrix of eq:5.9.
+    eq:151a-eq:151b; with :math:`k_D \ne 0` it is the matrix of eq:5.9.
     """
     blocks = block_systems(N, flagellum, kappa, omega0, body, couplings=couplings)
     with np.errstate(over="ignore", invalid="ignore"):
@@ -300,21 +300,21 @@ def structured_spectrum(
     omega0: float,
     body: BodyDrag | None = None,
 ) -> np.ndarray:
-    """All :math:`2N` eigenvalues of the regular polygon in O(N), sorted by decreasing real part.
+    r"""All :math:`2N` eigenvalues of the regular polygon in O(N), sorted by decreasing real part.
 
     Six (four for N = 2) come from the three reduced blocks; the other :math:`2N-6` are
-    :math:`\\kappa/k_F` (Theorem 4.1, Theorem 5.1).
+    :math:`\kappa/k_F` (Theorem 4.1, Theorem 5.1).
     """
     out = np.array([value for value, _, _ in labelled_spectrum(N, flagellum, kappa, omega0, body)])
     return out.real if np.all(out.imag == 0) else out
 
 
 def polygon_modes(N: int) -> dict[str, np.ndarray]:
-    """Angle patterns of the symmetry-adapted combinations, shape (N,) each.
+    r"""Angle patterns of the symmetry-adapted combinations, shape (N,) each.
 
-    A block eigenvector :math:`(\\tilde\\theta_j, \\tilde\\phi_j) = (\\alpha, \\beta)` is the
-    full mode :math:`\\theta_i = \\alpha\\,p_j(\\Theta_i)/S_j`, :math:`\\phi_i = \\beta\\,p_j(\\Theta_i)/S_j`
-    with :math:`p_x = \\sin`, :math:`p_y = \\cos`, :math:`p_z = 1`.
+    A block eigenvector :math:`(\tilde\theta_j, \tilde\phi_j) = (\alpha, \beta)` is the
+    full mode :math:`\theta_i = \alpha\,p_j(\Theta_i)/S_j`, :math:`\phi_i = \beta\,p_j(\Theta_i)/S_j`
+    with :math:`p_x = \sin`, :math:`p_y = \cos`, :math:`p_z = 1`.
     """
     Th = polygon_angles(N)
     return {"x": np.sin(Th), "y": np.cos(Th), "z": np.ones(N)}
