@@ -1,9 +1,9 @@
-"""Peritrichous cells: flagella at random points of the sphere, of unequal lengths.
+r"""Peritrichous cells: flagella at random points of the sphere, of unequal lengths.
 
 The paper's equilibrium needs the regular polygon (Section 2C) and identical flagella;
 its Discussion leaves "non-symmetric flagellar configurations, or non-identical
 flagella" to further work.  Such a cell has in general no equilibrium at rest: with the
-hooks unbent the propulsive forces :math:`\\omega_0 K_T^{(i)} e^{(i)}` (eq:43a) do not
+hooks unbent the propulsive forces :math:`\omega_0 K_T^{(i)} e^{(i)}` (eq:43a) do not
 cancel, so it starts moving at once.  What it does next is found by integrating the
 nonlinear model (:mod:`nflag.model.dynamics`) from the unbent state and polishing the end of
 the run into a steady state (:func:`nflag.model.dynamics.steady_state`): flagella at rest
@@ -41,17 +41,17 @@ SWEEP_DATA = Path(__file__).resolve().parent / "data" / "random_cells.json"
 
 @dataclass(frozen=True)
 class Population:
-    """How random cells are drawn (nondimensional: :math:`R = \\mu = 1`).
+    r"""How random cells are drawn (nondimensional: :math:`R = \mu = 1`).
 
     Flagella are *E. coli*-like normal helices (pitch, helix radius, handedness) with
-    the RFT drag of Section 3A (:math:`C_n = -4\\pi c`, :math:`C_t = \\gamma C_n`); their
+    the RFT drag of Section 3A (:math:`C_n = -4\pi c`, :math:`C_t = \gamma C_n`); their
     lengths are drawn uniformly in ``length * (1 +- length_spread)``; the attachment
     points are uniform on the sphere and the rest axes are the outward normals (hooks
     unbent along the normal, as in the paper).  All motors turn at ``omega0`` (a
     rotation drive) and all hooks have stiffness ``kappa``.  The initial axes are the
     rest axes turned by random angles of r.m.s. size ``kick`` (which only breaks exact
     symmetries).  ``t_growth`` is the duration of a run in units of
-    :math:`1/\\sigma_{ref}`, the growth rate of the regular ``N``-gon of identical
+    :math:`1/\sigma_{ref}`, the growth rate of the regular ``N``-gon of identical
     flagella of the mean length (:meth:`reference_rate`).
     """
 
@@ -81,7 +81,7 @@ class Population:
                           self.gamma)
 
     def reference_rate(self, N: int) -> float:
-        """:math:`\\sigma_{ref}`: the largest |real part| of the regular ``N``-gon's spectrum."""
+        r""":math:`\sigma_{ref}`: the largest |real part| of the regular ``N``-gon's spectrum."""
         cell = Cell.polygon(N, self.flagellum(self.length), self.kappa, omega0=self.omega0)
         return abs(dynamics.leading_mode(cell)[0].real)
 
@@ -137,9 +137,9 @@ def draw(population: Population, N: int, index: int, seed: int = 0) -> tuple[Cel
 
 
 def bundle_speed(cell: Cell) -> float:
-    """Speed of the ideal bundle: every flagellum's thrust along one axis, no body rotation.
+    r"""Speed of the ideal bundle: every flagellum's thrust along one axis, no body rotation.
 
-    :math:`U_b = |\\omega_0\\sum_i K_T^{(i)}| / |C_D + \\sum_i K_C^{(i)}|` (eq:43a with all
+    :math:`U_b = |\omega_0\sum_i K_T^{(i)}| / |C_D + \sum_i K_C^{(i)}|` (eq:43a with all
     axes parallel to the motion), the natural unit of swimming speed.
     """
     thrust = abs(float(np.sum(cell.drive_values * [f.K_T for f in cell.flagella])))
@@ -157,7 +157,7 @@ OUTCOME_FIELDS = (
 
 
 def outcome(population: Population, N: int, index: int, seed: int = 0) -> dict:
-    """Run cell ``index`` to its end state and describe it with plain numbers.
+    r"""Run cell ``index`` to its end state and describe it with plain numbers.
 
     The run lasts ``population.t_growth / sigma_ref``; its last state is polished by
     :func:`nflag.model.dynamics.steady_state`.  Returned keys (:data:`OUTCOME_FIELDS`):
@@ -166,23 +166,23 @@ def outcome(population: Population, N: int, index: int, seed: int = 0) -> dict:
         whether a steady state was found from the end of the run, whether it is
         linearly stable, and its largest bending rate relative to the drive;
     ``speed``, ``swimming_speed``, ``rotation_rate``, ``alignment``
-        :math:`|U|`, :math:`|U\\cdot\\hat\\Omega|`, :math:`|\\Omega|` and
-        :math:`|\\hat U\\cdot\\hat\\Omega|` there (of the end of the run if not steady);
+        :math:`|U|`, :math:`|U\cdot\hat\Omega|`, :math:`|\Omega|` and
+        :math:`|\hat U\cdot\hat\Omega|` there (of the end of the run if not steady);
     ``bundle_speed``
         :func:`bundle_speed` of the cell;
     ``thrust_alignment``
-        :math:`\\hat U\\cdot\\hat T_0`, with :math:`T_0 = \\sum_i \\omega_0 K_T^{(i)} n^{(i)}`
+        :math:`\hat U\cdot\hat T_0`, with :math:`T_0 = \sum_i \omega_0 K_T^{(i)} n^{(i)}`
         the net propulsive force of the unbent cell (eq:43a, eq:90a): does the cell end
         up swimming the way it was first pushed?
     ``polar_order``
-        :math:`|\\sum_i e^{(i)}|/N` of the final axes: 1 when all flagella are parallel
+        :math:`|\sum_i e^{(i)}|/N` of the final axes: 1 when all flagella are parallel
         (gathered in a bundle), about :math:`N^{-1/2}` for random directions;
     ``flagella_behind``
-        :math:`-\\hat U\\cdot\\overline{e}`, mean axis against the motion: 1 when the
+        :math:`-\hat U\cdot\overline{e}`, mean axis against the motion: 1 when the
         flagella trail behind the swimming cell;
     ``max_hook_angle``, ``inside_body``
         the largest hook bend (radians), and whether a straight flagellum then points
-        into the body (bend :math:`> \\pi/2`; the model has no steric exclusion).
+        into the body (bend :math:`> \pi/2`; the model has no steric exclusion).
     """
     cell, frames0 = draw(population, N, index, seed)
     sigma = population.reference_rate(N)
