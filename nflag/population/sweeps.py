@@ -89,9 +89,9 @@ def random_cell_sweep(
 def summarise(
     results: dict[str, np.ndarray], key: str, *, level: float = 0.95
 ) -> dict[str, np.ndarray]:
-    """Mean of ``results[key]`` for each N with a normal-approximation confidence band.
+    r"""Mean of ``results[key]`` for each N with a normal-approximation confidence band.
 
-    Returns ``N``, ``mean``, ``lo``, ``hi`` (the band :math:`\\bar x \\pm z\\,s/\\sqrt n`, with
+    Returns ``N``, ``mean``, ``lo``, ``hi`` (the band :math:`\bar x \pm z\,s/\sqrt n`, with
     :math:`z` the two-sided normal quantile of ``level``), ``sd`` and ``count``.
     """
     if not 0.0 < level < 1.0:
