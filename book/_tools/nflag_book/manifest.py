@@ -11,8 +11,13 @@ three kinds::
     - generated: figure-index  # written by the runner (figure-index, execution-report)
 
 Values are checked before anything runs, so a bad one is reported against its
-entry and key instead of surfacing as an error deep inside a chapter:
+entry and key instead of surfacing as an error deep inside a chapter.  The shape
+of the file (which keys, of which types, which names are well formed, finite
+values, no number read as a string) is the JSON Schema of :mod:`nflag_book.schema`;
+what a schema cannot express is checked here:
 
+* the pages and notebooks named exist, and no page is listed twice;
+* ``parameters`` lists exactly the variables of the notebook's parameters cell;
 * a key may appear only once in any mapping (YAML itself would keep the last one
   silently);
 * a value must have the type of the notebook's default for it (an integer where
@@ -29,20 +34,16 @@ exactly these chapters, and the tests read their quick parameters from here.
 from __future__ import annotations
 
 import ast
-import math
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from nflag_book.project import GENERATED_PAGES, Project
+from nflag_book import schema
+from nflag_book.project import Project
 
-_ID_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_-]*$")
-_PAGE_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_/-]*$")
-_NUMBER_LIKE = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
-GENERATED_KINDS = tuple(p.removesuffix(".md") for p in GENERATED_PAGES)
+GENERATED_KINDS = schema.GENERATED_KINDS
 
 
 # Significant digits a float can meaningfully be printed with (17 round-trips a double).
@@ -199,32 +200,19 @@ def load(project: Project) -> Manifest:
         raise ManifestError(f"{where}: not found") from None
     except yaml.YAMLError as exc:
         raise ManifestError(f"{where}: not valid YAML: {exc}") from None
-    if not isinstance(data, dict):
-        raise ManifestError(f"{where}: expected a mapping with keys 'root' and 'parts'")
-    _only_keys(data, {"root", "parts"}, where)
+    problem = schema.first_problem(data)
+    if problem is not None:
+        raise ManifestError(f"{where}: {problem}")
     root = data.get("root", "index")
-    if not isinstance(root, str) or not (project.book / f"{root}.md").is_file():
+    if not (project.book / f"{root}.md").is_file():
         raise ManifestError(f"{where}: root page {root!r} must name book/<root>.md, which exists")
-    parts_data = data.get("parts")
-    if not isinstance(parts_data, list) or not parts_data:
-        raise ManifestError(f"{where}: 'parts' must be a non-empty list")
 
     parts: list[Part] = []
     seen: dict[str, str] = {}
-    for i, part in enumerate(parts_data):
-        pwhere = f"{where}: parts[{i}]"
-        if not isinstance(part, dict):
-            raise ManifestError(f"{pwhere}: expected a mapping with 'caption' and 'entries'")
-        _only_keys(part, {"caption", "entries"}, pwhere)
-        caption = part.get("caption")
-        if not isinstance(caption, str) or not caption.strip():
-            raise ManifestError(f"{pwhere}: needs a non-empty 'caption'")
-        entries_data = part.get("entries")
-        if not isinstance(entries_data, list) or not entries_data:
-            raise ManifestError(f"{pwhere} ({caption!r}): 'entries' must be a non-empty list")
+    for i, part in enumerate(data["parts"]):
         entries = []
-        for j, raw in enumerate(entries_data):
-            ewhere = f"{pwhere}.entries[{j}]"
+        for j, raw in enumerate(part["entries"]):
+            ewhere = f"{where}: parts[{i}].entries[{j}]"
             entry = _entry(project, raw, ewhere)
             if entry.docname in seen:
                 raise ManifestError(
@@ -232,52 +220,30 @@ def load(project: Project) -> Manifest:
                 )
             seen[entry.docname] = ewhere
             entries.append(entry)
-        parts.append(Part(caption=caption, entries=tuple(entries)))
+        parts.append(Part(caption=part["caption"], entries=tuple(entries)))
     if root in seen:
         raise ManifestError(f"{where}: the root page {root!r} must not be listed again in a part")
     return Manifest(root=root, parts=tuple(parts), source=path)
 
 
-def _entry(project: Project, raw: Any, where: str) -> Entry:
-    if not isinstance(raw, dict):
-        raise ManifestError(f"{where}: expected a mapping such as {{chapter: 01_rft, ...}}")
-    kinds = [k for k in ("chapter", "page", "generated") if k in raw]
-    if len(kinds) != 1:
-        raise ManifestError(
-            f"{where}: give exactly one of 'chapter', 'page', 'generated'; got {sorted(raw)}"
-        )
-    kind = kinds[0]
-    name = raw[kind]
-    if kind == "page":
-        _only_keys(raw, {"page"}, where)
-        if not isinstance(name, str) or not _PAGE_RE.match(name):
-            raise ManifestError(f"{where}: page name {name!r} must be a path like 'verification'")
+def _entry(project: Project, raw: dict[str, Any], where: str) -> Entry:
+    """The entry ``raw`` (already valid against the schema), checked against the files."""
+    if "page" in raw:
+        name = raw["page"]
         if not (project.book / f"{name}.md").is_file():
             raise ManifestError(f"{where}: page {name!r} needs the file book/{name}.md")
         return Page(name)
-    if kind == "generated":
-        _only_keys(raw, {"generated"}, where)
-        if name not in GENERATED_KINDS:
-            raise ManifestError(
-                f"{where}: generated page {name!r} unknown; choose from {GENERATED_KINDS}"
-            )
-        return Generated(name)
+    if "generated" in raw:
+        return Generated(raw["generated"])
 
-    _only_keys(raw, {"chapter", "parameters", "quick", "timeout", "limits"}, where)
-    if not isinstance(name, str) or not _ID_RE.match(name):
-        raise ManifestError(f"{where}: chapter id {name!r} must be a notebook stem like '01_rft'")
-    where = f"{where} (chapter {name})"
+    name = raw["chapter"]
+    where += schema.chapter_label(raw)
     notebook = project.notebook(name)
     if not notebook.is_file():
         raise ManifestError(f"{where}: no notebook {project.rel(notebook)}")
     declared = notebook_parameters(notebook)
     full = raw.get("parameters") or {}
     quick = raw.get("quick") or {}
-    for label, values in (("parameters", full), ("quick", quick)):
-        if not isinstance(values, dict):
-            raise ManifestError(f"{where}: '{label}' must be a mapping of name: value")
-        for key, value in values.items():
-            _check_value(value, f"{where}: {label}.{key}")
     missing = sorted(set(declared) - set(full))
     unknown = sorted(set(full) - set(declared))
     if missing or unknown:
@@ -288,7 +254,7 @@ def _entry(project: Project, raw: Any, where: str) -> Entry:
     stray = sorted(set(quick) - set(full))
     if stray:
         raise ManifestError(f"{where}: 'quick' overrides unknown parameters {stray}")
-    limits = _limits(raw.get("limits"), set(full), where)
+    limits = _limits(raw.get("limits") or {}, set(full), where)
     for label, values in (("parameters", full), ("quick", quick)):
         for key, value in values.items():
             _check_against_notebook(value, declared[key], f"{where}: {label}.{key}")
@@ -296,35 +262,19 @@ def _entry(project: Project, raw: Any, where: str) -> Entry:
                 _check_range(value, limits[key], f"{where}: {label}.{key}", "set in 'limits'")
             elif key == "digits" or key.endswith("_digits"):
                 _check_range(value, _DIGITS_RANGE, f"{where}: {label}.{key}", "significant digits")
-    timeout = raw.get("timeout")
-    if timeout is not None and not (
-        isinstance(timeout, int | float) and not isinstance(timeout, bool) and timeout > 0
-    ):
-        raise ManifestError(f"{where}: 'timeout' is {timeout!r}; allowed: a number of seconds > 0")
-    return Chapter(id=name, parameters=dict(full), quick=dict(quick), timeout=timeout)
+    return Chapter(id=name, parameters=dict(full), quick=dict(quick), timeout=raw.get("timeout"))
 
 
 Bounds = tuple[float | None, float | None]
 
 
-def _limits(raw: Any, names: set[str], where: str) -> dict[str, Bounds]:
-    """The chapter's ``limits:`` mapping, validated: ``{name: (low, high)}``."""
-    if raw is None:
-        return {}
-    if not isinstance(raw, dict):
-        raise ManifestError(f"{where}: 'limits' must be a mapping of name: [low, high]")
+def _limits(raw: dict[str, list], names: set[str], where: str) -> dict[str, Bounds]:
+    """The chapter's ``limits:`` mapping (shaped by the schema) as ``{name: (low, high)}``."""
     out: dict[str, Bounds] = {}
-    for key, bounds in raw.items():
+    for key, (low, high) in raw.items():
         lwhere = f"{where}: limits.{key}"
         if key not in names:
             raise ManifestError(f"{lwhere}: not a parameter of the chapter ({sorted(names)})")
-        if not (isinstance(bounds, list) and len(bounds) == 2) or not all(
-            b is None or (isinstance(b, int | float) and not isinstance(b, bool)) for b in bounds
-        ):
-            raise ManifestError(
-                f"{lwhere}: expected [low, high] (numbers, or null for an open end); got {bounds!r}"
-            )
-        low, high = bounds
         if low is not None and high is not None and low > high:
             raise ManifestError(f"{lwhere}: low {low} is above high {high}")
         out[key] = (low, high)
@@ -400,29 +350,6 @@ def _check_against_notebook(value: Any, default_source: str, where: str) -> None
             f"{where}: {value!r} is {_kind(value)}, but the notebook's default "
             f"({default_source}) is {_kind(default)}; allowed: {_kind(default)}"
         )
-
-
-def _only_keys(data: dict, allowed: set[str], where: str) -> None:
-    extra = sorted(set(data) - allowed)
-    if extra:
-        raise ManifestError(f"{where}: unknown key(s) {extra}; allowed {sorted(allowed)}")
-
-
-def _check_value(value: Any, where: str) -> None:
-    # PyYAML reads 1e-3 (no dot) as the *string* "1e-3"; catch it before papermill
-    # silently injects a string into a numerical chapter.
-    if isinstance(value, str) and _NUMBER_LIKE.match(value.strip()):
-        raise ManifestError(f"{where}: {value!r} was read as a string; write it as 1.0e-3 or 0.001")
-    if isinstance(value, float) and not math.isfinite(value):
-        raise ManifestError(f"{where}: parameters must be finite")
-    if isinstance(value, list):
-        for k, item in enumerate(value):
-            _check_value(item, f"{where}[{k}]")
-    elif isinstance(value, dict):
-        for k, item in value.items():
-            _check_value(item, f"{where}.{k}")
-    elif not isinstance(value, str | int | float | bool) and value is not None:
-        raise ManifestError(f"{where}: unsupported value {value!r}")
 
 
 def notebook_parameters(path: Path) -> dict[str, str]:
