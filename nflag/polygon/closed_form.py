@@ -76,12 +76,45 @@ def growth_rates(
 ) -> dict[str, np.ndarray]:
     r"""The paper's growth rates and couplings (no :math:`C_{Cj}`, no :math:`k_D`).
 
-    Returns ``A_T`` (eq:151c / eq:81d2a), ``A_R3`` (eq:151d), ``A_T3`` (eq:152c),
-    ``A_R`` (eq:152d / eq:81d2b), the in-plane coupling ``A_TR3`` (lower-left entry of
-    eq:131a, eq:151a-b: rate of :math:`\tilde\phi` driven by :math:`\tilde\theta`) and
-    the normal coupling ``A_RT3`` (rate of :math:`\tilde\theta_3` driven by
-    :math:`\tilde\phi_3`, eq:133), and the determinants ``Delta_T``, ``Delta_R3``,
-    ``Delta_T3``, ``Delta_R``.  For N = 2, ``A_T == A_T3`` and ``A_R == A_R3``.
+    Evaluates eq. (68) (label eq:151c), eq. (69) (eq:151d), eq. (72) (eq:152c) and
+    eq. (73) (eq:152d) -- for N = 2 eq. (46) (eq:81d2a) and eq. (47) (eq:81d2b) -- with
+    the in-plane sums taken on the y axis, :math:`S = \sum_i\cos^2\Theta_i`.
+
+    Parameters
+    ----------
+    N : int or array_like of int
+        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
+        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
+        grid, and a missing ``k_D`` means zero chirality (validated by
+        :func:`~nflag.polygon.symmetry.as_arrays`).
+    kappa : float or array_like
+        Hook stiffness :math:`\kappa > 0` (nondimensional).
+    omega0 : float or array_like
+        Signed flagellar rotation rate :math:`\omega_0` relative to the body
+        (nondimensional); pushing flagella have :math:`\omega_0 K_T < 0`.
+    body : BodyDrag or None, optional
+        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
+        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``A_T`` (eq. (68) / eq. (46)), ``A_R3`` (eq. (69)), ``A_T3`` (eq. (72)),
+        ``A_R`` (eq. (73) / eq. (47)), the in-plane coupling ``A_TR3`` (lower-left entry
+        of eq. (58) (eq:131a), eq. (66)-(67) (eq:151a-b): rate of :math:`\tilde\phi`
+        driven by :math:`\tilde\theta`) and the normal coupling ``A_RT3`` (rate of
+        :math:`\tilde\theta_3` driven by :math:`\tilde\phi_3`, eq. (62) (eq:133)), and
+        the determinants ``Delta_T``, ``Delta_R3``, ``Delta_T3``, ``Delta_R``; all
+        broadcast to the common shape of the arguments.  Rates are in the inverse time
+        unit of :math:`\kappa` and :math:`\omega_0`.  For N = 2, ``A_T == A_T3`` and
+        ``A_R == A_R3``.
+
+    Raises
+    ------
+    ParameterError
+        If an argument is out of range or a result is not finite.
     """
     f = as_arrays(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
@@ -126,12 +159,49 @@ def critical_rates(
 ) -> dict[str, np.ndarray]:
     r"""The critical rotation rates :math:`\omega_{0T}, \omega_{0T3}, \omega_{0R}, \omega_{0R3}`.
 
-    ``model="paper"``: eq:153a, eq:153b (eq:81e1, eq:81e2 for N = 2), signed:
-    :math:`\omega_{0T} = -\kappa C_{D1}/(S K_T k_T)` etc. with :math:`S = N/2` in plane.
-    ``model="exact"``: the zero crossings of the first-principles blocks (module
-    docstring); the rates are returned complex where a block has no real crossing (its
-    onset is then oscillatory: see :func:`onset_rates`).
-    Positive rates mean the instability needs pushing flagella (Section 4D).
+    ``model="paper"``: eq. (74) (label eq:153a) and eq. (75) (eq:153b) -- for N = 2
+    eq. (49) (eq:81e1) and eq. (50) (eq:81e2) -- signed:
+    :math:`\omega_{0T} = -\kappa C_{D2}/(S K_T k_T)` etc., with :math:`S = N/2` in plane
+    (the in-plane sums taken on the y axis).  ``model="exact"``: the zero crossings of
+    the first-principles blocks (module docstring), the eigenvalues of
+    :math:`\kappa\,\mathsf{G}'^{-1}\mathsf{M}\mathsf{L}^{-1}` per axis; the rates are
+    returned complex where a block has no real crossing (its onset is then
+    oscillatory: see :func:`onset_rates`).  Positive rates mean the instability needs
+    pushing flagella (Section 4D).
+
+    Parameters
+    ----------
+    N : int or array_like of int
+        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
+        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
+        grid, and a missing ``k_D`` means zero chirality (validated by
+        :func:`~nflag.polygon.symmetry.as_arrays`).
+        :math:`K_T` must be nonzero; ``model="paper"`` also needs :math:`k_T \ne 0` and
+        :math:`k_T + k_F \ne 0`, ``model="exact"`` needs
+        :math:`k_T(k_T + k_F) + k_D^2 \ne 0`.
+    kappa : float or array_like
+        Hook stiffness :math:`\kappa > 0` (nondimensional).
+    body : BodyDrag or None, optional
+        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
+        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+    model : {"paper", "exact"}, optional
+        The paper's closed forms (default) or the first-principles crossings.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Keys :data:`RATE_NAMES` (``omega0T``, ``omega0T3``, ``omega0R``, ``omega0R3``),
+        the signed critical :math:`\omega_0` of each branch (nondimensional rate,
+        the time unit of :math:`\kappa`), broadcast over the arguments; real for
+        ``model="paper"``, possibly complex for ``model="exact"``.
+
+    Raises
+    ------
+    ParameterError
+        If ``model`` is unknown, a divisor above vanishes, an argument is out of range
+        or a result is not finite.
     """
     f = as_arrays(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
@@ -224,10 +294,32 @@ def onset_rates(
     zero of :math:`\det J` (a real eigenvalue through zero; the ``exact`` rates of
     :func:`critical_rates`) or at the zero of :math:`\operatorname{tr}J` while
     :math:`\det J > 0` (a complex pair through the imaginary axis: an oscillatory onset),
-    whichever comes first (:func:`nflag.polygon.affine.affine_onset`).  Returns
-    ``in_plane`` and ``normal`` (signed rates; ``inf`` if the block never goes unstable, 0
-    if it is unstable without a drive) and boolean ``in_plane_oscillatory``,
-    ``normal_oscillatory``.
+    whichever comes first (:func:`nflag.polygon.affine.affine_onset`).  The in-plane
+    block is the y block, the normal block the z block of
+    :func:`~nflag.polygon.symmetry.reduced_matrices` (couplings kept).
+
+    Parameters
+    ----------
+    N : int or array_like of int
+        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
+        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
+        grid, and a missing ``k_D`` means zero chirality (validated by
+        :func:`~nflag.polygon.symmetry.as_arrays`).
+    kappa : float or array_like
+        Hook stiffness :math:`\kappa > 0` (nondimensional).
+    body : BodyDrag or None, optional
+        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
+        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``in_plane`` and ``normal``: the signed onset rates :math:`\omega_0`
+        (nondimensional; ``inf`` if the block never goes unstable, 0 if it is unstable
+        without a drive); boolean ``in_plane_oscillatory`` and ``normal_oscillatory``:
+        whether that onset is through a complex pair.
     """
     f = as_arrays(flagellum)
     direction = -np.sign(f["K_T"])
@@ -244,10 +336,26 @@ def onset_rates(
 def most_unstable(rates: Mapping[str, Any]) -> np.ndarray:
     """Name of the critical rate of smallest magnitude in the pushing direction.
 
-    Only real rates count (a complex rate is no real crossing: see
+    Only real, nonzero rates count (a complex rate is no real crossing: see
     :func:`onset_rates`); rates of either sign are accepted as long as they share one
-    sign (the pushing direction is the sign of :math:`-K_T`).  Where no rate is real,
-    the result is ``""``.
+    sign (the pushing direction is the sign of :math:`-K_T`).
+
+    Parameters
+    ----------
+    rates : mapping of str to array_like
+        The four rates keyed by :data:`RATE_NAMES`, as returned by
+        :func:`critical_rates` (real or complex, broadcastable; not NaN).
+
+    Returns
+    -------
+    numpy.ndarray of str
+        Entrywise, the key of the rate of smallest real magnitude, or ``""`` where no
+        rate is real.
+
+    Raises
+    ------
+    ParameterError
+        If ``rates`` is not a mapping with all four keys or holds NaN.
     """
     if not isinstance(rates, Mapping) or set(RATE_NAMES) - set(rates):
         missing = sorted(set(RATE_NAMES) - set(rates)) if isinstance(rates, Mapping) else RATE_NAMES
@@ -272,6 +380,23 @@ def rod_arrays(c: Any, L: Any, K_T: Any = -1.0, gamma: Any = 0.5) -> dict[str, n
     :math:`C_n = -4\pi c`, :math:`k_C = C_n L`, :math:`K_C = \gamma C_n L`,
     :math:`k_T = C_n L^2/2`, :math:`k_F = C_n L^3/3`, :math:`k_D = K_F = 0`; ``K_T`` is the
     prescribed propulsion (it cancels in the ratio r).
+
+    Parameters
+    ----------
+    c : float or array_like
+        Normal drag prefactor :math:`c > 0` (so :math:`C_n = -4\pi c`, nondimensional).
+    L : float or array_like
+        Flagellum length :math:`L > 0` in units of the body radius.
+    K_T : float or array_like, optional
+        Propulsive coupling :math:`K_T` (real; default -1).
+    gamma : float or array_like, optional
+        Drag anisotropy :math:`\gamma = C_t/C_n > 0` (default 1/2, slender rod).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        The seven constants ``k_C, K_C, k_T, K_T, k_D, k_F, K_F`` broadcast over ``c``
+        and ``L``, accepted as the ``flagellum`` of :func:`critical_rates`.
     """
     c = np.asarray(require_positive("c", c), dtype=float)
     L = np.asarray(require_positive("L", L), dtype=float)
@@ -287,11 +412,29 @@ def rod_arrays(c: Any, L: Any, K_T: Any = -1.0, gamma: Any = 0.5) -> dict[str, n
 def ratio_r(c: Any, L: Any, N: Any = 2, body: BodyDrag | None = None) -> np.ndarray:
     r""":math:`r = \omega_{0T}/\omega_{0R}` for rod-like flagella (Section 3A, Fig. 4).
 
-    For N = 2 this is eq:81e1 over eq:81e2,
+    For N = 2 this is eq. (49) (label eq:81e1) over eq. (50) (eq:81e2),
     :math:`r = |C_D + 2k_C|\,|k_T + k_F| / (|C_R + 2k_C + 4k_T + 2k_F|\,|k_T|)`.  For
     N >= 3 it is the ratio of the lowest translation and rotation thresholds,
-    :math:`\omega_{0T3}/\omega_{0R}` (eq:153c), i.e. the N = 2 ratio with
+    :math:`\omega_{0T3}/\omega_{0R}` (eq. (76), eq:153c), i.e. the N = 2 ratio with
     :math:`c \mapsto (N/2)c` (Section 4D).  r < 1: translation goes unstable first.
+
+    Parameters
+    ----------
+    c : float or array_like
+        Normal drag prefactor :math:`c > 0` (:func:`rod_arrays`).
+    L : float or array_like
+        Flagellum length :math:`L > 0` in units of the body radius.
+    N : int or array_like of int, optional
+        Number of flagella, :math:`N \ge 2` (default 2).
+    body : BodyDrag or None, optional
+        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
+        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+
+    Returns
+    -------
+    numpy.ndarray
+        The ratio :math:`\omega_{0T3}/\omega_{0R}` of the ``model="paper"`` rates
+        (:math:`\kappa = 1`, which cancels), broadcast over ``c``, ``L`` and ``N``.
     """
     rates = critical_rates(N, rod_arrays(c, L), 1.0, body, model="paper")
     return np.asarray(rates["omega0T3"] / rates["omega0R"])
@@ -312,6 +455,18 @@ def unity_contour(L: Any, N: Any = 2) -> np.ndarray:
     the factor :math:`2/N` from :math:`c \mapsto (N/2)c` (Section 4D).  Rotation goes
     unstable first (r > 1) exactly when :math:`c < c^*(L)`; for :math:`L \le 1/2`
     translation always wins.
+
+    Parameters
+    ----------
+    L : float or array_like
+        Flagellum length :math:`L > 0` in units of the body radius.
+    N : int or array_like of int, optional
+        Number of flagella, :math:`N \ge 2` (default 2).
+
+    Returns
+    -------
+    numpy.ndarray
+        :math:`c^*(L)`, broadcast over ``L`` and ``N`` (negative for :math:`L < 1/2`).
     """
     L = np.asarray(require_positive("L", L), dtype=float)
     Nf = _polygon_N(N)
@@ -332,8 +487,21 @@ def rotation_window(c: float, N: int = 2) -> tuple[float, float] | None:
     r"""The interval of :math:`L` in which rotation goes unstable first (r > 1).
 
     The roots of :math:`c^*(L) = c`, i.e. of :math:`4c' L^3 + 4c' L^2 - 6L + 3 = 0` with
-    :math:`c' = (N/2)c`, that bracket :math:`L^*`; ``None`` when :math:`c' \ge c^*(L^*)`
-    (no window: translation always wins).
+    :math:`c' = (N/2)c`, that bracket :math:`L^*` (:data:`UNITY_CONTOUR_PEAK`).
+
+    Parameters
+    ----------
+    c : float
+        Normal drag prefactor :math:`c > 0` (a real scalar).
+    N : int, optional
+        Number of flagella, :math:`N \ge 2` (default 2).
+
+    Returns
+    -------
+    tuple of (float, float) or None
+        The smallest and largest real roots above :math:`L = 1/2` (lengths in units of
+        the body radius); ``None`` when :math:`c' \ge c^*(L^*)` (no window: translation
+        always wins).
     """
     c = require_positive("c", require_real_scalar("c", c))
     c_eff = c * float(require_integer("N", N, 2)) / 2.0
