@@ -65,21 +65,47 @@ AXES = ("x", "y", "z")
 
 
 def as_arrays(flagellum: FlagellumConstants | Mapping[str, Any]) -> dict[str, np.ndarray]:
-    """The seven constants as broadcastable float arrays, validated entrywise.
+    r"""The seven constants as broadcastable float arrays, validated entrywise.
 
     Accepts a :class:`FlagellumConstants` or a mapping of arrays (for grids); a missing
     ``k_D`` means zero chirality.  A mapping obeys the rules of
     :class:`FlagellumConstants` entry by entry (signs, finiteness, negative definite
     resistance): :func:`nflag.validation.require_constants`, the one choke point for a
     constants argument.
+
+    Parameters
+    ----------
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` (nondimensional,
+        :math:`R = \mu = 1`).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        The seven constants keyed by name, as float arrays.
+
+    Raises
+    ------
+    ParameterError
+        If a constant is missing, not finite or of the wrong sign.
     """
     return require_constants(flagellum)
 
 
 def polygon_sums(N: int) -> tuple[float, float]:
-    r""":math:`S_s = \sum_i\sin^2\Theta_i` and :math:`S_c = \sum_i\cos^2\Theta_i` (eq:79a).
+    r""":math:`S_s = \sum_i\sin^2\Theta_i` and :math:`S_c = \sum_i\cos^2\Theta_i` (eq. (55), label eq:79a).
 
     Both are :math:`N/2` for :math:`N \ge 3`; for :math:`N = 2`, :math:`(0, 2)`.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+
+    Returns
+    -------
+    tuple of (float, float)
+        :math:`(S_s, S_c)`.
     """
     N = require_integer("N", N, 2)
     if N == 2:
@@ -108,8 +134,32 @@ def _sums(N: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def drag_sums(
     N: Any, flagellum: FlagellumConstants | Mapping[str, Any], body: BodyDrag | None = None
 ) -> dict[str, np.ndarray]:
-    """The summed coefficients :math:`C_{D1..3}` (eq:76a-eq:76b), :math:`C_{R1..3}`
-    (eq:76c-eq:76d) and :math:`C_{C1..3}` (Eq:ch03a) of the regular polygon."""
+    r"""The summed coefficients of the regular polygon.
+
+    :math:`C_{D1..3}` (eq. (32)-(34), labels eq:76a-eq:76b), :math:`C_{R1..3}`
+    (eq. (35)-(37), eq:76c-eq:76d) and :math:`C_{C1..3}` (eq. (80), Eq:ch03a): the body
+    drag plus the flagella's summed contributions, e.g.
+    :math:`C_{D2} = C_{D,2} + K_C S_s + k_C S_c`, :math:`C_{D3} = C_{D,3} + N k_C`.
+
+    Parameters
+    ----------
+    N : int or array_like of int
+        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
+        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
+        grid, and a missing ``k_D`` means zero chirality (validated by
+        :func:`~nflag.polygon.symmetry.as_arrays`).
+    body : BodyDrag or None, optional
+        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
+        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Keys ``C_D1, C_D2, C_D3, C_R1, C_R2, C_R3, C_C1, C_C2, C_C3`` (nondimensional
+        drag, negative for :math:`C_D, C_R`), broadcast over the arguments.
+    """
     f = as_arrays(flagellum)
     body = require_body(body)
     Nf = _polygon_N(N)
@@ -143,9 +193,36 @@ def block_systems(
     r"""The three :math:`4\times4` systems :math:`(\mathsf{A}_j, \mathsf{G}_j)`, j = x, y, z.
 
     Unknowns :math:`(U_j, \Omega_j, \dot{\tilde\theta}_j, \dot{\tilde\phi}_j)`, angles
-    :math:`(\tilde\theta_j, \tilde\phi_j)`.  ``couplings=False`` drops
-    :math:`C_{C1}, C_{C2}, C_{C3}` as eq:75 does (the paper's approximation).
-    Shapes ``(..., 4, 4)`` and ``(..., 4, 2)``.
+    :math:`(\tilde\theta_j, \tilde\phi_j)`, so that
+    :math:`\mathsf{A}_j(U_j, \Omega_j, \dot{\tilde\theta}_j, \dot{\tilde\phi}_j)^T
+    = \mathsf{G}_j(\tilde\theta_j, \tilde\phi_j)^T`.
+
+    Parameters
+    ----------
+    N : int or array_like of int
+        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
+        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
+        grid, and a missing ``k_D`` means zero chirality (validated by
+        :func:`~nflag.polygon.symmetry.as_arrays`).
+    kappa : float or array_like
+        Hook stiffness :math:`\kappa > 0` (nondimensional).
+    omega0 : float or array_like
+        Signed flagellar rotation rate :math:`\omega_0` relative to the body
+        (nondimensional); pushing flagella have :math:`\omega_0 K_T < 0`.
+    body : BodyDrag or None, optional
+        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
+        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+    couplings : bool, optional
+        Keep the translation-rotation couplings :math:`C_{C1}, C_{C2}, C_{C3}` (default);
+        ``False`` drops them as eq. (31) (label eq:75) does (the paper's approximation).
+
+    Returns
+    -------
+    dict of str to tuple of (numpy.ndarray, numpy.ndarray)
+        For each axis ``"x"``, ``"y"``, ``"z"`` the pair ``(A, G)`` of shapes
+        ``(..., 4, 4)`` and ``(..., 4, 2)``, ``...`` the broadcast shape of the arguments.
     """
     f = as_arrays(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
@@ -201,8 +278,42 @@ def reduced_matrices(
 ) -> dict[str, np.ndarray]:
     r"""The :math:`2\times2` matrices :math:`d(\tilde\theta_j, \tilde\phi_j)/dt = J_j(\tilde\theta_j, \tilde\phi_j)`.
 
-    For the x axis with :math:`C_{C1} = k_D = 0` this is the matrix of eq:131a and
-    eq:151a-eq:151b; with :math:`k_D \ne 0` it is the matrix of eq:5.9.
+    :math:`J_j` is the last two rows of :math:`\mathsf{A}_j^{-1}\mathsf{G}_j`
+    (:func:`block_systems`).  For the x axis with :math:`C_{C1} = k_D = 0` this is the
+    matrix of eq. (58) (label eq:131a) and eq. (66)-(67) (eq:151a-eq:151b); with
+    :math:`k_D \ne 0` it is the matrix of eq:5.9.
+
+    Parameters
+    ----------
+    N : int or array_like of int
+        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
+        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
+        grid, and a missing ``k_D`` means zero chirality (validated by
+        :func:`~nflag.polygon.symmetry.as_arrays`).
+    kappa : float or array_like
+        Hook stiffness :math:`\kappa > 0` (nondimensional).
+    omega0 : float or array_like
+        Signed flagellar rotation rate :math:`\omega_0` relative to the body
+        (nondimensional); pushing flagella have :math:`\omega_0 K_T < 0`.
+    body : BodyDrag or None, optional
+        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
+        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+    couplings : bool, optional
+        Keep the translation-rotation couplings :math:`C_{C1}, C_{C2}, C_{C3}` (default);
+        ``False`` drops them as eq. (31) (label eq:75) does (the paper's approximation).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        For each axis ``"x"``, ``"y"``, ``"z"`` the matrix :math:`J_j`, shape
+        ``(..., 2, 2)`` (rates in the inverse time unit of :math:`\kappa`, :math:`\omega_0`).
+
+    Raises
+    ------
+    ParameterError
+        If an argument is out of range or a result is not finite.
     """
     blocks = block_systems(N, flagellum, kappa, omega0, body, couplings=couplings)
     with np.errstate(over="ignore", invalid="ignore"):
@@ -215,11 +326,28 @@ _SCALE_ABOVE, _SCALE_BELOW = 2.0**500, 2.0**-500
 
 
 def eig2(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Eigenvalues of batched 2x2 matrices in closed form, ordered by continuity.
+    r"""Eigenvalues of batched 2x2 matrices in closed form, ordered by continuity.
 
     The first eigenvalue is the one closer to ``M[..., 0, 0]`` (so that for a
-    triangular matrix it *is* ``M[..., 0, 0]``).  Complex when the discriminant is
-    negative.
+    triangular matrix it *is* ``M[..., 0, 0]``).  Matrices of extreme magnitude
+    (above :math:`2^{500}` or below :math:`2^{-500}`) are scaled by a power of two
+    first, which is exact.
+
+    Parameters
+    ----------
+    M : array_like, shape (..., 2, 2)
+        Real or complex matrices.
+
+    Returns
+    -------
+    first, second : numpy.ndarray, shape (...)
+        The two eigenvalues :math:`\tfrac12\operatorname{tr}M \pm \sqrt{\Delta}`; real
+        when every imaginary part vanishes, complex when a discriminant is negative.
+
+    Raises
+    ------
+    ParameterError
+        If ``M`` is not numeric or not of shape ``(..., 2, 2)``.
     """
     M = np.asarray(M)
     if M.ndim < 2 or M.shape[-2:] != (2, 2):
@@ -269,13 +397,33 @@ def labelled_spectrum(
     omega0: float,
     body: BodyDrag | None = None,
 ) -> list[tuple[complex, str, str | None]]:
-    """All :math:`2N` eigenvalues with the paper's name and axis of each.
+    r"""All :math:`2N` eigenvalues with the paper's name and axis of each.
 
-    Returns ``(eigenvalue, name, axis)`` sorted by decreasing real part; ``name`` is
-    one of ``A_T, A_R3, A_T3, A_R`` (the branch that reduces to that closed form when
-    the couplings vanish) or ``"kappa/k_F"`` for the :math:`2N-6` hook modes, whose
-    axis is ``None``.  Six entries (four for N = 2) come from the three reduced
-    blocks (Theorem 4.1, Theorem 5.1).
+    Six entries (four for N = 2, where the x block vanishes) come from the three
+    reduced blocks of :func:`reduced_matrices` (couplings kept), the other
+    :math:`2N-6` are :math:`\kappa/k_F` (Theorem 4.1, Theorem 5.1).
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+    flagellum : FlagellumConstants
+        The constants of one flagellum (nondimensional).
+    kappa : float
+        Hook stiffness :math:`\kappa > 0`.
+    omega0 : float
+        Signed rotation rate :math:`\omega_0`.
+    body : BodyDrag or None, optional
+        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
+        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+
+    Returns
+    -------
+    list of tuple of (complex, str, str or None)
+        ``(eigenvalue, name, axis)`` sorted by decreasing real part (then imaginary
+        part); ``name`` is one of ``A_T, A_R3, A_T3, A_R`` (the branch that reduces to
+        that closed form when the couplings vanish, :data:`BRANCHES`) or
+        ``"kappa/k_F"`` (:data:`HOOK`) for the hook modes, whose axis is ``None``.
     """
     N = require_integer("N", N, 2)
     flagellum = require_flagellum(flagellum)
@@ -303,7 +451,27 @@ def structured_spectrum(
     r"""All :math:`2N` eigenvalues of the regular polygon in O(N), sorted by decreasing real part.
 
     Six (four for N = 2) come from the three reduced blocks; the other :math:`2N-6` are
-    :math:`\kappa/k_F` (Theorem 4.1, Theorem 5.1).
+    :math:`\kappa/k_F` (Theorem 4.1, Theorem 5.1).  The values of
+    :func:`labelled_spectrum` without their labels.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+    flagellum : FlagellumConstants
+        The constants of one flagellum (nondimensional).
+    kappa : float
+        Hook stiffness :math:`\kappa > 0`.
+    omega0 : float
+        Signed rotation rate :math:`\omega_0`.
+    body : BodyDrag or None, optional
+        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
+        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (2N,)
+        The eigenvalues; real dtype when all are real, complex otherwise.
     """
     out = np.array([value for value, _, _ in labelled_spectrum(N, flagellum, kappa, omega0, body)])
     return out.real if np.all(out.imag == 0) else out
@@ -315,6 +483,17 @@ def polygon_modes(N: int) -> dict[str, np.ndarray]:
     A block eigenvector :math:`(\tilde\theta_j, \tilde\phi_j) = (\alpha, \beta)` is the
     full mode :math:`\theta_i = \alpha\,p_j(\Theta_i)/S_j`, :math:`\phi_i = \beta\,p_j(\Theta_i)/S_j`
     with :math:`p_x = \sin`, :math:`p_y = \cos`, :math:`p_z = 1`.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``{"x": sin(Theta_i), "y": cos(Theta_i), "z": ones}``, each of shape (N,), with
+        :math:`\Theta_i = 2\pi(i-1)/N`.
     """
     Th = polygon_angles(N)
     return {"x": np.sin(Th), "y": np.cos(Th), "z": np.ones(N)}
