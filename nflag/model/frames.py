@@ -40,7 +40,23 @@ POLYGON_BASE = np.array([[0.0, 0.0, 1.0], [0.0, -1.0, 0.0], [1.0, 0.0, 0.0]])
 
 
 def skew(v: np.ndarray) -> np.ndarray:
-    """Batched cross-product matrix: ``skew(v) @ w == np.cross(v, w)``."""
+    r"""Batched cross-product matrix: ``skew(v) @ w == np.cross(v, w)``.
+
+    Parameters
+    ----------
+    v : array_like, shape (..., 3)
+        Real vectors.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        The antisymmetric matrices :math:`[v]_\times`.
+
+    Raises
+    ------
+    ParameterError
+        If ``v`` is not real or its last axis is not of length 3.
+    """
     v = require_real("v", v)
     if v.ndim < 1 or v.shape[-1] != 3:
         raise ParameterError(f"v must have shape (..., 3), got shape {v.shape}")
@@ -52,9 +68,30 @@ def skew(v: np.ndarray) -> np.ndarray:
 
 
 def rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """Rodrigues rotation by ``angle`` about unit ``axis`` (batched over leading axes).
+    r"""Rodrigues rotation by ``angle`` about unit ``axis`` (batched over leading axes).
 
-    ``angle`` may be complex (the result is then the analytic continuation).
+    :math:`R = \mathsf 1 + \sin\alpha\,[a]_\times + (1 - \cos\alpha)[a]_\times^2`.
+    ``angle`` may be complex (the result is then the analytic continuation, for
+    complex-step derivatives).
+
+    Parameters
+    ----------
+    axis : array_like, shape (..., 3)
+        Unit rotation axes (:math:`|a| = 1` within 1e-9).
+    angle : array_like, shape (...)
+        Rotation angles :math:`\alpha` in radians (right-handed about ``axis``); finite,
+        real or complex, broadcasting against ``axis[..., 0]``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        The rotation matrices (complex if ``angle`` is).
+
+    Raises
+    ------
+    ParameterError
+        If ``axis`` is not a unit 3-vector, ``angle`` is not finite, or they do not
+        broadcast.
     """
     axis = require_real("axis", axis)
     if axis.ndim < 1 or axis.shape[-1] != 3:
@@ -81,7 +118,18 @@ def rotation(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
 
 
 def polygon_angles(N: int) -> np.ndarray:
-    r""":math:`\Theta_i = 2\pi(i-1)/N`, ``i = 1..N`` (Section 2C)."""
+    r""":math:`\Theta_i = 2\pi(i-1)/N`, ``i = 1..N`` (Section 2C).
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N,)
+        The attachment angles :math:`\Theta_i` in radians, from 0.
+    """
     N = require_integer("N", N, 2)
     return 2.0 * np.pi * np.arange(N) / N
 
@@ -101,7 +149,28 @@ def _angles(N: int, theta, phi) -> tuple[np.ndarray, np.ndarray]:
 def polygon_frames(
     N: int, theta: np.ndarray | float = 0.0, phi: np.ndarray | float = 0.0
 ) -> np.ndarray:
-    r"""Frames :math:`R_i = R(\Theta_i+\theta_i; e_z)\,B\,R(\phi_i; e_y)`, shape ``(N, 3, 3)``."""
+    r"""Frames :math:`R_i = R(\Theta_i+\theta_i; e_z)\,B\,R(\phi_i; e_y)` of the regular polygon.
+
+    :math:`B` is :data:`POLYGON_BASE`; the expansion of these frames is the one printed on
+    the second line of eq. (26) (label eq:90a0).
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+    theta : float or array_like of shape (N,), optional
+        In-plane angles :math:`\theta_i` (radians; a scalar applies to every flagellum;
+        default 0).
+    phi : float or array_like of shape (N,), optional
+        Out-of-plane angles :math:`\phi_i` (radians; default 0).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3, 3)
+        The rotations :math:`R_i` (body-frame components); column 2 (the flagellum's
+        own :math:`e_z`) is its axis :math:`e^{(i)}`, which at zero angles is
+        :math:`(\cos\Theta_i, \sin\Theta_i, 0)`.
+    """
     Theta = polygon_angles(N)
     theta, phi = _angles(len(Theta), theta, phi)
     ez = np.array([0.0, 0.0, 1.0])
@@ -112,12 +181,27 @@ def polygon_frames(
 def printed_polygon_frames(
     N: int, theta: np.ndarray | float = 0.0, phi: np.ndarray | float = 0.0
 ) -> np.ndarray:
-    r"""The composition as printed on the first line of eq:90a0.
+    r"""The composition as printed on the first line of eq. (26) (label eq:90a0).
 
     :math:`R(\phi_i; e_y)\cdot R(\Theta_i+\theta_i; e_x)\cdot B` with lab-frame axes.
     Kept only to document the erratum: it maps every flagellum onto :math:`e_x`
-    at :math:`\phi = 0`, whereas the expansion printed on the second line of eq:90a0
+    at :math:`\phi = 0`, whereas the expansion printed on the second line of eq. (26)
     is that of :func:`polygon_frames`.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+    theta : float or array_like of shape (N,), optional
+        In-plane angles :math:`\theta_i` (radians; a scalar applies to every flagellum;
+        default 0).
+    phi : float or array_like of shape (N,), optional
+        Out-of-plane angles :math:`\phi_i` (radians; default 0).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3, 3)
+        The rotations of the printed composition.
     """
     Theta = polygon_angles(N)
     theta, phi = _angles(len(Theta), theta, phi)
