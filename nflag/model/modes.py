@@ -57,11 +57,26 @@ class Mode:
 def classify(
     U: np.ndarray, Omega: np.ndarray, scale: float, pure_tol: float = 1e-7
 ) -> tuple[str, str | None]:
-    """Kind and axis of a motion ``(U, Omega)``.
+    r"""Kind and axis of a motion ``(U, Omega)``.
 
-    ``scale`` is the size of the motion a unit angle pattern typically drives; a motion
-    below ``1e-9 * scale`` is ``"none"`` and a part below ``pure_tol`` times the other
-    is absent.
+    Parameters
+    ----------
+    U, Omega : array_like, shape (3,)
+        Body velocity and angular velocity (body-frame components, nondimensional).
+    scale : float
+        The size of the motion a unit angle pattern typically drives; a motion with
+        :math:`|U| + |\Omega| \le 10^{-9}` ``scale`` is ``"none"``.
+    pure_tol : float, optional
+        A part (translation or rotation) below ``pure_tol`` times the other is absent
+        (default 1e-7).
+
+    Returns
+    -------
+    kind : str
+        ``"none"``, ``"rotation"``, ``"translation"`` or ``"translation+rotation"``.
+    axis : str or None
+        ``"z"`` if the larger of :math:`|U|, |\Omega|` has a z component of at least
+        half its norm, else ``"in-plane"``; ``None`` when ``kind == "none"``.
     """
     U = np.abs(np.asarray(U))
     O = np.abs(np.asarray(Omega))
@@ -152,10 +167,34 @@ def _axis_kind(axis: str | None) -> str | None:
 def modes(
     system: LinearSystem, labels: list[tuple[complex, str, str | None]] | None = None
 ) -> list[Mode]:
-    """All eigenmodes of ``system``, sorted by decreasing real part of the eigenvalue.
+    r"""All eigenmodes of ``system``, sorted by decreasing real part of the eigenvalue.
 
-    ``labels`` (from :func:`nflag.polygon.symmetry.labelled_spectrum`) names each mode by the
-    nearest labelled eigenvalue, used once each.
+    The modes of :meth:`~nflag.model.linear.LinearSystem.jacobian`, each mapped to its rigid-body motion
+    by :meth:`~nflag.model.linear.LinearSystem.rigid_body_response` (eq. (29), label eq:90c).
+
+    Parameters
+    ----------
+    system : ~nflag.model.linear.LinearSystem
+        The linearised balance (:mod:`nflag.model.linear`).
+    labels : list of tuple of (complex, str, str or None), optional
+        The labelled spectrum of :func:`nflag.polygon.symmetry.labelled_spectrum`
+        (one entry per mode); each mode takes the name of the nearest labelled
+        eigenvalue, each label used once, ties between degenerate branches broken by
+        axis.  ``None`` (default) leaves ``label`` unset.
+
+    Returns
+    -------
+    list of Mode
+        One :class:`Mode` per eigenvalue of the :math:`2N\times 2N` Jacobian, sorted by
+        decreasing real part (then imaginary part): eigenvalue, angle pattern (phase
+        fixed so that real modes are real; degenerate real eigenspaces aligned with the
+        motion they carry), the body-frame :math:`U, \Omega` it drives, ``kind`` and
+        ``axis`` (:func:`classify`) and ``label``.
+
+    Raises
+    ------
+    ValueError
+        If ``labels`` does not have one entry per mode.
     """
     return _modes(system.jacobian(), system.rigid_body_response(), labels)
 
@@ -163,7 +202,35 @@ def modes(
 def cell_modes(
     cell: Cell, labels: list[tuple[complex, str, str | None]] | None = None
 ) -> list[Mode]:
-    """Eigenmodes at the rest configuration of any drive (rotation or torque)."""
+    r"""Eigenmodes at the rest configuration of any drive (rotation or torque).
+
+    Linearises ``cell`` about its rest frames (:func:`nflag.model.linear.linearise`)
+    and returns the modes of that Jacobian, as :func:`modes` does.
+
+    Parameters
+    ----------
+    cell : Cell
+        The cell (any geometry, drive and torque model; nondimensional).
+    labels : list of tuple of (complex, str, str or None), optional
+        The labelled spectrum of :func:`nflag.polygon.symmetry.labelled_spectrum`
+        (one entry per mode); each mode takes the name of the nearest labelled
+        eigenvalue, each label used once, ties between degenerate branches broken by
+        axis.  ``None`` (default) leaves ``label`` unset.
+
+    Returns
+    -------
+    list of Mode
+        One :class:`Mode` per eigenvalue of the :math:`2N\times 2N` Jacobian, sorted by
+        decreasing real part (then imaginary part): eigenvalue, angle pattern (phase
+        fixed so that real modes are real; degenerate real eigenspaces aligned with the
+        motion they carry), the body-frame :math:`U, \Omega` it drives, ``kind`` and
+        ``axis`` (:func:`classify`) and ``label``.
+
+    Raises
+    ------
+    ValueError
+        If ``labels`` does not have one entry per mode.
+    """
     J, response = linearise(cell)
     return _modes(J, response, labels)
 
