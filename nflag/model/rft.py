@@ -81,7 +81,21 @@ class DragCoefficients:
 
     @classmethod
     def from_prefactor(cls, c: float, gamma: float = 0.5) -> DragCoefficients:
-        r""":math:`C_n = -4\pi c`, :math:`C_t = \gamma C_n` (Section 3A notation)."""
+        r""":math:`C_n = -4\pi c`, :math:`C_t = \gamma C_n` (Section 3A notation).
+
+        Parameters
+        ----------
+        c : float
+            The prefactor :math:`c > 0`.
+        gamma : float, optional
+            Anisotropy :math:`\gamma = C_t/C_n > 0` (default 1/2).
+
+        Returns
+        -------
+        DragCoefficients
+            The coefficients :math:`C_n, C_t` (negative; drag per unit length in units of
+            the viscosity, :math:`\mu = 1`) with ``source`` naming the law.
+        """
         require_positive("c", c)
         require_positive("gamma", gamma)
         return cls(C_n=-4.0 * math.pi * c, C_t=-4.0 * math.pi * c * gamma,
@@ -93,6 +107,25 @@ class DragCoefficients:
 
         :math:`C_n = -4\pi c` with :math:`c = [\ln(2L/d) + 1/2]^{-1}` (Section 3A,
         ``radius`` is the paper's :math:`d`) and :math:`C_t = -2\pi/[\ln(2L/d) - 1/2]`.
+
+        Parameters
+        ----------
+        length : float
+            Rod length :math:`L > 0`.
+        radius : float
+            Filament radius :math:`d > 0`, in the unit of ``length``; slenderness needs
+            :math:`2L/d > e^{1/2}`.
+
+        Returns
+        -------
+        DragCoefficients
+            The coefficients :math:`C_n, C_t` (negative; drag per unit length in units of
+            the viscosity, :math:`\mu = 1`) with ``source`` naming the law.
+
+        Raises
+        ------
+        ParameterError
+            If a length is not positive or :math:`\ln(2L/d) \le 1/2`.
         """
         return cls._log_law("length", length, radius, "slender rod (Lauga & Powers 2009)")
 
@@ -100,7 +133,27 @@ class DragCoefficients:
     def gray_hancock(cls, pitch: float, radius: float) -> DragCoefficients:
         r"""Gray & Hancock (1955): :math:`C_n = -4\pi/[\ln(2\lambda/a)+1/2]`,
         :math:`C_t = -2\pi/[\ln(2\lambda/a)-1/2]`, with :math:`\lambda` the helical
-        pitch and :math:`a` the filament radius."""
+        pitch and :math:`a` the filament radius.
+
+        Parameters
+        ----------
+        pitch : float
+            Helical pitch :math:`\lambda > 0`.
+        radius : float
+            Filament radius :math:`a > 0`, in the unit of ``pitch``; needs
+            :math:`2\lambda/a > e^{1/2}`.
+
+        Returns
+        -------
+        DragCoefficients
+            The coefficients :math:`C_n, C_t` (negative; drag per unit length in units of
+            the viscosity, :math:`\mu = 1`) with ``source`` naming the law.
+
+        Raises
+        ------
+        ParameterError
+            If a length is not positive or :math:`\ln(2\lambda/a) \le 1/2`.
+        """
         return cls._log_law("pitch", pitch, radius, "Gray & Hancock (1955)")
 
     @classmethod
@@ -125,7 +178,28 @@ class DragCoefficients:
     def lighthill(cls, pitch: float, radius: float, helix_angle: float) -> DragCoefficients:
         r"""Lighthill (1976): :math:`C_n = -4\pi/[\ln(2q/a)+1/2]`,
         :math:`C_t = -2\pi/\ln(2q/a)`, with :math:`q = 0.09\Lambda` and
-        :math:`\Lambda = \lambda/\cos\Psi` the wavelength measured along the filament."""
+        :math:`\Lambda = \lambda/\cos\Psi` the wavelength measured along the filament.
+
+        Parameters
+        ----------
+        pitch : float
+            Helical pitch :math:`\lambda > 0`.
+        radius : float
+            Filament radius :math:`a > 0`, in the unit of ``pitch``.
+        helix_angle : float
+            Helix angle :math:`\Psi` in radians, :math:`0 \le \Psi < \pi/2`.
+
+        Returns
+        -------
+        DragCoefficients
+            The coefficients :math:`C_n, C_t` (negative; drag per unit length in units of
+            the viscosity, :math:`\mu = 1`) with ``source`` naming the law.
+
+        Raises
+        ------
+        ParameterError
+            If an argument is out of range or :math:`2q/a \le 1`.
+        """
         require_positive("pitch", pitch)
         require_positive("radius", radius)
         if not 0.0 <= helix_angle < math.pi / 2:
@@ -143,7 +217,18 @@ class DragCoefficients:
                    source="Lighthill (1976)")
 
     def tensor(self, tangent: np.ndarray) -> np.ndarray:
-        """The local drag tensor :math:`C = C_t tt + C_n(1 - tt)` (eq:m01), batched."""
+        """The local drag tensor :math:`C = C_t tt + C_n(1 - tt)` (eq. (1), label eq:m01), batched.
+
+        Parameters
+        ----------
+        tangent : array_like, shape (..., 3)
+            Unit tangents :math:`t` of the filament.
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 3, 3)
+            The tensors :math:`C(t)`.
+        """
         t = np.asarray(tangent, dtype=float)
         tt = t[..., :, None] * t[..., None, :]
         return self.C_t * tt + self.C_n * (np.eye(3) - tt)
@@ -165,7 +250,31 @@ class Centreline:
     name: str = "centreline"
 
     def nodes(self, per_panel: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Quadrature nodes: positions ``(n, 3)``, unit tangents ``(n, 3)``, arc weights ``(n,)``."""
+        r"""Quadrature nodes: positions ``(n, 3)``, unit tangents ``(n, 3)``, arc weights ``(n,)``.
+
+        Gauss-Legendre rules of ``per_panel`` nodes on each of the ``panels`` equal panels
+        of :math:`p \in [0, 1]`; the weights include the speed :math:`|\xi'(p)|`, so they sum
+        to the arc length.
+
+        Parameters
+        ----------
+        per_panel : int
+            Nodes per panel, :math:`\ge 2`.
+
+        Returns
+        -------
+        positions : numpy.ndarray, shape (n, 3)
+            :math:`\xi` at the nodes, ``n = panels * per_panel``.
+        tangents : numpy.ndarray, shape (n, 3)
+            Unit tangents :math:`\xi'/|\xi'|`.
+        weights : numpy.ndarray, shape (n,)
+            Arc-length weights :math:`w_k |\xi'(p_k)|`.
+
+        Raises
+        ------
+        ParameterError
+            If the centreline has zero speed at a node.
+        """
         per_panel = require_integer("per_panel", per_panel, 2)
         x, w = np.polynomial.legendre.leggauss(per_panel)
         edges = np.linspace(0.0, 1.0, self.panels + 1)
@@ -179,12 +288,34 @@ class Centreline:
         return np.asarray(self.position(p), dtype=float), d / speed[:, None], wp * speed
 
     def length(self, per_panel: int = 16) -> float:
-        r"""Arc length :math:`L = \int ds`."""
+        r"""Arc length :math:`L = \int ds`.
+
+        Parameters
+        ----------
+        per_panel : int, optional
+            Gauss-Legendre nodes per panel (default 16).
+
+        Returns
+        -------
+        float
+            The arc length, in the unit of the positions.
+        """
         return float(self.nodes(per_panel)[2].sum())
 
 
 def rod(length: float) -> Centreline:
-    """A straight rod of ``length`` along :math:`e_z`, base at the origin."""
+    r"""A straight rod of ``length`` along :math:`e_z`, base at the origin.
+
+    Parameters
+    ----------
+    length : float
+        Rod length :math:`L > 0` (units of the body radius, :math:`R = 1`).
+
+    Returns
+    -------
+    Centreline
+        :math:`\xi(p) = pL\,e_z`, one panel.
+    """
     require_positive("length", length)
     ez = np.array([0.0, 0.0, 1.0])
     return Centreline(
@@ -212,8 +343,34 @@ def helix(
     length is ``length``.  Without ``taper`` the amplitude is constant and the
     centreline starts one helix radius off the axis (the short radial link to the
     motor axis is not modelled); with ``taper = l`` the amplitude grows as
-    :math:`a(1 - e^{-(z/l)^2})` so that :math:`\xi(0) = 0` exactly as in eq:m03.
-    The helix angle is :math:`\Psi = \arctan(2\pi a/\lambda)` (constant amplitude).
+    :math:`a(1 - e^{-(z/l)^2})` so that :math:`\xi(0) = 0` exactly as in eq. (3)
+    (label eq:m03).  The helix angle is :math:`\Psi = \arctan(2\pi a/\lambda)` (constant
+    amplitude).
+
+    Parameters
+    ----------
+    length : float
+        Arc length :math:`L > 0` (units of the body radius, :math:`R = 1`).
+    pitch : float
+        Helical pitch :math:`\lambda > 0`, same unit.
+    radius : float
+        Helix radius (amplitude) :math:`a > 0`, same unit.
+    handedness : {-1, 1}, optional
+        -1 left-handed (default), +1 right-handed.
+    taper : float or None, optional
+        Length :math:`l > 0` over which the amplitude grows from zero; ``None``
+        (default) for constant amplitude.
+
+    Returns
+    -------
+    Centreline
+        The helix, with :math:`2\lceil L/\sqrt{\lambda^2 + (2\pi a)^2}\rceil + 2` (at least
+        2) panels.  :math:`Z` is exact without taper and found by Brent's method with it.
+
+    Raises
+    ------
+    ParameterError
+        If a length is not positive or ``handedness`` is not +1 or -1.
     """
     require_positive("length", length)
     require_positive("pitch", pitch)
@@ -281,10 +438,27 @@ class FlagellumTensors:
 def flagellum_tensors(
     centreline: Centreline, drag: DragCoefficients, per_panel: int = 32
 ) -> FlagellumTensors:
-    """RFT tensors of eq:m04, eq:20 in the flagellum frame, by Gauss-Legendre quadrature.
+    r"""RFT tensors of eq. (4) (label eq:m04) and eq. (9) (eq:20) in the flagellum frame, by Gauss-Legendre quadrature.
 
-    No phase averaging is applied: for a helix the result depends on the phase and is
-    not of the form eq:90a1 (see :func:`rotation_average`).
+    :math:`K_C = \int C\,ds`, :math:`K_{TF} = \int C\tilde A\,ds`,
+    :math:`K_{FF} = \int \tilde A^T C \tilde A\,ds` with :math:`\tilde A = -[\xi]_\times`
+    (eq. (5), eq:m05).  No phase averaging is applied: for a helix the result depends
+    on the phase and is not of the form eq. (25) (eq:90a1) (see
+    :func:`rotation_average`).
+
+    Parameters
+    ----------
+    centreline : Centreline
+        The filament shape in its own frame (axis :math:`e_z`).
+    drag : DragCoefficients
+        The resistive-force coefficients :math:`C_n, C_t`.
+    per_panel : int, optional
+        Gauss-Legendre nodes per panel of the centreline (:math:`\ge 2`; default 32).
+
+    Returns
+    -------
+    FlagellumTensors
+        The three 3x3 tensors (nondimensional, :math:`\mu = 1`).
     """
     xi, t, w = centreline.nodes(per_panel)
     C = drag.tensor(t)
@@ -298,10 +472,22 @@ def flagellum_tensors(
 def rotation_average(tensor: np.ndarray) -> np.ndarray:
     r"""Average a flagellum-frame tensor over rotations about :math:`e_z`.
 
-    Returns :math:`\frac{1}{2\pi}\int_0^{2\pi} R(\alpha; e_z)\,K\,R(\alpha; e_z)^T d\alpha`
+    Computes :math:`\frac{1}{2\pi}\int_0^{2\pi} R(\alpha; e_z)\,K\,R(\alpha; e_z)^T d\alpha`
     in closed form: the axial entry is kept, the transverse block becomes
-    :math:`K_s 1 + K_{ss} J` (eq:52a, eq:52b) and the mixed entries vanish.  This is
-    the time average of Section 2B for a filament spinning much faster than it bends.
+    :math:`K_s 1 + K_{ss} J` (eq. (17), eq. (18), labels eq:52a, eq:52b) and the mixed
+    entries vanish.  This is the time average of Section 2B for a filament spinning
+    much faster than it bends.
+
+    Parameters
+    ----------
+    tensor : array_like, shape (3, 3)
+        A flagellum-frame tensor :math:`K`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (3, 3)
+        The average: :math:`K_s = (K_{00} + K_{11})/2` on the transverse diagonal,
+        :math:`\pm (K_{01} - K_{10})/2` off it, :math:`K_{22}` kept, zeros elsewhere.
     """
     K = np.asarray(tensor, dtype=float)
     out = np.zeros((3, 3))
@@ -316,7 +502,26 @@ def rotation_average(tensor: np.ndarray) -> np.ndarray:
 def flagellum_constants(
     centreline: Centreline, drag: DragCoefficients, per_panel: int = 32
 ) -> FlagellumConstants:
-    """The seven constants of eq:90a1 from the rotation-averaged RFT tensors."""
+    r"""The seven constants of eq. (25) (label eq:90a1) from the rotation-averaged RFT tensors.
+
+    :func:`flagellum_tensors`, each tensor averaged by :func:`rotation_average`, then
+    :meth:`~nflag.constants.FlagellumConstants.from_tensors`.
+
+    Parameters
+    ----------
+    centreline : Centreline
+        The filament shape in its own frame (axis :math:`e_z`; lengths in units of the
+        body radius).
+    drag : DragCoefficients
+        The resistive-force coefficients :math:`C_n, C_t`.
+    per_panel : int, optional
+        Gauss-Legendre nodes per panel of the centreline (:math:`\ge 2`; default 32).
+
+    Returns
+    -------
+    FlagellumConstants
+        :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` (nondimensional, :math:`R = \mu = 1`).
+    """
     raw = flagellum_tensors(centreline, drag, per_panel)
     return FlagellumConstants.from_tensors(
         rotation_average(raw.K_C), rotation_average(raw.K_TF), rotation_average(raw.K_FF)
@@ -329,6 +534,20 @@ def rod_constants(length: float, drag: DragCoefficients, K_T: float = 0.0) -> Fl
     :math:`k_C = C_n L`, :math:`K_C = C_t L`, :math:`k_T = C_n L^2/2`,
     :math:`k_F = C_n L^3/3`, :math:`k_D = K_F = 0`.  A passive rod has ``K_T = 0``;
     the paper's *active rod* (Riley et al. 2018) prescribes the propulsion ``K_T``.
+
+    Parameters
+    ----------
+    length : float
+        Rod length :math:`L > 0` (units of the body radius).
+    drag : DragCoefficients
+        The coefficients :math:`C_n, C_t`.
+    K_T : float, optional
+        Prescribed propulsive coupling (default 0, a passive rod).
+
+    Returns
+    -------
+    FlagellumConstants
+        The seven constants (nondimensional).
     """
     require_positive("length", length)
     L = float(length)
@@ -339,9 +558,23 @@ def rod_constants(length: float, drag: DragCoefficients, K_T: float = 0.0) -> Fl
 
 
 def effective_normal_coefficient(C_n: float, gamma: float, helix_angle: float) -> float:
-    r"""Phase-averaged normal coefficient of a helix, eq:82b.
+    r"""Phase-averaged normal coefficient of a helix, eq. (52) (label eq:82b).
 
     :math:`C_n' = [1 - \tfrac12 (1-\gamma)\sin^2\Psi]\,C_n`.
+
+    Parameters
+    ----------
+    C_n : float
+        Normal drag coefficient :math:`C_n < 0`.
+    gamma : float
+        Anisotropy :math:`\gamma = C_t/C_n > 0`.
+    helix_angle : float
+        Helix angle :math:`\Psi` in radians (not range-checked).
+
+    Returns
+    -------
+    float
+        :math:`C_n'`, in the unit of ``C_n``.
     """
     require_negative("C_n", C_n)
     require_positive("gamma", gamma)
