@@ -93,7 +93,15 @@ class BalanceSystem:
         return self.A_ff.shape[-1]
 
     def dense(self) -> tuple[np.ndarray, np.ndarray]:
-        """The full matrix and right-hand side, unknowns ordered ``(U, Omega, w_1, ..., w_N)``."""
+        """The full matrix and right-hand side, unknowns ordered ``(U, Omega, w_1, ..., w_N)``.
+
+        Returns
+        -------
+        A : numpy.ndarray, shape (6 + mN, 6 + mN)
+            The dense matrix (the flagellum blocks ``A_ff`` on the diagonal).
+        b : numpy.ndarray, shape (6 + mN,)
+            ``b_g`` followed by ``b_f`` flattened flagellum by flagellum.
+        """
         N, m = self.A_ff.shape[0], self.m
         n = 6 + m * N
         A = np.zeros((n, n))
@@ -106,10 +114,25 @@ class BalanceSystem:
         return A, np.concatenate([self.b_g, self.b_f.ravel()])
 
     def solve(self, b_g: np.ndarray | None = None, b_f: np.ndarray | None = None):
-        """Solve by the Schur complement on ``(U, Omega)``; right-hand sides may be batched.
+        r"""Solve by the Schur complement on ``(U, Omega)``; right-hand sides may be batched.
 
-        ``b_g`` has shape (6,) or (6, k) and ``b_f`` (N, m) or (N, m, k).  Returns
-        ``(y_g, y_f)`` of shapes (6[, k]) and (N, m[, k]).
+        Eliminates each flagellum's ``m`` unknowns (N small solves), solves the 6x6 Schur
+        complement for :math:`(U, \Omega)`, then back-substitutes: :math:`O(N)` work.
+
+        Parameters
+        ----------
+        b_g : numpy.ndarray, shape (6,) or (6, k), optional
+            Right-hand side of the body rows; default ``self.b_g``.
+        b_f : numpy.ndarray, shape (N, m) or (N, m, k), optional
+            Right-hand side of the flagellum rows; default ``self.b_f``.  Batched exactly
+            when ``b_g`` is.
+
+        Returns
+        -------
+        y_g : numpy.ndarray, shape (6,) or (6, k)
+            :math:`(U, \Omega)` in the body frame.
+        y_f : numpy.ndarray, shape (N, m) or (N, m, k)
+            The flagellar unknowns, components of :math:`w_i` in each flagellum's frame.
         """
         b_g = self.b_g if b_g is None else b_g
         b_f = self.b_f if b_f is None else b_f
@@ -128,7 +151,31 @@ class BalanceSystem:
 
 
 def elastic_torque(rest_axes: np.ndarray, axes: np.ndarray, kappa: np.ndarray) -> np.ndarray:
-    r"""Hook torques :math:`-\kappa\vartheta e_\perp` on the flagella, shape (N, 3)."""
+    r"""Hook torques :math:`-\kappa\vartheta e_\perp` on the flagella, shape (N, 3).
+
+    :math:`\vartheta = \operatorname{atan2}(|e_{rest}\times e|, e_{rest}\cdot e)` and
+    :math:`e_\perp = e_{rest}\times e/|e_{rest}\times e|` (Section 2A); the ratio
+    :math:`\vartheta/\sin\vartheta` is taken as 1 at an unbent hook.
+
+    Parameters
+    ----------
+    rest_axes : array_like, shape (N, 3)
+        Rest axes :math:`e_{rest}^{(i)}` (unit vectors, body frame).
+    axes : array_like, shape (N, 3)
+        Current axes :math:`e^{(i)}` (unit vectors, body frame).
+    kappa : float or array_like of shape (N,)
+        Hook stiffnesses :math:`\kappa > 0` (nondimensional).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        The torques, body-frame components.
+
+    Raises
+    ------
+    ParameterError
+        If a shape is wrong, :math:`\kappa \le 0`, or a hook is bent by :math:`\pi`.
+    """
     rest_axes = require_shape("rest_axes", rest_axes, (None, 3))
     N = rest_axes.shape[0]
     axes = require_shape("axes", axes, (N, 3))
@@ -149,7 +196,27 @@ def elastic_torque(rest_axes: np.ndarray, axes: np.ndarray, kappa: np.ndarray) -
 
 
 def motor_torque(cell: Cell, frames: np.ndarray) -> np.ndarray:
-    """Motor torques of a torque drive (Appendix B models (i) and (ii)), shape (N, 3)."""
+    r"""Motor torques of a torque drive (Appendix B models (i) and (ii)), shape (N, 3).
+
+    :math:`M_0^{(i)} e^{(i)}` along the current axis (model ``"axis"``, (i)) or along the
+    outward body normal at its attachment point (model ``"normal"``, (ii)); zero for a rotation
+    drive.
+
+    Parameters
+    ----------
+    cell : Cell
+        The cell: geometry, flagellum tensors, hooks, drive and body drag
+        (nondimensional, :math:`R = \mu = 1`).
+    frames : numpy.ndarray, shape (N, 3, 3)
+        Current flagellum frames :math:`R_i` in the body frame (rotations, checked to
+        1e-8); column 2 is the flagellum axis :math:`e^{(i)}`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        The motor torques, body-frame components (``cell.drive_values`` times the
+        direction).
+    """
     cell = require_cell(cell)
     frames = require_shape("frames", frames, (cell.N, 3, 3), complex_ok=True)
     if isinstance(cell.drive, RotationDrive):
@@ -188,7 +255,28 @@ def _check_frames(cell: Cell, frames: np.ndarray) -> np.ndarray:
 
 
 def assemble(cell: Cell, frames: np.ndarray) -> BalanceSystem:
-    """The balance of Section 2 for the configuration ``frames`` as a block system."""
+    r"""The balance of Section 2 for the configuration ``frames`` as a block system.
+
+    Rows: body force and torque (eq. (6), eq. (8); labels eq:06, eq:11) and, per
+    flagellum, the ``m`` imposed components of the torque about its base (2 for a
+    rotation drive, eq. (11) (eq:21a); 3 for a torque drive, eq. (94) (eq:T01)); the
+    hook and motor torques and, for a rotation drive, the propulsive terms of the
+    given spin (eq. (23), eq. (24); eq:43a, eq:43b) go to the right-hand side.
+
+    Parameters
+    ----------
+    cell : Cell
+        The cell: geometry, flagellum tensors, hooks, drive and body drag
+        (nondimensional, :math:`R = \mu = 1`).
+    frames : numpy.ndarray, shape (N, 3, 3)
+        Current flagellum frames :math:`R_i` in the body frame (rotations, checked to
+        1e-8); column 2 is the flagellum axis :math:`e^{(i)}`.
+
+    Returns
+    -------
+    BalanceSystem
+        The blocks ``A_gg, A_gf, A_fg, A_ff, b_g, b_f``.
+    """
     frames = _check_frames(cell, frames)
     (F_U, F_O, F_w), (M_U, M_O, M_w), (T_U, T_O, T_w) = _coefficients(cell, frames)
     rotation = isinstance(cell.drive, RotationDrive)
@@ -218,16 +306,38 @@ def assemble(cell: Cell, frames: np.ndarray) -> BalanceSystem:
 def solve(
     cell: Cell, frames: np.ndarray, method: Literal["schur", "dense"] = "schur"
 ) -> Motion:
-    """Solve the nonlinear balance for the body and flagellar velocities.
+    r"""Solve the nonlinear balance for the body and flagellar velocities.
+
+    Assembles the balance of Section 2 (:func:`assemble`) for the configuration
+    ``frames`` and solves it; with a rotation drive the spin :math:`w_{i,z}` is the
+    given drive value, with a torque drive it is solved for.
 
     Parameters
     ----------
     cell : Cell
-    frames : (N, 3, 3) array
-        Current flagellum frames in the body frame.
-    method : {"schur", "dense"}
-        ``"schur"`` eliminates the flagella first (O(N)); ``"dense"`` solves the full
-        system with LAPACK (the reference).
+        The cell: geometry, flagellum tensors, hooks, drive and body drag
+        (nondimensional, :math:`R = \mu = 1`).
+    frames : numpy.ndarray, shape (N, 3, 3)
+        Current flagellum frames :math:`R_i` in the body frame (rotations, checked to
+        1e-8); column 2 is the flagellum axis :math:`e^{(i)}`.
+    method : {"schur", "dense"}, optional
+        ``"schur"`` (default) eliminates the flagella first (O(N)); ``"dense"`` solves
+        the full system with LAPACK (the reference).
+
+    Returns
+    -------
+    Motion
+        ``U`` and ``Omega`` (3,), the body's velocity and angular velocity in the body
+        frame; ``w`` (N, 3), each flagellum's angular velocity relative to the body in
+        its own frame; ``omega`` (N, 3), the same in the body frame,
+        :math:`\omega^{(i)} = R_i w_i` (eq. (12), label eq:30a).  Nondimensional (the
+        drive's time unit).
+
+    Raises
+    ------
+    ParameterError
+        If ``method`` is unknown, ``frames`` are not rotations of shape (N, 3, 3), or
+        the velocities are not finite.
     """
     system = assemble(cell, frames)
     m = system.m
@@ -260,20 +370,37 @@ def contributions(
 ):
     r"""Each flagellum's share of the residual at given unknowns, unsummed.
 
-    ``w`` (N, 3) are the flagellar angular velocities in the flagellum frames ``frames``
-    (so that holding ``w`` fixed while the frames move is holding the unknowns of
-    :func:`assemble` fixed).
+    The balance holds when ``C_D U + F.sum(0) = 0``, ``C_R Omega + M.sum(0) = 0`` and
+    ``T[:, :m] = 0``.  Each row depends on flagellum ``i``'s frame only, which the
+    linearisation exploits.
 
-    Returns ``(F, M, T)``, each (N, 3): the hydrodynamic force and torque (about the
-    body centre) on flagellum ``i``, and the total torque on it about its base
-    (hydrodynamic + hook + motor) in its own frame.  The balance holds when
-    ``C_D U + F.sum(0) = 0``, ``C_R Omega + M.sum(0) = 0`` and ``T[:, :m] = 0``.
-    Each row depends on flagellum ``i``'s frame only, which the linearisation exploits.
+    Parameters
+    ----------
+    cell : Cell
+        The cell (nondimensional).
+    frames : array_like, shape (N, 3, 3)
+        Flagellum frames in the body frame (complex allowed, for complex-step
+        differentiation together with ``small_angle_hooks=True``).
+    U, Omega : array_like, shape (3,)
+        Body velocity and angular velocity (body frame).
+    w : array_like, shape (N, 3)
+        Flagellar angular velocities in the flagellum frames ``frames`` (so that
+        holding ``w`` fixed while the frames move is holding the unknowns of
+        :func:`assemble` fixed).
+    small_angle_hooks : bool, optional
+        Replace the hook torque by its first-order form
+        :math:`-\kappa\, e_{rest}\times e` (same value and first derivative at an unbent
+        hook), which is analytic (default ``False``).
 
-    ``small_angle_hooks=True`` replaces the hook torque by its first-order form
-    :math:`-\kappa\, e_{rest}\times e` (same value and first derivative at an unbent
-    hook), which is analytic and so lets ``frames`` be complex for complex-step
-    differentiation.
+    Returns
+    -------
+    F : numpy.ndarray, shape (N, 3)
+        Hydrodynamic force on each flagellum (body frame).
+    M : numpy.ndarray, shape (N, 3)
+        Hydrodynamic torque on each flagellum about the body centre (body frame).
+    T : numpy.ndarray, shape (N, 3)
+        Total torque on each flagellum about its base (hydrodynamic + hook + motor),
+        in its own frame.
     """
     cell = require_cell(cell)
     N = cell.N
