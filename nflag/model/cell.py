@@ -158,7 +158,18 @@ class Cell:
         return self.attachments / np.linalg.norm(self.attachments, axis=1, keepdims=True)
 
     def stacked(self, name: str) -> np.ndarray:
-        """One flagellum-frame tensor (``"K_C0"``, ``"K_TF0"``, ``"K_FF0"``) per flagellum, (N, 3, 3)."""
+        """One flagellum-frame tensor (``"K_C0"``, ``"K_TF0"``, ``"K_FF0"``) per flagellum, (N, 3, 3).
+
+        Parameters
+        ----------
+        name : str
+            Attribute of :class:`~nflag.constants.FlagellumConstants` to stack.
+
+        Returns
+        -------
+        numpy.ndarray, shape (N, 3, 3)
+            ``getattr(flagella[i], name)`` for each flagellum.
+        """
         return np.stack([getattr(f, name) for f in self.flagella])
 
     @property
@@ -179,10 +190,42 @@ class Cell:
         torque_model: Literal["axis", "normal"] = "axis",
         body: BodyDrag | None = None,
     ) -> Cell:
-        """The regular-polygon cell of Section 2C: identical flagella normal to a unit sphere.
+        r"""The regular-polygon cell of Section 2C: identical flagella normal to a unit sphere.
 
-        Give exactly one of ``omega0`` (rotation drive, Sections 2-5) or ``M0``
-        (torque drive, Appendix B).
+        Flagellum ``i`` is attached at :math:`(\cos\Theta_i, \sin\Theta_i, 0)`,
+        :math:`\Theta_i = 2\pi(i-1)/N`, with rest frame
+        :func:`~nflag.model.frames.polygon_frames` ``(N)`` (axis along the outward normal).
+        Give exactly one of ``omega0`` (rotation drive, Sections 2-5) or ``M0`` (torque
+        drive, Appendix B).
+
+        Parameters
+        ----------
+        N : int
+            Number of flagella, :math:`N \ge 2`.
+        flagellum : FlagellumConstants
+            The constants shared by every flagellum (nondimensional, :math:`R = \mu = 1`).
+        kappa : float
+            Hook stiffness :math:`\kappa > 0`, the same for every hook.
+        omega0 : float or None, optional
+            Signed spin rate :math:`\omega_0` of every flagellum (a :class:`RotationDrive`).
+        M0 : float or None, optional
+            Signed motor torque :math:`M_0` of every flagellum (a :class:`TorqueDrive`).
+        torque_model : {"axis", "normal"}, optional
+            Direction of the motor torque for ``M0`` (:class:`TorqueDrive`; default
+            ``"axis"``).
+        body : BodyDrag or None, optional
+            Body drag; ``None`` is the unit Stokes sphere.
+
+        Returns
+        -------
+        Cell
+            The cell at its rest configuration.
+
+        Raises
+        ------
+        ParameterError
+            If both or neither of ``omega0`` and ``M0`` are given, or an argument is out of
+            range.
         """
         N = require_integer("N", N, 2)
         flagellum = require_flagellum(flagellum)
@@ -211,7 +254,27 @@ class Cell:
 
 
 def check_rotations(name: str, frames: np.ndarray, tol: float = 1e-9) -> None:
-    """Raise unless every ``frames[i]`` is a proper rotation matrix (finite, real)."""
+    """Raise unless every ``frames[i]`` is a proper rotation matrix (finite, real).
+
+    Parameters
+    ----------
+    name : str
+        Name of the argument, for the error message.
+    frames : array_like, shape (..., 3, 3)
+        The matrices to check.
+    tol : float, optional
+        Largest allowed entry of :math:`|R^T R - 1|` (default 1e-9).
+
+    Returns
+    -------
+    None
+
+    Raises
+    ------
+    ParameterError
+        If ``frames`` is not real and finite, not of shape (..., 3, 3), not orthogonal
+        within ``tol``, or has a negative determinant.
+    """
     frames = require_real(name, frames)
     if frames.ndim < 2 or frames.shape[-2:] != (3, 3):
         raise ParameterError(f"{name} must have shape (..., 3, 3), got shape {frames.shape}")
