@@ -75,6 +75,16 @@ def frames_from_quaternions(q: np.ndarray) -> np.ndarray:
 
     The quaternions are normalised first, so the matrices are orthonormal to round-off
     whatever the drift of :math:`|q|`.
+
+    Parameters
+    ----------
+    q : array_like, shape (..., 4)
+        Quaternions :math:`(x, y, z, w)`, nonzero.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 3, 3)
+        The rotation matrices (:class:`scipy.spatial.transform.Rotation`).
     """
     q = np.asarray(q, dtype=float)
     flat = Rotation.from_quat(q.reshape(-1, 4)).as_matrix()  # from_quat normalises
@@ -99,7 +109,23 @@ def _pure(v: np.ndarray) -> np.ndarray:
 
 
 def bending_velocity(motion: Motion, frames: np.ndarray) -> np.ndarray:
-    r""":math:`\omega_\perp^{(i)}`: the flagellar angular velocity without its spin, (N, 3)."""
+    r""":math:`\omega_\perp^{(i)}`: the flagellar angular velocity without its spin, (N, 3).
+
+    :math:`\omega_\perp^{(i)} = w_{i,1} R_i e_x + w_{i,2} R_i e_y`, the rate at which the
+    axis turns (the spin about :math:`e^{(i)}` dropped, as the integrator does).
+
+    Parameters
+    ----------
+    motion : Motion
+        The solution of :func:`nflag.model.balance.solve` for ``frames``.
+    frames : numpy.ndarray, shape (N, 3, 3)
+        Flagellum frames :math:`R_i` in the body frame.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3)
+        :math:`\omega_\perp^{(i)}`, body-frame components.
+    """
     return np.einsum("nij,nj->ni", frames[:, :, :2], motion.w[:, :2])
 
 
@@ -196,6 +222,19 @@ def chart_angles(cell: Cell, frames: np.ndarray) -> np.ndarray:
     \cos\phi)`, whose components on the rest frame are
     :math:`(\sin\phi, -\cos\phi\sin\theta, \cos\phi\cos\theta)`; inverting them gives the
     chart in which :func:`nflag.model.linear.jacobian` is written, for any frame of the axis.
+
+    Parameters
+    ----------
+    cell : Cell
+        The cell (any geometry, flagella and drive; nondimensional, :math:`R = \mu = 1`).
+    frames : array_like, shape (N, 3, 3)
+        Flagellum frames in the body frame (only the axes, column 2, are used).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 2)
+        Columns :math:`\theta_i = \operatorname{atan2}(-e_2, e_3)` and
+        :math:`\phi_i = \arcsin e_1` (radians), :math:`e` on the rest frame.
     """
     e = np.einsum("nji,nj->ni", cell.rest_frames, np.asarray(frames)[:, :, 2])
     phi = np.arcsin(np.clip(e[:, 0], -1.0, 1.0))
@@ -204,10 +243,23 @@ def chart_angles(cell: Cell, frames: np.ndarray) -> np.ndarray:
 
 
 def leading_mode(cell: Cell) -> tuple[complex, np.ndarray]:
-    """The eigenvalue of largest real part of :func:`nflag.model.linear.jacobian` and its eigenvector.
+    r"""The eigenvalue of largest real part of :func:`nflag.model.linear.jacobian` and its eigenvector.
 
-    The vector, shape (N, 2) in the chart of :func:`chart_angles`, is real for a real
-    eigenvalue (its real part is returned for a complex pair), with unit norm.
+    Ties in real part go to the larger imaginary part.
+
+    Parameters
+    ----------
+    cell : Cell
+        The cell (any geometry, flagella and drive; nondimensional, :math:`R = \mu = 1`).
+
+    Returns
+    -------
+    eigenvalue : complex
+        The leading eigenvalue (a growth rate in the drive's inverse time unit).
+    pattern : numpy.ndarray, shape (N, 2)
+        The eigenvector in the chart of :func:`chart_angles` (columns :math:`\theta_i`,
+        :math:`\phi_i`), phase fixed so that its largest entry is real, real part taken
+        (exact for a real eigenvalue), unit norm.
     """
     values, vectors = np.linalg.eig(jacobian(cell))
     k = int(np.lexsort((-values.imag, -values.real))[0])
@@ -219,7 +271,23 @@ def leading_mode(cell: Cell) -> tuple[complex, np.ndarray]:
 
 
 def mode_frames(cell: Cell, pattern: np.ndarray, amplitude: float) -> np.ndarray:
-    """Frames displaced from rest by ``amplitude * pattern`` (unit-normalised), chart angles."""
+    r"""Frames displaced from rest by ``amplitude * pattern`` (unit-normalised), chart angles.
+
+    Parameters
+    ----------
+    cell : Cell
+        The cell (any geometry, flagella and drive; nondimensional, :math:`R = \mu = 1`).
+    pattern : array_like, shape (N, 2)
+        Angle pattern :math:`(\theta_i, \phi_i)` in the chart of :func:`chart_angles`
+        (e.g. from :func:`leading_mode`), nonzero; normalised to unit norm.
+    amplitude : float
+        Norm of the displacement, radians.
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3, 3)
+        The frames :func:`~nflag.model.linear.angle_frames` of the scaled pattern.
+    """
     pattern = np.asarray(pattern, dtype=float)
     return angle_frames(cell, amplitude * pattern / np.linalg.norm(pattern))
 
@@ -356,8 +424,28 @@ def _sample(cell: Cell, t: np.ndarray, Y: np.ndarray, drift: np.ndarray, nfev: i
 def fit_growth_rate(t: np.ndarray, amplitude: np.ndarray, lo: float, hi: float) -> float:
     r"""Least-squares slope of :math:`\log` ``amplitude`` against ``t`` for lo <= amplitude <= hi.
 
-    For a decaying perturbation give the window the same way (``lo < hi``); the slope is
-    then negative.  Raises if fewer than three samples fall in the window.
+    Fits :math:`\log a = \sigma t + b` by :func:`numpy.polyfit` to the samples with
+    ``lo <= amplitude <= hi``.  For a decaying perturbation give the window the same way
+    (``lo < hi``); the slope is then negative.
+
+    Parameters
+    ----------
+    t : array_like, shape (n,)
+        Sample times.
+    amplitude : array_like, shape (n,)
+        Positive amplitudes (e.g. :attr:`Trajectory.amplitude`).
+    lo, hi : float
+        The window of amplitudes fitted, ``0 < lo <= hi``.
+
+    Returns
+    -------
+    float
+        The growth rate :math:`\sigma`, in the inverse unit of ``t``.
+
+    Raises
+    ------
+    ParameterError
+        If fewer than three samples fall in the window.
     """
     t, a = np.asarray(t, dtype=float), np.asarray(amplitude, dtype=float)
     inside = (a >= lo) & (a <= hi)
@@ -403,10 +491,22 @@ class SteadyState:
 
 
 def tangent_frames(frames: np.ndarray, a: np.ndarray) -> np.ndarray:
-    """Each frame turned by the rotation vector :math:`a_{i,1}e_x^{(i)} + a_{i,2}e_y^{(i)}`.
+    r"""Each frame turned by the rotation vector :math:`a_{i,1}e_x^{(i)} + a_{i,2}e_y^{(i)}`.
 
     Two angles a flagellum, ``a`` of shape (N, 2): a chart of the axes about ``frames``
     (a rotation about the axis itself would be the spin gauge).
+
+    Parameters
+    ----------
+    frames : array_like, shape (N, 3, 3)
+        The frames about which the chart is centred (body frame).
+    a : numpy.ndarray, shape (N, 2) or (2N,)
+        The rotation-vector components on :math:`e_x^{(i)}, e_y^{(i)}` (radians).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3, 3)
+        :math:`\exp([a_i]_\times) R_i`.
     """
     guess = np.asarray(frames, dtype=float)
     rotvec = np.einsum("nij,nj->ni", guess[:, :, :2], a.reshape(-1, 2))
@@ -418,12 +518,29 @@ def steady_state(
 ) -> SteadyState:
     r"""Polish ``guess`` (N, 3, 3) into a steady state: all bending rates zero.
 
-    ``converged`` is true when the largest bending rate, relative to
-    :math:`\max|\omega_0| + \max\kappa`, is below :math:`10^{-9}`.
+    Solves :math:`w_i^\perp(R) = 0` for the :math:`2N` tangent angles of the axes
+    (:func:`tangent_frames` about ``guess``) by Powell's hybrid method
+    (:func:`scipy.optimize.root`), then linearises the bending rates there by central
+    differences (``step``) for the stability.
 
-    Solves :math:`w_i^\perp(R) = 0` for the :math:`2N` tangent angles of the axes by
-    Powell's hybrid method (:func:`scipy.optimize.root`), then linearises the bending
-    rates there by central differences (``step``) for the stability.
+    Parameters
+    ----------
+    cell : Cell
+        The cell (any geometry, flagella and drive; nondimensional, :math:`R = \mu = 1`).
+    guess : array_like, shape (N, 3, 3)
+        Starting flagellum frames (body frame).
+    tol : float, optional
+        ``xtol`` of the root finder (default 1e-12).
+    step : float, optional
+        Angle step of the central differences, radians (default 1e-6).
+
+    Returns
+    -------
+    SteadyState
+        ``frames`` and ``motion`` there; ``residual``, the largest bending rate relative
+        to :math:`\max|\text{drive}| + \max\kappa` (drive values: spin rates or motor
+        torques); ``converged``, true when that residual is below :math:`10^{-9}`; and
+        the :math:`2N` ``eigenvalues`` of the bending-rate Jacobian in the tangent chart.
     """
     guess = np.asarray(guess, dtype=float)
     scale = float(np.abs(cell.drive_values).max() + cell.kappa.max())
