@@ -132,6 +132,23 @@ def parse_unit(text: str) -> tuple[float, Dimension]:
     :math:`\omega = 2\pi\nu` share the dimension :math:`T^{-1}` but differ by
     :math:`2\pi`, so they are converted explicitly with :func:`frequency_from_rate`.
 
+    Parameters
+    ----------
+    text : str
+        The unit, e.g. ``"N s/m"``, ``"pN nm"``, ``"rad/s"``.
+
+    Returns
+    -------
+    factor : float
+        The size of the unit in SI base units (``"um"`` gives 1e-6).
+    dimension : Dimension
+        Its mass, length and time exponents.
+
+    Raises
+    ------
+    ParameterError
+        If ``text`` is empty, holds Hz or an unknown symbol.
+
     Examples
     --------
     >>> parse_unit("N s/m")
@@ -237,12 +254,40 @@ class Scales:
 
     def unit(self, dimension: Dimension) -> float:
         r"""SI size of the nondimensional unit of ``dimension``:
-        :math:`\mu^{m} R^{l+m} T^{t+m}` (module docstring)."""
+        :math:`\mu^{m} R^{l+m} T^{t+m}` (module docstring).
+
+        Parameters
+        ----------
+        dimension : Dimension
+            SI dimension :math:`M^m L^l T^t`.
+
+        Returns
+        -------
+        float
+            The unit, in SI units of that dimension.
+        """
         m, l, t = dimension.mass, dimension.length, dimension.time
         return self.viscosity**m * self.length ** (l + m) * self.time ** (t + m)
 
     def unit_of(self, name: str) -> float:
-        """SI size of the nondimensional unit of the quantity ``name``."""
+        """SI size of the nondimensional unit of the quantity ``name``.
+
+        Parameters
+        ----------
+        name : str
+            A key of :data:`QUANTITIES` (``"C_D"``, ``"k_F"``, ``"kappa"``, ``"omega"``,
+            ``"length"``, ...).
+
+        Returns
+        -------
+        float
+            :meth:`unit` of its dimension, in its SI unit.
+
+        Raises
+        ------
+        ParameterError
+            If ``name`` is not a known quantity.
+        """
         return self.unit(_lookup(name).dimension)
 
 
@@ -265,6 +310,29 @@ def to_nondimensional(name: str, value: float, scales: Scales, unit: str | None 
 
     :math:`\hat q = q / [q]` with :math:`[q]` from :meth:`Scales.unit`; e.g.
     :math:`\hat C_D = C_D/(\mu R)` so that :math:`-6\pi\mu R \mapsto -6\pi`.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`QUANTITIES` (``"C_D"``, ``"k_F"``, ``"kappa"``, ``"omega"``,
+        ``"length"``, ...).
+    value : float
+        The dimensional value, finite.
+    scales : Scales
+        The SI sizes of :math:`R`, :math:`\mu` and :math:`T`.
+    unit : str or None, optional
+        Unit of ``value`` (:func:`parse_unit`); ``None`` (default) means the SI unit.
+        Its dimension must be that of ``name``.
+
+    Returns
+    -------
+    float
+        The nondimensional value.
+
+    Raises
+    ------
+    ParameterError
+        If ``name`` is unknown, ``value`` not finite, or ``unit`` of the wrong dimension.
     """
     require_finite(name, value)
     factor = _check_unit(name, unit)
@@ -272,9 +340,33 @@ def to_nondimensional(name: str, value: float, scales: Scales, unit: str | None 
 
 
 def to_si(name: str, value: float, scales: Scales, unit: str | None = None) -> float:
-    """Dimensional value (in ``unit``, SI if omitted) of the nondimensional ``value``.
+    r"""Dimensional value (in ``unit``, SI if omitted) of the nondimensional ``value``.
 
-    The inverse of :func:`to_nondimensional`.
+    The inverse of :func:`to_nondimensional`: :math:`q = \hat q\,[q]`, expressed in
+    ``unit``.
+
+    Parameters
+    ----------
+    name : str
+        A key of :data:`QUANTITIES` (``"C_D"``, ``"k_F"``, ``"kappa"``, ``"omega"``,
+        ``"length"``, ...).
+    value : float
+        The nondimensional value, finite.
+    scales : Scales
+        The SI sizes of :math:`R`, :math:`\mu` and :math:`T`.
+    unit : str or None, optional
+        Unit of the result (:func:`parse_unit`); ``None`` (default) means the SI unit.
+        Its dimension must be that of ``name``.
+
+    Returns
+    -------
+    float
+        The dimensional value in ``unit``.
+
+    Raises
+    ------
+    ParameterError
+        If ``name`` is unknown, ``value`` not finite, or ``unit`` of the wrong dimension.
     """
     require_finite(name, value)
     factor = _check_unit(name, unit)
@@ -282,13 +374,40 @@ def to_si(name: str, value: float, scales: Scales, unit: str | None = None) -> f
 
 
 def frequency_from_rate(omega: float, scales: Scales) -> float:
-    r"""Frequency :math:`\nu = \omega/(2\pi T)` in Hz of a nondimensional angular rate."""
+    r"""Frequency :math:`\nu = \omega/(2\pi T)` in Hz of a nondimensional angular rate.
+
+    Parameters
+    ----------
+    omega : float
+        Angular rate :math:`\omega` in the nondimensional unit :math:`1/T` (finite;
+        signed).
+    scales : Scales
+        The SI sizes of :math:`R`, :math:`\mu` and :math:`T`.
+
+    Returns
+    -------
+    float
+        :math:`\nu` in Hz (rad/s over :math:`2\pi`), with the sign of ``omega``.
+    """
     require_finite("omega", omega)
     return float(omega) / (2.0 * math.pi * scales.time)
 
 
 def rate_from_frequency(nu: float, scales: Scales) -> float:
-    r"""Nondimensional angular rate :math:`\omega = 2\pi\nu T` of a frequency in Hz."""
+    r"""Nondimensional angular rate :math:`\omega = 2\pi\nu T` of a frequency in Hz.
+
+    Parameters
+    ----------
+    nu : float
+        Frequency :math:`\nu` in Hz (finite; signed).
+    scales : Scales
+        The SI sizes of :math:`R`, :math:`\mu` and :math:`T`.
+
+    Returns
+    -------
+    float
+        :math:`\omega` in units of :math:`1/T`.
+    """
     require_finite("nu", nu)
     return 2.0 * math.pi * float(nu) * scales.time
 
@@ -297,16 +416,43 @@ def stokes_sphere_si(scales: Scales) -> tuple[float, float]:
     r"""Stokes drag of a sphere of radius ``scales.length``: :math:`(-6\pi\mu R, -8\pi\mu R^3)`.
 
     Signs follow the paper: the force on the body is :math:`C_D U` (Section 2A).
+
+    Parameters
+    ----------
+    scales : Scales
+        The SI sizes of :math:`R`, :math:`\mu` and :math:`T`.
+
+    Returns
+    -------
+    C_D : float
+        Translational drag, N s/m.
+    C_R : float
+        Rotational drag, N m s.
     """
     mu, R = scales.viscosity, scales.length
     return -6.0 * math.pi * mu * R, -8.0 * math.pi * mu * R**3
 
 
 def flagellum_from_si(values: Mapping[str, float], scales: Scales) -> FlagellumConstants:
-    """Validated nondimensional :class:`FlagellumConstants` from the seven SI constants.
+    r"""Validated nondimensional :class:`FlagellumConstants` from the seven SI constants.
 
-    ``values`` maps ``k_C, K_C, k_T, K_T, k_D, k_F, K_F`` to SI values (N s/m, N s,
-    N m s); every one must be given (no silent zero chirality).
+    Parameters
+    ----------
+    values : mapping of str to float
+        ``k_C, K_C`` (N s/m), ``k_T, K_T, k_D`` (N s) and ``k_F, K_F`` (N m s), every
+        one given (no silent zero chirality) and no other key.
+    scales : Scales
+        The SI sizes of :math:`R`, :math:`\mu` and :math:`T`.
+
+    Returns
+    -------
+    FlagellumConstants
+        Each constant over its unit (:func:`to_nondimensional`).
+
+    Raises
+    ------
+    ParameterError
+        If a key is missing or unknown, or the constants are invalid.
     """
     names = ("k_C", "K_C", "k_T", "K_T", "k_D", "k_F", "K_F")
     missing = [n for n in names if n not in values]
@@ -319,11 +465,39 @@ def flagellum_from_si(values: Mapping[str, float], scales: Scales) -> FlagellumC
 
 
 def flagellum_to_si(flagellum: FlagellumConstants, scales: Scales) -> dict[str, float]:
-    """The seven constants of ``flagellum`` in SI (inverse of :func:`flagellum_from_si`)."""
+    r"""The seven constants of ``flagellum`` in SI (inverse of :func:`flagellum_from_si`).
+
+    Parameters
+    ----------
+    flagellum : FlagellumConstants
+        Nondimensional constants.
+    scales : Scales
+        The SI sizes of :math:`R`, :math:`\mu` and :math:`T`.
+
+    Returns
+    -------
+    dict of str to float
+        ``k_C, K_C`` (N s/m), ``k_T, K_T, k_D`` (N s), ``k_F, K_F`` (N m s).
+    """
     return {n: to_si(n, v, scales) for n, v in flagellum.as_dict().items()}
 
 
 def body_from_si(C_D: float, C_R: float, scales: Scales) -> BodyDrag:
-    """Validated nondimensional :class:`BodyDrag` from SI ``C_D`` [N s/m], ``C_R`` [N m s]."""
+    r"""Validated nondimensional :class:`BodyDrag` from SI ``C_D`` [N s/m], ``C_R`` [N m s].
+
+    Parameters
+    ----------
+    C_D : float
+        Translational drag, N s/m (negative).
+    C_R : float
+        Rotational drag, N m s (negative).
+    scales : Scales
+        The SI sizes of :math:`R`, :math:`\mu` and :math:`T`.
+
+    Returns
+    -------
+    BodyDrag
+        :math:`C_D/(\mu R)` and :math:`C_R/(\mu R^3)`.
+    """
     return BodyDrag(C_D=to_nondimensional("C_D", C_D, scales),
                     C_R=to_nondimensional("C_R", C_R, scales))
