@@ -197,11 +197,45 @@ class Preset:
             raise ParameterError(f"preset {self.name}: missing values {missing}")
 
     def value(self, symbol: str) -> float:
-        """The SI value of ``symbol``."""
+        """The SI value of ``symbol``.
+
+        Parameters
+        ----------
+        symbol : str
+            The preset's name for the quantity (``"R"``, ``"mu"``, ``"kappa"``, ``"C_D"``,
+            ``"C_R"``, a flagellum constant such as ``"k_F"``, ...).
+
+        Returns
+        -------
+        float
+            Its value in the SI unit of its :class:`Value` record.
+
+        Raises
+        ------
+        ParameterError
+            If the preset has no such value.
+        """
         return self.entry(symbol).value
 
     def entry(self, symbol: str) -> Value:
-        """The :class:`Value` record (value, unit, status, source) of ``symbol``."""
+        """The :class:`Value` record (value, unit, status, source) of ``symbol``.
+
+        Parameters
+        ----------
+        symbol : str
+            The preset's name for the quantity (``"R"``, ``"mu"``, ``"kappa"``, ``"C_D"``,
+            ``"C_R"``, a flagellum constant such as ``"k_F"``, ...).
+
+        Returns
+        -------
+        Value
+            The record.
+
+        Raises
+        ------
+        ParameterError
+            If the preset has no such value (the message lists those it has).
+        """
         for v in self.values:
             if v.symbol == symbol:
                 return v
@@ -221,6 +255,12 @@ class Preset:
         A zero axial drag :math:`K_C` (an idealisation the engine's validation does not
         admit) is passed as :math:`-\epsilon|k_C|`, :math:`\epsilon` =
         :data:`K_C_REGULARISATION`, and reported in ``regularised``.
+
+        Returns
+        -------
+        Nondimensional
+            ``N``, ``flagellum``, ``body`` and ``kappa`` in the units :math:`R = \mu = 1`,
+            time 1 s (:attr:`scales`), and the names of the ``regularised`` constants.
         """
         s = self.scales
         nd = {n: to_nondimensional(n, self.value(n), s) for n in FLAGELLUM_SYMBOLS}
@@ -240,10 +280,28 @@ class Preset:
     def critical_frequencies(
         self, model: Literal["paper", "exact"] = "paper", N: int | None = None
     ) -> dict[str, float]:
-        r"""Critical rotation frequencies :math:`\nu_0 = \omega_0/2\pi` in Hz (eq:153a, eq:153b).
+        r"""Critical rotation frequencies :math:`\nu_0 = \omega_0/2\pi` in Hz (eq. (74), eq. (75); labels eq:153a, eq:153b).
 
-        Keys ``nu0T, nu0T3, nu0R, nu0R3``.  Raises if a rate is complex (``model="exact"``
-        with no real crossing) rather than returning NaN.
+        The rates of :func:`nflag.polygon.closed_form.critical_rates` for the preset's
+        nondimensional constants, converted by :func:`~nflag.physical.units.frequency_from_rate`.
+
+        Parameters
+        ----------
+        model : {"paper", "exact"}, optional
+            The paper's closed forms (default) or the first-principles crossings.
+        N : int or None, optional
+            Number of flagella (:math:`\ge 2`); ``None`` (default) is the preset's ``N``.
+
+        Returns
+        -------
+        dict of str to float
+            Keys ``nu0T, nu0T3, nu0R, nu0R3``: signed frequencies in Hz.
+
+        Raises
+        ------
+        ParameterError
+            If a rate is complex or not finite (``model="exact"`` with no real crossing),
+            rather than returning NaN.
         """
         p = self.nondimensional()
         rates = closed_form.critical_rates(p.N if N is None else N, p.flagellum, p.kappa,
@@ -259,7 +317,16 @@ class Preset:
         return out
 
     def as_dict(self) -> dict[str, Any]:
-        """A JSON-ready description: values with units, status and sources, assumptions."""
+        """A JSON-ready description: values with units, status and sources, assumptions.
+
+        Returns
+        -------
+        dict of str to Any
+            ``name``, ``description``, ``N``, ``values`` (one dict per :class:`Value`),
+            ``assumptions``, ``nondimensional`` (the seven flagellum constants, ``C_D``,
+            ``C_R`` and ``kappa`` of :meth:`nondimensional`), ``regularised`` and
+            ``printed_frequencies_Hz`` (the frequencies the paper prints, if any).
+        """
         p = self.nondimensional()
         return {
             "name": self.name,
@@ -289,10 +356,21 @@ class Preset:
 def rft_trace_identity(flagellum: FlagellumConstants) -> float:
     r""":math:`2k_D + K_T`, which vanishes for every RFT filament.
 
-    :math:`K_{TF}^{(0)} = \int C\cdot\tilde A\,ds` (eq:20) with :math:`C` symmetric
-    (eq:m01) and :math:`\tilde A` antisymmetric (eq:m05), so the integrand is traceless
-    pointwise; the rotation average keeps the trace, and the trace of the form eq:90a1
-    is :math:`2k_D + K_T`.  Hence :math:`k_D = -K_T/2` within RFT.
+    :math:`K_{TF}^{(0)} = \int C\cdot\tilde A\,ds` (eq. (9), label eq:20) with :math:`C`
+    symmetric (eq. (1), eq:m01) and :math:`\tilde A` antisymmetric (eq. (5), eq:m05), so
+    the integrand is traceless pointwise; the rotation average keeps the trace, and the
+    trace of the form eq. (25) (eq:90a1) is :math:`2k_D + K_T`.  Hence
+    :math:`k_D = -K_T/2` within RFT.
+
+    Parameters
+    ----------
+    flagellum : FlagellumConstants
+        The constants (nondimensional or in any consistent units).
+
+    Returns
+    -------
+    float
+        :math:`2k_D + K_T`, in the unit of :math:`K_T`.
     """
     return 2.0 * flagellum.k_D + flagellum.K_T
 
@@ -418,12 +496,34 @@ def _registry() -> dict[str, Preset]:
 
 
 def names() -> tuple[str, ...]:
-    """The preset names, in the order they are listed."""
+    """The preset names, in the order they are listed.
+
+    Returns
+    -------
+    tuple of str
+        The names in ``data/presets.toml`` (:data:`DATA`), e.g. ``"ecoli-paper"``.
+    """
     return tuple(entry["name"] for entry in _data()["preset"])
 
 
 def get(name: str) -> Preset:
-    """The preset called ``name``; raises :class:`ParameterError` naming the choices."""
+    """The preset called ``name``; raises :class:`ParameterError` naming the choices.
+
+    Parameters
+    ----------
+    name : str
+        One of :func:`names` (``"ecoli-paper"``, ``"ecoli-complete"``, ``"ecoli-rft"``).
+
+    Returns
+    -------
+    Preset
+        The preset, built once from :data:`DATA` (derived values computed) and cached.
+
+    Raises
+    ------
+    ParameterError
+        If ``name`` is not a preset.
+    """
     if name not in names():
         raise ParameterError(f"unknown preset {name!r}; choose one of {', '.join(names())}")
     return _registry()[name]
