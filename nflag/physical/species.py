@@ -100,7 +100,13 @@ class Species:
     motor_rate: Datum
 
     def data(self) -> dict[str, Datum]:
-        """The :class:`Datum` entries by field name."""
+        """The :class:`Datum` entries by field name.
+
+        Returns
+        -------
+        dict of str to Datum
+            Every field but ``name`` (``body_length``, ..., ``motor_rate``), SI values.
+        """
         return {f.name: getattr(self, f.name) for f in fields(self) if f.name != "name"}
 
 
@@ -193,7 +199,26 @@ class ModelInputs:
 
 
 def model_inputs(species: Species, fallback: Species = E_COLI) -> ModelInputs:
-    """Every model input of ``species``; a ``"not found"`` value is taken from ``fallback``."""
+    """Every model input of ``species``; a ``"not found"`` value is taken from ``fallback``.
+
+    Parameters
+    ----------
+    species : Species
+        The species whose data are used.
+    fallback : Species, optional
+        The species whose values replace missing ones (default :data:`E_COLI`).
+
+    Returns
+    -------
+    ModelInputs
+        ``values``, the SI value of every field of :meth:`Species.data` (metres, N m,
+        Hz, a count), and ``filled``, the names of the fields taken from ``fallback``.
+
+    Raises
+    ------
+    ParameterError
+        If a value is missing from both species.
+    """
     values: dict[str, float] = {}
     filled: list[str] = []
     for name, datum in species.data().items():
@@ -224,13 +249,42 @@ def predict(
     model: Literal["paper", "exact"] = "exact",
     viscosity: float = WATER,
 ) -> dict[str, float]:
-    """Critical frequencies (Hz) of ``species``, keys ``nu0T, nu0T3, nu0R, nu0R3``.
+    r"""Critical frequencies (Hz) of ``species``, keys ``nu0T, nu0T3, nu0R, nu0R3``.
 
-    ``body="sphere"``: a sphere of the mobility-equivalent radius :math:`R_{eq}` with the
-    flagella on its equator (length unit :math:`R_{eq}`); ``"spheroid"``: the prolate
-    spheroid of the cell's length and width, symmetry axis normal to the flagellar
-    plane (length unit: its equatorial radius, where the flagella are attached).  Also
-    returns ``R`` (m), the length unit used.
+    The flagellum constants are those of RFT of the left-handed helix
+    (:func:`~nflag.model.rft.flagellum_constants`, Lighthill's coefficients), the
+    hook stiffness is :math:`\kappa/(\mu\ell^3)` with time unit 1 s, and the
+    frequencies are those of :func:`nflag.physical.estimate.frequencies`
+    (eq. (74), eq. (75); labels eq:153a, eq:153b, for ``model="paper"``).
+
+    Parameters
+    ----------
+    species : Species or ModelInputs
+        A species (missing values filled from *E. coli* by :func:`model_inputs`) or
+        inputs already made.
+    body : {"sphere", "spheroid"}, optional
+        ``"sphere"`` (default): a sphere of the mobility-equivalent radius
+        :math:`R_{eq}` (:func:`~nflag.physical.spheroid.equivalent_sphere_radius`) with
+        the flagella on its equator, length unit :math:`\ell = R_{eq}`; ``"spheroid"``:
+        the prolate spheroid of the cell's length and width, symmetry axis normal to
+        the flagellar plane, length unit :math:`\ell` its equatorial radius (where the
+        flagella are attached).
+    model : {"paper", "exact"}, optional
+        Critical rates of the paper's closed forms or the first-principles crossings
+        (default ``"exact"``).
+    viscosity : float, optional
+        Dynamic viscosity :math:`\mu` in Pa s (default :data:`WATER`, 1e-3).
+
+    Returns
+    -------
+    dict of str to float
+        ``nu0T, nu0T3, nu0R, nu0R3`` (signed, Hz) and ``R``, the length unit
+        :math:`\ell` in metres.
+
+    Raises
+    ------
+    ParameterError
+        If ``body`` is unknown or the inputs are invalid.
     """
     inputs = species if isinstance(species, ModelInputs) else model_inputs(species)
     shape = inputs.spheroid
