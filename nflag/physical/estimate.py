@@ -86,9 +86,33 @@ def frequencies(
 ) -> dict[str, float]:
     r"""The four critical frequencies :math:`\nu_0 = \omega_0/2\pi` (Hz, time unit 1 s).
 
-    Keys ``nu0T, nu0T3, nu0R, nu0R3`` (eq:153a, eq:153b); ``model`` as in
-    :func:`nflag.polygon.closed_form.critical_rates`.  Raises if an exact rate is complex
-    (an oscillatory onset has no real crossing to report).
+    The rates of :func:`nflag.polygon.closed_form.critical_rates` (eq. (74), eq. (75);
+    labels eq:153a, eq:153b, for ``model="paper"``) over :math:`2\pi`.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella on the regular polygon, :math:`N \ge 2`.
+    flagellum : FlagellumConstants or mapping of str to float
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).
+    kappa : float
+        Hook stiffness :math:`\kappa > 0` (nondimensional, time unit 1 s).
+    body : BodyDrag or None, optional
+        Body drag; ``None`` is the unit Stokes sphere (:math:`C_D = -6\pi`, :math:`C_R = -8\pi`).
+    model : {"paper", "exact"}, optional
+        The paper's closed forms or the first-principles model.
+        Default ``"paper"``.
+
+    Returns
+    -------
+    dict of str to float
+        ``nu0T, nu0T3, nu0R, nu0R3``: signed critical frequencies in Hz.
+
+    Raises
+    ------
+    ParameterError
+        If a rate is complex or not finite (an oscillatory onset has no real crossing
+        to report).
     """
     rates = critical_rates(N, flagellum, kappa, body, model=model)
     out: dict[str, float] = {}
@@ -103,11 +127,25 @@ def frequencies(
 def preset_constants(name: str, length: float | None = None) -> tuple[FlagellumConstants, float]:
     r"""Flagellum constants and :math:`\kappa` of preset ``name`` in units of ``length``.
 
-    ``length`` (m) is the engine's unit of length, the distance of the flagellar bases
-    from the body's centre; by default the preset's :math:`R`.  The flagellum constants
-    of eq:90a1 are properties of the filament about its base, so a different body only
-    changes their nondimensional values.  A zero :math:`K_C` is passed on as
-    :math:`-\epsilon|k_C|` as in :meth:`nflag.physical.presets.Preset.nondimensional`.
+    The flagellum constants of eq. (25) (label eq:90a1) are properties of the filament
+    about its base, so a different body only changes their nondimensional values.  A
+    zero :math:`K_C` is passed on as :math:`-\epsilon|k_C|` as in
+    :meth:`nflag.physical.presets.Preset.nondimensional`.
+
+    Parameters
+    ----------
+    name : str
+        A preset of :func:`nflag.physical.presets.names`.
+    length : float or None, optional
+        The engine's unit of length in metres, the distance of the flagellar bases
+        from the body's centre (> 0); ``None`` (default) is the preset's :math:`R`.
+
+    Returns
+    -------
+    flagellum : FlagellumConstants
+        The seven constants over :math:`\mu\,\ell^k` (viscosity of the preset).
+    kappa : float
+        :math:`\kappa/(\mu\ell^3)` with time unit 1 s.
     """
     p = presets.get(name)
     s = Scales(length=p.value("R") if length is None else length, viscosity=p.value("mu"))
@@ -118,8 +156,16 @@ def preset_constants(name: str, length: float | None = None) -> tuple[FlagellumC
 
 
 def helix_geometry() -> dict[str, float]:
-    r"""The normal *E. coli* helix of the presets, in units of :math:`R` (pitch, helix and
-    filament radius, arc length) and its helix angle :math:`\Psi` (rad)."""
+    r"""The normal *E. coli* helix of the presets, in units of :math:`R`, and its helix angle.
+
+    Read from the ``ecoli-rft`` preset.
+
+    Returns
+    -------
+    dict of str to float
+        ``L`` (arc length), ``pitch``, ``helix_radius`` and ``filament_radius``, each
+        over the preset's :math:`R`, and ``helix_angle`` :math:`\Psi` in radians.
+    """
     rft = presets.get("ecoli-rft")
     R = rft.value("R")
     return {
@@ -136,9 +182,27 @@ def filament_drag(name: str, geometry: Mapping[str, float] | None = None) -> Dra
 
     ``"gray-hancock"``: Gray & Hancock (1955) with the helical pitch;
     ``"lighthill"``: Lighthill (1976), as in the ``ecoli-rft`` preset;
-    ``"paper"``: the coefficients whose helix average (eq:82b) is the paper's
-    :math:`c' = 0.13` with :math:`\gamma = 0.7`, as in ``ecoli-complete``:
+    ``"paper"``: the coefficients whose helix average (eq. (52), label eq:82b) is the
+    paper's :math:`c' = 0.13` with :math:`\gamma = 0.7`, as in ``ecoli-complete``:
     :math:`C_n = C_n'/[1 - \tfrac12(1-\gamma)\sin^2\Psi]`, :math:`C_t = \gamma C_n`.
+
+    Parameters
+    ----------
+    name : {"gray-hancock", "lighthill", "paper"}
+        The coefficient set.
+    geometry : mapping of str to float or None, optional
+        ``pitch``, ``filament_radius`` (units of :math:`R`) and ``helix_angle`` (rad),
+        as :func:`helix_geometry` returns (the default).
+
+    Returns
+    -------
+    DragCoefficients
+        :math:`C_n, C_t` (negative).
+
+    Raises
+    ------
+    ParameterError
+        If ``name`` is not in :data:`DRAG_SETS`.
     """
     g = dict(helix_geometry() if geometry is None else geometry)
     if name == "gray-hancock":
@@ -175,7 +239,8 @@ def ladder() -> tuple[Step, ...]:
     Each step changes one thing with respect to the previous one (``change``):
 
     0. ``paper``: preset ``ecoli-paper`` (:math:`K_C = K_F = k_D = 0`, rod formulas with
-       :math:`c' = 0.13`, :math:`|K_T| = 7.0\times10^{-16}` N s), eq:153a-b;
+       :math:`c' = 0.13`, :math:`|K_T| = 7.0\times10^{-16}` N s), eq. (74)-(75)
+       (labels eq:153a-b);
     1. ``axial-drag``: :math:`K_C = \gamma k_C` (:math:`\gamma = 0.7`);
     2. ``spin-drag``: :math:`K_F` of the helix (RFT);
     3. ``couplings``: the first-principles blocks, which keep :math:`C_{C1}, C_{C2}`
@@ -185,6 +250,16 @@ def ladder() -> tuple[Step, ...]:
        same filament drag) instead of the rod formulas, :math:`K_T` still the paper's;
     6. ``helix-propulsion``: :math:`K_T` (and so :math:`k_D`) from RFT too;
     7. ``lighthill``: Lighthill's filament coefficients; this is ``ecoli-rft``.
+
+    All steps use the ``ecoli-paper`` preset's ``N`` and :math:`\kappa`, in units of its
+    :math:`R`.
+
+    Returns
+    -------
+    tuple of Step
+        The eight steps in this order, each with ``key``, ``change``, the
+        ``flagellum`` constants (nondimensional), the ``model`` and the
+        :func:`frequencies` (Hz).
     """
     N = presets.get("ecoli-paper").N
     paper, kappa = preset_constants("ecoli-paper")
@@ -210,12 +285,24 @@ def ladder() -> tuple[Step, ...]:
 def drag_sensitivity(kappa: float | None = None) -> list[dict[str, Any]]:
     r"""The frequencies for each RFT coefficient set of :data:`DRAG_SETS`.
 
-    For each set two estimates (Hz, at ``kappa`` in N m, by default the paper's):
-    ``rod``: the paper's procedure (rod formulas with the helix-averaged :math:`c'` of
-    that set, eq:82b, :math:`K_C = K_F = k_D = 0`, the paper's :math:`K_T`, eq:153a-b);
-    ``helix``: all seven constants from RFT of the helix with that set (exact model).
-    Each row also gives ``c`` :math:`= -C_n/4\pi`, ``c_prime``, ``gamma`` and the RFT
-    ``K_T`` in N s.
+    For each set two estimates (Hz): ``rod``: the paper's procedure (rod formulas with
+    the helix-averaged :math:`c'` of that set, eq. (52) (label eq:82b),
+    :math:`K_C = K_F = k_D = 0` (:math:`K_C` regularised), the paper's :math:`K_T`,
+    eq. (74)-(75) (eq:153a-b)); ``helix``: all seven constants from RFT of the helix
+    with that set (exact model).  Geometry, :math:`N` and units are those of the
+    ``ecoli-paper`` preset.
+
+    Parameters
+    ----------
+    kappa : float or None, optional
+        Hook stiffness in N m; ``None`` (default) is the preset's 5e-21 N m.
+
+    Returns
+    -------
+    list of dict
+        One row per set, keys ``name``, ``c`` :math:`= -C_n/4\pi`, ``c_prime``
+        :math:`= -C_n'/4\pi`, ``gamma``, ``K_T_SI`` (the RFT :math:`K_T` in N s), and
+        ``rod`` and ``helix`` (dicts of :func:`frequencies`, Hz).
     """
     p = presets.get("ecoli-paper")
     s = p.scales
@@ -253,10 +340,37 @@ def growth_rate(
 ) -> np.ndarray:
     r"""Largest growth rate (real part, 1/time unit) of the 2N modes at rotation rate ``omega0``.
 
-    ``model="paper"``: the largest of :math:`A_T, A_{R3}, A_{T3}, A_R` (eq:151c-eq:152d);
-    ``"exact"``: the largest real eigenvalue part of the first-principles blocks of
-    :func:`nflag.polygon.symmetry.reduced_matrices`.  The :math:`2N-6` hook modes relax at
-    :math:`\kappa/k_F < 0` and never lead.  Broadcasts over ``omega0``.
+    ``model="paper"``: the largest of :math:`A_T, A_{R3}, A_{T3}, A_R` (eq. (68)-(73),
+    labels eq:151c-eq:152d); ``"exact"``: the largest real eigenvalue part of the
+    first-principles blocks of :func:`nflag.polygon.symmetry.reduced_matrices`.  The
+    :math:`2N-6` hook modes relax at :math:`\kappa/k_F < 0` and never lead.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella on the regular polygon, :math:`N \ge 2`.
+    flagellum : FlagellumConstants
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).
+    kappa : float
+        Hook stiffness :math:`\kappa > 0` (nondimensional, time unit 1 s).
+    omega0 : float or array_like
+        Signed rotation rate :math:`\omega_0` (nondimensional: rad/s with time unit 1 s).
+        Broadcasts.
+    body : BodyDrag or None, optional
+        Body drag; ``None`` is the unit Stokes sphere (:math:`C_D = -6\pi`, :math:`C_R = -8\pi`).
+    model : {"paper", "exact"}, optional
+        The paper's closed forms or the first-principles model.
+        Default ``"exact"``.
+
+    Returns
+    -------
+    numpy.ndarray
+        The largest growth rate, shape of ``omega0`` (1/s with time unit 1 s).
+
+    Raises
+    ------
+    ParameterError
+        If ``model`` is unknown.
     """
     omega0 = np.asarray(omega0, dtype=float)
     if model == "paper":
@@ -280,13 +394,33 @@ def fastest_mode(
     omega0: Any,
     body: BodyDrag | None = None,
 ) -> dict[str, np.ndarray]:
-    """Growth rates of the four rigid-body branches at ``omega0`` (first principles).
+    r"""Growth rates of the four rigid-body branches at ``omega0`` (first principles).
 
-    Keys ``A_T, A_R3, A_T3, A_R`` (the branch names of
-    :data:`nflag.polygon.symmetry.BRANCHES`: the in-plane y block gives ``A_T, A_R3``, the z
-    block ``A_R, A_T3``); values are real parts (1/time unit).  Broadcasts over
-    ``omega0``; the branches are followed by continuity from the diagonal entries
-    (:func:`nflag.polygon.symmetry.eig2`).
+    The branches are followed by continuity from the diagonal entries
+    (:func:`nflag.polygon.symmetry.eig2`) of the y and z blocks of
+    :func:`nflag.polygon.symmetry.reduced_matrices`.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella on the regular polygon, :math:`N \ge 2`.
+    flagellum : FlagellumConstants
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).
+    kappa : float
+        Hook stiffness :math:`\kappa > 0` (nondimensional, time unit 1 s).
+    omega0 : float or array_like
+        Signed rotation rate :math:`\omega_0` (nondimensional: rad/s with time unit 1 s).
+        Broadcasts.
+    body : BodyDrag or None, optional
+        Body drag; ``None`` is the unit Stokes sphere (:math:`C_D = -6\pi`, :math:`C_R = -8\pi`).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Keys ``A_T, A_R3, A_T3, A_R`` (the branch names of
+        :data:`nflag.polygon.symmetry.BRANCHES`: the in-plane y block gives ``A_T, A_R3``,
+        the z block ``A_R, A_T3``); values are real parts (1/time unit), shape of
+        ``omega0``.
     """
     J = reduced_matrices(N, flagellum, kappa, np.asarray(omega0, dtype=float), body)
     out: dict[str, np.ndarray] = {}
@@ -302,12 +436,29 @@ def growth_crossover(
 ) -> float:
     r"""Rotation rate above which the pure-rotation branch :math:`A_R` outgrows :math:`A_{T3}`.
 
-    In the paper's closed forms both are affine in :math:`\omega_0` (eq:152c, eq:152d):
-    :math:`A = (a\,\omega_0 - b)/\Delta`; they cross at
+    In the paper's closed forms both are affine in :math:`\omega_0` (eq. (72), eq. (73);
+    labels eq:152c, eq:152d): :math:`A = (a\,\omega_0 - b)/\Delta`; they cross at
     :math:`\omega_\times = (b_R/\Delta_R - b_{T3}/\Delta_{T3})/(a_R/\Delta_R - a_{T3}/\Delta_{T3})`.
     The threshold (zero crossing) of :math:`A_{T3}` is lower, but :math:`A_R` grows
     faster with :math:`\omega_0`, so above :math:`\omega_\times` the rotation mode has
-    the larger growth rate.
+    the larger growth rate.  Computed from :func:`~nflag.polygon.closed_form.growth_rates`
+    at :math:`\omega_0 = 0` and 1.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella on the regular polygon, :math:`N \ge 2`.
+    flagellum : FlagellumConstants
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).
+    kappa : float
+        Hook stiffness :math:`\kappa > 0` (nondimensional, time unit 1 s).
+    body : BodyDrag or None, optional
+        Body drag; ``None`` is the unit Stokes sphere (:math:`C_D = -6\pi`, :math:`C_R = -8\pi`).
+
+    Returns
+    -------
+    float
+        :math:`\omega_\times` (signed, nondimensional rate; rad/s with time unit 1 s).
     """
     g0 = growth_rates(N, flagellum, kappa, 0.0, body)
     g1 = growth_rates(N, flagellum, kappa, 1.0, body)
@@ -325,6 +476,23 @@ def counter_rotation(
     :math:`C_{R,z}\Omega + N K_F(\Omega - \omega_0) = 0`, gives the counter-rotation
     :math:`|\Omega| = N|K_F|\,\omega_0/(|C_{R,z}| + N|K_F|)`.  It vanishes for the
     active rod (:math:`K_F = 0`).
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella in the bundle.
+    flagellum : FlagellumConstants
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).
+    omega0 : float or array_like
+        Signed rotation rate :math:`\omega_0` (nondimensional: rad/s with time unit 1 s).
+    body : BodyDrag or None, optional
+        Body drag; ``None`` is the unit Stokes sphere (:math:`C_D = -6\pi`, :math:`C_R = -8\pi`).
+
+    Returns
+    -------
+    numpy.ndarray
+        :math:`N|K_F|\,\omega_0/(|C_{R,z}| + N|K_F|)`, shape of ``omega0``, in the unit
+        of ``omega0``.
     """
     body = body if body is not None else BodyDrag()
     CRz = float(np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))[2])
@@ -335,13 +503,32 @@ def counter_rotation(
 def ordering(
     N: int, flagellum: FlagellumConstants, kappa: float, body: BodyDrag | None = None
 ) -> dict[str, Any]:
-    r"""The drag ratio of the Discussion and the ordering eq:153c for ``body``.
+    r"""The drag ratio of the Discussion and the ordering eq. (76) (label eq:153c) for ``body``.
 
-    eq:153a gives :math:`\omega_{0T3} < \omega_{0T} \Leftrightarrow |C_{D3}| < 2|C_{D1}|`,
-    i.e. :math:`C_{D3}/C_{D1} < 2`, and eq:153b gives
-    :math:`\omega_{0R} < \omega_{0R3} \Leftrightarrow |C_{R3}| < 2|C_{R1}|`.  Returns the
-    ratios ``CD1/CD3``, ``CD3/CD1``, ``CR3/CR1``, the truth of the printed condition
-    ``CD1/CD3 > 2`` and of the orderings in both models.
+    Eq. (74) (eq:153a) gives :math:`\omega_{0T3} < \omega_{0T} \Leftrightarrow |C_{D3}| < 2|C_{D1}|`,
+    i.e. :math:`C_{D3}/C_{D1} < 2`, and eq. (75) (eq:153b) gives
+    :math:`\omega_{0R} < \omega_{0R3} \Leftrightarrow |C_{R3}| < 2|C_{R1}|`.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella on the regular polygon, :math:`N \ge 2`.
+    flagellum : FlagellumConstants
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).
+    kappa : float
+        Hook stiffness :math:`\kappa > 0` (nondimensional, time unit 1 s).
+    body : BodyDrag or None, optional
+        Body drag; ``None`` is the unit Stokes sphere (:math:`C_D = -6\pi`, :math:`C_R = -8\pi`).
+
+    Returns
+    -------
+    dict of str to Any
+        The ratios ``CD1/CD3``, ``CD3/CD1``, ``CR3/CR1`` of
+        :func:`~nflag.polygon.symmetry.drag_sums` (floats), the truth of the printed
+        condition (key ``"printed condition CD1/CD3 > 2"``) and of the translation and
+        rotation orderings (:math:`\omega_{0T3} < \omega_{0T}`,
+        :math:`\omega_{0R} < \omega_{0R3}`, real parts) in both models (keys
+        ``"translation ordering (paper)"`` etc.), as bools.
     """
     d = drag_sums(N, flagellum, body)
     paper = critical_rates(N, flagellum, kappa, body, model="paper")
