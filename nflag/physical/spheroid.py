@@ -120,7 +120,25 @@ class Spheroid:
 
     @classmethod
     def from_rod(cls, length: float, width: float) -> Spheroid:
-        """The prolate spheroid with the length and width of a rod-shaped cell."""
+        r"""The prolate spheroid with the length and width of a rod-shaped cell.
+
+        Parameters
+        ----------
+        length : float
+            Cell length (> 0), any length unit (SI metres in :mod:`nflag.physical.species`).
+        width : float
+            Cell width, :math:`0 < \text{width} \le \text{length}`, same unit.
+
+        Returns
+        -------
+        Spheroid
+            ``axial = length/2``, ``equatorial = width/2``.
+
+        Raises
+        ------
+        ParameterError
+            If a size is not positive or ``width > length``.
+        """
         require_positive("length", length)
         require_positive("width", width)
         if width > length:
@@ -181,7 +199,19 @@ def shape_factors(spheroid: Spheroid) -> dict[str, float]:
     closed forms are evaluated through the axis ratio :math:`r` = minor/major
     (:math:`1 - e^2 = r^2`, :math:`L = 2\ln[(1+e)/r]`,
     :math:`\arcsin e = \operatorname{atan2}(e, r)`), so that they stay accurate for
-    very slender or very flat bodies.
+    very slender or very flat bodies; below eccentricity :data:`SERIES_BELOW` a series
+    in :math:`e^2` is used instead.
+
+    Parameters
+    ----------
+    spheroid : Spheroid
+        The body (semi-axes in any length unit).
+
+    Returns
+    -------
+    dict of str to float
+        ``X_A`` (translation along the symmetry axis), ``Y_A`` (across it), ``X_C``
+        (rotation about it) and ``Y_C`` (across it); all 1 for a sphere.
     """
     r = min(spheroid.axial, spheroid.equatorial) / spheroid.major
     e = spheroid.eccentricity
@@ -211,9 +241,22 @@ def shape_factors(spheroid: Spheroid) -> dict[str, float]:
 def resistance(spheroid: Spheroid, viscosity: float = 1.0) -> SpheroidDrag:
     r"""Translational and rotational resistance of ``spheroid`` in a fluid of ``viscosity``.
 
-    In the units of the inputs (SI in, SI out; or :math:`\mu = 1` and lengths in cell
-    radii for the engine).  Signs follow the paper: the force on the body is
-    :math:`C_D U` with :math:`C_D < 0`.
+    :math:`-6\pi\mu a\,(X^A, Y^A)` and :math:`-8\pi\mu a^3\,(X^C, Y^C)` with :math:`a`
+    the major semi-axis (:func:`shape_factors`).  Signs follow the paper: the force on
+    the body is :math:`C_D U` with :math:`C_D < 0`.
+
+    Parameters
+    ----------
+    spheroid : Spheroid
+        The body (semi-axes in any length unit).
+    viscosity : float, optional
+        Dynamic viscosity :math:`\mu > 0` (default 1: engine units).
+
+    Returns
+    -------
+    SpheroidDrag
+        The four coefficients in the units of the inputs (SI in, SI out: N s/m and
+        N m s; or :math:`\mu = 1` and lengths in cell radii for the engine).
     """
     require_positive("viscosity", viscosity)
     f = shape_factors(spheroid)
@@ -228,15 +271,29 @@ def resistance(spheroid: Spheroid, viscosity: float = 1.0) -> SpheroidDrag:
 
 
 def body_drag(spheroid: Spheroid, length_unit: float, viscosity: float = 1.0) -> BodyDrag:
-    """The model's per-axis body drag, symmetry axis along :math:`e_z`, in engine units.
+    r"""The model's per-axis body drag, symmetry axis along :math:`e_z`, in engine units.
 
     The flagella lie in the equatorial plane (the lab x-y plane of Section 2C), so the
-    body's symmetry axis is the normal :math:`e_z` of that plane:
-    ``C_D = (C_perp, C_perp, C_par) / (mu l)`` and
-    ``C_R = (C_R,perp, C_R,perp, C_R,par) / (mu l^3)`` with ``l = length_unit`` (the
-    engine's unit of length; for flagella attached at the equator choose
-    ``l = spheroid.equatorial``, the distance of their bases from the centre, which
-    the closed forms of :mod:`nflag.polygon.closed_form` take to be one).
+    body's symmetry axis is the normal :math:`e_z` of that plane.
+
+    Parameters
+    ----------
+    spheroid : Spheroid
+        The body (semi-axes in any length unit).
+    length_unit : float
+        The engine's unit of length :math:`\ell > 0`, in the unit of the semi-axes; for
+        flagella attached at the equator choose ``spheroid.equatorial``, the distance of
+        their bases from the centre, which the closed forms of
+        :mod:`nflag.polygon.closed_form` take to be one.
+    viscosity : float, optional
+        Dynamic viscosity :math:`\mu > 0` in the unit system of the semi-axes
+        (default 1).
+
+    Returns
+    -------
+    BodyDrag
+        ``C_D = (C_perp, C_perp, C_par) / (mu l)`` and
+        ``C_R = (C_R,perp, C_R,perp, C_R,par) / (mu l^3)`` (nondimensional, negative).
     """
     require_positive("length_unit", length_unit)
     d = resistance(spheroid, viscosity)
@@ -251,9 +308,24 @@ def equivalent_sphere_radius(
 ) -> float:
     r"""Radius of the sphere that stands for ``spheroid`` (module docstring, "Rod-shaped cells").
 
-    ``"mobility"``: same orientation-averaged translational mobility,
-    :math:`1/R = \tfrac13\,[1/(aX^A) + 2/(aY^A)]`; ``"volume"``: same volume,
-    :math:`R = (a_\parallel a_\perp^2)^{1/3}`.
+    Parameters
+    ----------
+    spheroid : Spheroid
+        The body (semi-axes in any length unit).
+    rule : {"mobility", "volume"}, optional
+        ``"mobility"`` (default): same orientation-averaged translational mobility,
+        :math:`1/R = \tfrac13\,[1/(aX^A) + 2/(aY^A)]`; ``"volume"``: same volume,
+        :math:`R = (a_\parallel a_\perp^2)^{1/3}`.
+
+    Returns
+    -------
+    float
+        :math:`R`, in the unit of the semi-axes.
+
+    Raises
+    ------
+    ParameterError
+        If ``rule`` is unknown.
     """
     if rule == "volume":
         return (spheroid.axial * spheroid.equatorial**2) ** (1.0 / 3.0)
