@@ -407,6 +407,8 @@ def test_latex_of_a_printed_form():
     assert P.latex("eq81d2_determinants", part=0, corrected=True) == r"C'_{D} k_{F} - 2 k_{T}^{2}"
     assert P.latex("eq81d01").startswith(r"\left[\begin{matrix}C'_{D} & k_{T}")
     assert r"\frac{d}{dt}" in P.latex("eq81d")
+    assert P.latex("eq132a", part="matrix") == (
+        r"\left[\begin{matrix}C_{D3} & - k_{T}\\- k_{T} & k_{F}\end{matrix}\right]")
 
 
 def test_signed_is_the_sign_convention():

@@ -887,13 +887,14 @@ def latex(form: str, *, part: Any = None, lhs: str | None = None, **options: Any
     """The LaTeX of a printed form: :func:`sympy.latex` of it.
 
     ``form`` and ``options`` as for :func:`numeric`; ``part`` selects a key of a dict
-    form or an entry of a matrix form (an index); ``lhs`` (LaTeX) is prefixed as
+    form, an entry of a matrix form (an index), or a field of a Block or ODE
+    (``"matrix"``, ``"rhs"``, ``"unknowns"``, ...); ``lhs`` (LaTeX) is prefixed as
     ``lhs = ...``.  A whole dict form gives ``name = value`` lines joined by ``\\\\``, a
     Block its matrix equation :math:`M x = b`, an ODE :math:`\\dot q = Jq`.
     """
     obj = DERIVED[form](**options) if form in DERIVED else globals()[form](**options)
     if part is not None:
-        obj = obj[part]
+        obj = getattr(obj, part) if isinstance(obj, Block | ODE) else obj[part]
     if isinstance(obj, Block):
         text = (f"{sp.latex(obj.matrix)} {sp.latex(sp.Matrix(obj.unknowns))} = "
                 f"{sp.latex(obj.rhs)}")
