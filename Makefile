@@ -32,7 +32,7 @@ UV = $(shell command -v uv 2>/dev/null || echo "$(PYTHON) -m uv")
 
 help:
 	@echo "make book   execute the chapters (cached) and build the site -> book/_build/html"
-	@echo "make test   package tests, quick build of every chapter, browser checks of that site"
+	@echo "make test   quick build of every chapter, package tests, browser checks of that site"
 	@echo "make env    create, refresh or repair .venv from $(LOCK) (both targets above do this)"
 	@echo "make lock   re-resolve $(LOCK) from pyproject.toml (needs network to PyPI)"
 	@echo "make clean  remove everything the builds generated (keeps .venv)"
@@ -99,8 +99,10 @@ book: env
 # Three steps; each prints its own summary.  -k runs all three even when one
 # fails, so one run shows every problem; the target still fails.  pytest's exit
 # status 5 ("no tests collected") is reported and fails rather than passing unnoticed.
+# The quick build comes first: the pipeline tests compare a clean build of the real
+# chapters with it (byte for byte) instead of building them twice themselves.
 test: env
-	@$(MAKE) -k test-package test-quick-book test-site
+	@$(MAKE) -k test-quick-book test-package test-site
 
 test-package: env
 	@echo "== package and pipeline tests"

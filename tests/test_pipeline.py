@@ -2,6 +2,14 @@
 
 Most tests build a *temporary copy* of the project (sources only, no outputs) with
 the real runner, so nothing here touches the book's own chapters, figures or site.
+They run the runner in this process (:func:`run_book`: the same ``build_book`` the
+command line calls, without the ~2 s of starting Python and importing nflag each
+time); the tests of the command line itself, of signals and of a killed build
+start it as ``python -m nflag_book`` (:func:`run_cli`, :func:`_start_book`).
+
+The determinism test compares a clean build of the real chapters in a copy with
+the quick tree ``make test`` builds anyway (``book/_build/quick``; ``make test``
+builds it before the package tests, and the test builds it when it is missing).
 """
 
 from __future__ import annotations
@@ -133,7 +141,8 @@ def write_manifest(root: Path, chapters: list[dict]) -> None:
     (root / "book" / "manifest.yml").write_text(yaml.safe_dump(data, sort_keys=False))
 
 
-def run_book(root: Path, profile: str = "quick", *extra: str) -> subprocess.CompletedProcess:
+def run_cli(root: Path, profile: str = "quick", *extra: str) -> subprocess.CompletedProcess:
+    """``python -m nflag_book build`` in the copy at ``root``, as ``make`` runs it."""
     env = {**os.environ, "PYTHONPATH": str(root / "book" / "_tools")}
     return subprocess.run(
         [sys.executable, "-m", "nflag_book", "build", "--profile", profile, *extra],
@@ -143,6 +152,30 @@ def run_book(root: Path, profile: str = "quick", *extra: str) -> subprocess.Comp
         text=True,
         timeout=600,
     )
+
+
+def run_book(root: Path, profile: str = "quick", *extra: str) -> subprocess.CompletedProcess:
+    """The build of :func:`run_cli`, run by this process: its status and what it printed.
+
+    ``extra`` takes the options ``--no-site`` and ``--force``.
+    """
+    import contextlib
+    import io
+
+    from nflag_book import runner
+
+    unknown = set(extra) - {"--no-site", "--force"}
+    assert not unknown, f"run_book: options {unknown} not supported; use run_cli"
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(out):
+        status = runner.build_book(
+            profile,
+            jobs=2,
+            force="--force" in extra,
+            site_build="--no-site" not in extra,
+            project=Project(root),
+        )
+    return subprocess.CompletedProcess(["build_book", profile, *extra], status, out.getvalue(), "")
 
 
 def tree_digest(path: Path) -> dict[str, str]:
@@ -161,7 +194,7 @@ def tiny_project(tmp_path_factory):
         stale.unlink()
     (root / "notebooks" / "t1.md").write_text(tiny_chapter("t1"))
     write_manifest(root, [{"chapter": "t1", "parameters": {"n": 5}, "quick": {"n": 3}}])
-    first = run_book(root)
+    first = run_cli(root)
     assert first.returncode == 0, first.stdout + first.stderr
     return root, first
 
@@ -351,7 +384,7 @@ def test_build_executes_then_reuses(tiny_project):
     assert "[t1] executed" in first.stdout and "no previous run" in first.stdout
     assert (quick_html(root) / "chapters" / "t1.html").is_file()
     start = time.perf_counter()
-    second = run_book(root)
+    second = run_cli(root)  # what a user waits for, Python's start included
     elapsed = time.perf_counter() - start
     assert second.returncode == 0, second.stdout + second.stderr
     assert "[t1] reused" in second.stdout
@@ -611,29 +644,66 @@ def test_figure_saved_with_other_parameters_is_rejected(tmp_path):
     assert "not the ones the chapter ran with" in result.stdout
 
 
+def _outputs(src: Path) -> dict[str, str]:
+    """SHA-256 of a tree's executed notebooks and of every figure file, by path."""
+    return {
+        **{f"figures/{k}": v for k, v in tree_digest(src / "figures").items()},
+        **{
+            f"chapters/{k}": v
+            for k, v in tree_digest(src / "chapters").items()
+            if k.endswith(".ipynb")
+        },
+    }
+
+
 @pytest.mark.slow
-def test_two_clean_builds_of_the_real_chapters_are_identical(tmp_path):
-    """Executed notebooks and every figure file: byte-identical across clean builds."""
-    outputs = []
-    for name in ("a", "b"):
-        root = copy_project(tmp_path / name)
-        result = run_book(root, "quick", "--no-site")
-        assert result.returncode == 0, result.stdout + result.stderr
-        src = root / "book" / "_build" / "quick" / "src"
-        outputs.append(
-            {
-                **{f"figures/{k}": v for k, v in tree_digest(src / "figures").items()},
-                **{
-                    f"chapters/{k}": v
-                    for k, v in tree_digest(src / "chapters").items()
-                    if k.endswith(".ipynb")
-                },
-            }
-        )
-    assert outputs[0], "the build produced nothing"
-    assert any(k.endswith(".pdf") for k in outputs[0])
-    differing = sorted(k for k in outputs[0] if outputs[0][k] != outputs[1].get(k))
-    assert not differing and outputs[0].keys() == outputs[1].keys(), differing
+def test_a_clean_build_of_the_real_chapters_is_identical_to_the_quick_tree(tmp_path, monkeypatch):
+    """Executed notebooks and every figure file: byte-identical across clean builds.
+
+    One build is the project's own quick tree, ``book/_build/quick``: ``make test``
+    makes it before the package tests (here it is only checked, every chapter
+    reused), and this test makes it when it is missing or stale.  The other is a
+    clean build of a copy of the project, recording the same git commit (figures
+    carry it in their metadata).
+    """
+    from nflag_book import runner
+
+    from nflag.plot import figures
+
+    project = Project(ROOT)
+    tree = project.tree("quick")
+    chapters = [ch.id for ch in mf.load(project).chapters]
+
+    def commits() -> set[str]:
+        return {runner.read_json(tree.record(cid))["git_commit"] for cid in chapters}
+
+    made = run_book(ROOT, "quick", "--no-site")
+    assert made.returncode == 0, made.stdout
+    if len(commits()) != 1:  # chapters reused from builds at different commits
+        made = run_book(ROOT, "quick", "--no-site", "--force")
+        assert made.returncode == 0, made.stdout
+    (commit,) = commits()
+    expected = _outputs(tree.src)
+    keys = {cid: runner.read_json(tree.record(cid))["cache_key"]["digest"] for cid in chapters}
+
+    root = copy_project(tmp_path / "copy")
+    monkeypatch.setattr(runner, "git_info", lambda *a, **k: figures.GitInfo(commit, None))
+    result = run_book(root, "quick", "--no-site")
+    assert result.returncode == 0, result.stdout
+    assert "reused" not in result.stdout, result.stdout
+    copy = Project(root).tree("quick")
+    copy_keys = {cid: runner.read_json(copy.record(cid))["cache_key"]["digest"] for cid in chapters}
+    # Equal keys: the same inputs (and a key that does not depend on where the project is).
+    changed = sorted(cid for cid in chapters if keys[cid] != copy_keys[cid])
+    assert not changed, f"inputs of {changed} changed during the test (or the key has a path)"
+    actual = _outputs(copy.src)
+    assert expected, "the build produced nothing"
+    assert any(k.endswith(".pdf") for k in expected)
+    assert all(f"chapters/{cid}.ipynb" in expected for cid in chapters)
+    differing = sorted(
+        k for k in expected.keys() | actual.keys() if expected.get(k) != actual.get(k)
+    )
+    assert not differing, differing
 
 
 # ---- the chapters' prose --------------------------------------------------------------
@@ -877,7 +947,8 @@ def test_sigkill_leaves_no_processes_and_the_next_build_sweeps_its_directories(t
     live.mkdir()
     try:
         write_manifest(root, [{"chapter": "t1", "parameters": {"n": 3, "delay": 0.0}}])
-        result = run_book(root, "quick", "--no-site")
+        # Another process: the directory of this one stands for a live build's.
+        result = run_cli(root, "quick", "--no-site")
         assert result.returncode == 0, result.stdout + result.stderr
         assert re.search(r"removed \d+ kernel director", result.stdout), result.stdout
         assert not any(p.exists() for p in stale), "stale kernel directories not swept"
