@@ -76,16 +76,51 @@ class Population:
             require_positive(name, getattr(self, name))
 
     def flagellum(self, length: float) -> FlagellumConstants:
-        """RFT constants of one flagellum of this population (eq:90a1)."""
+        r"""RFT constants of one flagellum of this population (eq. (25), label eq:90a1).
+
+        The population's helix (pitch, helix radius, handedness) of arc ``length`` with
+        :meth:`~nflag.model.rft.DragCoefficients.from_prefactor` ``(c, gamma)``, 16 nodes per panel; cached.
+
+        Parameters
+        ----------
+        length : float
+            Arc length of the flagellum (> 0, units of the body radius).
+
+        Returns
+        -------
+        FlagellumConstants
+            The seven constants (nondimensional, :math:`R = \mu = 1`).
+        """
         return _flagellum(length, self.pitch, self.helix_radius, self.handedness, self.c,
                           self.gamma)
 
     def reference_rate(self, N: int) -> float:
-        r""":math:`\sigma_{ref}`: the largest |real part| of the regular ``N``-gon's spectrum."""
+        r""":math:`\sigma_{ref}`: the largest |real part| of the regular ``N``-gon's spectrum.
+
+        Parameters
+        ----------
+        N : int
+            Number of flagella, :math:`N \ge 2`.
+
+        Returns
+        -------
+        float
+            :math:`|\operatorname{Re}\lambda|` of the leading mode
+            (:func:`nflag.model.dynamics.leading_mode`) of :meth:`~nflag.model.cell.Cell.polygon` with
+            identical flagella of the mean ``length``, ``kappa`` and ``omega0``
+            (nondimensional rate).
+        """
         cell = Cell.polygon(N, self.flagellum(self.length), self.kappa, omega0=self.omega0)
         return abs(dynamics.leading_mode(cell)[0].real)
 
     def as_dict(self) -> dict:
+        """The fields of the population as a plain dictionary.
+
+        Returns
+        -------
+        dict of str to Any
+            :func:`dataclasses.asdict` of the population (JSON-ready).
+        """
         return asdict(self)
 
 
@@ -98,16 +133,39 @@ def _flagellum(length: float, pitch: float, radius: float, hand: int, c: float,
 
 
 def uniform_sphere(n: int, rng: np.random.Generator) -> np.ndarray:
-    """``n`` points uniform on the unit sphere (normalised Gaussian vectors), (n, 3)."""
+    """``n`` points uniform on the unit sphere (normalised Gaussian vectors), (n, 3).
+
+    Parameters
+    ----------
+    n : int
+        Number of points.
+    rng : numpy.random.Generator
+        The random stream (``3n`` normal draws are taken from it).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        Unit vectors.
+    """
     v = rng.normal(size=(n, 3))
     return v / np.linalg.norm(v, axis=1, keepdims=True)
 
 
 def normal_frames(normals: np.ndarray) -> np.ndarray:
-    """Frames whose third column is each unit normal, (n, 3, 3).
+    r"""Frames whose third column is each unit normal, (n, 3, 3).
 
     The first column is the normalised component of whichever lab axis is least aligned
     with the normal; which one does not matter, the tensors being axisymmetric.
+
+    Parameters
+    ----------
+    normals : array_like, shape (n, 3)
+        Unit normals.
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3, 3)
+        Right-handed orthonormal frames :math:`(e_x, n\times e_x, n)` as columns.
     """
     n = np.asarray(normals, dtype=float)
     pick = np.eye(3)[np.argmin(np.abs(n), axis=1)]
@@ -117,9 +175,30 @@ def normal_frames(normals: np.ndarray) -> np.ndarray:
 
 
 def draw(population: Population, N: int, index: int, seed: int = 0) -> tuple[Cell, np.ndarray]:
-    """Cell number ``index`` with ``N`` flagella, and its initial frames.
+    r"""Cell number ``index`` with ``N`` flagella, and its initial frames.
 
-    Returns ``(cell, frames0)``.
+    Attachment points uniform on the unit sphere, rest axes along the outward normals,
+    lengths uniform in ``length * (1 +- length_spread)``; the initial axes are the rest
+    axes turned by random tangent angles (:func:`nflag.model.dynamics.tangent_frames`)
+    of r.m.s. size ``kick``.
+
+    Parameters
+    ----------
+    population : Population
+        How the cell is drawn.
+    N : int
+        Number of flagella, :math:`N \ge 1`.
+    index : int
+        The cell's number within the population (any integer; seeds the stream).
+    seed : int, optional
+        The sweep's seed (default 0); the random stream is seeded by ``(seed, N, index)``.
+
+    Returns
+    -------
+    cell : Cell
+        The cell, rotation drive ``omega0``, hooks ``kappa``, the unit Stokes sphere.
+    frames0 : numpy.ndarray, shape (N, 3, 3)
+        The initial flagellum frames (body frame).
     """
     N = require_integer("N", N, 1)
     rng = np.random.default_rng([seed, N, index])
@@ -139,8 +218,19 @@ def draw(population: Population, N: int, index: int, seed: int = 0) -> tuple[Cel
 def bundle_speed(cell: Cell) -> float:
     r"""Speed of the ideal bundle: every flagellum's thrust along one axis, no body rotation.
 
-    :math:`U_b = |\omega_0\sum_i K_T^{(i)}| / |C_D + \sum_i K_C^{(i)}|` (eq:43a with all
-    axes parallel to the motion), the natural unit of swimming speed.
+    :math:`U_b = |\omega_0\sum_i K_T^{(i)}| / |C_D + \sum_i K_C^{(i)}|` (eq. (23),
+    label eq:43a, with all axes parallel to the motion), the natural unit of swimming
+    speed; :math:`C_D` is the mean of the body's three translational coefficients.
+
+    Parameters
+    ----------
+    cell : Cell
+        The cell (any drive values; nondimensional).
+
+    Returns
+    -------
+    float
+        :math:`U_b` (nondimensional speed, :math:`R = 1` per time unit of the drive).
     """
     thrust = abs(float(np.sum(cell.drive_values * [f.K_T for f in cell.flagella])))
     drag = abs(float(np.mean(np.diag(cell.body.translation)) + sum(f.K_C for f in cell.flagella)))
@@ -159,30 +249,50 @@ OUTCOME_FIELDS = (
 def outcome(population: Population, N: int, index: int, seed: int = 0) -> dict:
     r"""Run cell ``index`` to its end state and describe it with plain numbers.
 
-    The run lasts ``population.t_growth / sigma_ref``; its last state is polished by
-    :func:`nflag.model.dynamics.steady_state`.  Returned keys (:data:`OUTCOME_FIELDS`):
+    The run (:func:`nflag.model.dynamics.simulate`, ``rtol = population.rtol``,
+    ``atol = 1e-3 rtol``) lasts ``population.t_growth / sigma_ref``; its last state is
+    polished by :func:`nflag.model.dynamics.steady_state`.
 
-    ``steady``, ``stable``, ``residual``
-        whether a steady state was found from the end of the run, whether it is
-        linearly stable, and its largest bending rate relative to the drive;
-    ``speed``, ``swimming_speed``, ``rotation_rate``, ``alignment``
-        :math:`|U|`, :math:`|U\cdot\hat\Omega|`, :math:`|\Omega|` and
-        :math:`|\hat U\cdot\hat\Omega|` there (of the end of the run if not steady);
-    ``bundle_speed``
-        :func:`bundle_speed` of the cell;
-    ``thrust_alignment``
-        :math:`\hat U\cdot\hat T_0`, with :math:`T_0 = \sum_i \omega_0 K_T^{(i)} n^{(i)}`
-        the net propulsive force of the unbent cell (eq:43a, eq:90a): does the cell end
-        up swimming the way it was first pushed?
-    ``polar_order``
-        :math:`|\sum_i e^{(i)}|/N` of the final axes: 1 when all flagella are parallel
-        (gathered in a bundle), about :math:`N^{-1/2}` for random directions;
-    ``flagella_behind``
-        :math:`-\hat U\cdot\overline{e}`, mean axis against the motion: 1 when the
-        flagella trail behind the swimming cell;
-    ``max_hook_angle``, ``inside_body``
-        the largest hook bend (radians), and whether a straight flagellum then points
-        into the body (bend :math:`> \pi/2`; the model has no steric exclusion).
+    Parameters
+    ----------
+    population : Population
+        How the cell is drawn.
+    N : int
+        Number of flagella, :math:`N \ge 1`.
+    index : int
+        The cell's number within the population (any integer; seeds the stream).
+    seed : int, optional
+        The sweep's seed (default 0); the random stream is seeded by ``(seed, N, index)``.
+
+    Returns
+    -------
+    dict
+        Keys :data:`OUTCOME_FIELDS`: ``N``, ``index``, ``seed`` as given, and
+
+        ``steady``, ``stable``, ``residual``
+            whether a steady state was found from the end of the run, whether it is
+            linearly stable, and its largest bending rate relative to the drive;
+        ``speed``, ``swimming_speed``, ``rotation_rate``, ``alignment``
+            :math:`|U|`, :math:`|U\cdot\hat\Omega|`, :math:`|\Omega|` and
+            :math:`|\hat U\cdot\hat\Omega|` there (of the end of the run if not steady);
+        ``bundle_speed``
+            :func:`bundle_speed` of the cell;
+        ``thrust_alignment``
+            :math:`\hat U\cdot\hat T_0`, with :math:`T_0 = \sum_i \omega_0 K_T^{(i)} n^{(i)}`
+            the net propulsive force of the unbent cell (eq. (23), eq. (27); labels
+            eq:43a, eq:90a): does the cell end up swimming the way it was first pushed?
+        ``polar_order``
+            :math:`|\sum_i e^{(i)}|/N` of the final axes: 1 when all flagella are parallel
+            (gathered in a bundle), about :math:`N^{-1/2}` for random directions;
+        ``flagella_behind``
+            :math:`-\hat U\cdot\overline{e}`, mean axis against the motion: 1 when the
+            flagella trail behind the swimming cell;
+        ``max_hook_angle``, ``inside_body``
+            the largest hook bend (radians), and whether a straight flagellum then points
+            into the body (bend :math:`> \pi/2`; the model has no steric exclusion);
+        ``sigma_ref``, ``t_end``, ``nfev``, ``wall_time``
+            the reference rate, the duration of the run, the integrator's evaluations
+            of the balance and its wall time in seconds.
     """
     cell, frames0 = draw(population, N, index, seed)
     sigma = population.reference_rate(N)
@@ -225,8 +335,23 @@ def save_sweep(path: str | Path, population: Population, results: dict[str, np.n
                **meta) -> None:
     """Write a sweep (:func:`nflag.population.sweeps.random_cell_sweep`) as deterministic JSON.
 
-    ``meta`` (e.g. the seed, the command that made it) is stored alongside; floats are
-    written with 17 significant digits, so :func:`load_sweep` gives back the same bits.
+    Floats are written with 17 significant digits, so :func:`load_sweep` gives back the
+    same bits; keys are sorted.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path
+        The file to write (overwritten).
+    population : Population
+        The population of the sweep.
+    results : dict of str to numpy.ndarray
+        One array per key of :data:`OUTCOME_FIELDS`.
+    **meta
+        Stored alongside (e.g. the seed, the command that made it); JSON-serialisable.
+
+    Returns
+    -------
+    None
     """
     record = {
         "population": population.as_dict(),
@@ -237,7 +362,24 @@ def save_sweep(path: str | Path, population: Population, results: dict[str, np.n
 
 
 def load_sweep(path: str | Path = SWEEP_DATA) -> tuple[Population, dict, dict[str, np.ndarray]]:
-    """Read a sweep written by :func:`save_sweep`: ``(population, meta, results)``."""
+    """Read a sweep written by :func:`save_sweep`.
+
+    Population fields unknown to this version of :class:`Population` are ignored.
+
+    Parameters
+    ----------
+    path : str or pathlib.Path, optional
+        The JSON file (default :data:`SWEEP_DATA`, the cached sweep the book reads).
+
+    Returns
+    -------
+    population : Population
+        The population of the sweep.
+    meta : dict
+        The metadata stored with it.
+    results : dict of str to numpy.ndarray
+        One array per outcome key, ordered by N and then by cell index.
+    """
     record = json.loads(Path(path).read_text(encoding="utf-8"))
     names = {f.name for f in fields(Population)}
     population = Population(**{k: v for k, v in record["population"].items() if k in names})
