@@ -44,11 +44,22 @@ def run(
         A module-level function (it is pickled to the workers).
     tasks : iterable of tuples
         Positional arguments of each call.
-    n_jobs : int
-        Local worker processes (-1: one per core; 1: run in this process).  Ignored with a
-        scheduler, where the cluster's workers are used.
-    scheduler : str, optional
+    n_jobs : int, optional
+        Local worker processes (-1, the default: one per core; 1: run in this
+        process).  Ignored with a scheduler, where the cluster's workers are used.
+    scheduler : str or None, optional
         Address of a Dask scheduler; run on that cluster through joblib's Dask backend.
+        ``None`` (default): joblib's local process backend.
+
+    Returns
+    -------
+    list
+        The results, in the order of ``tasks`` wherever they ran.
+
+    Raises
+    ------
+    ParameterError
+        If a scheduler is given but :mod:`dask.distributed` is not installed.
     """
     tasks = list(tasks)
     calls = (delayed(function)(*task) for task in tasks)
@@ -74,10 +85,26 @@ def random_cell_sweep(
     n_jobs: int = -1,
     scheduler: str | None = None,
 ) -> dict[str, np.ndarray]:
-    """Run ``n_cells`` random cells for each ``N`` (:func:`nflag.population.random_cells.outcome`).
+    r"""Run ``n_cells`` random cells for each ``N`` (:func:`nflag.population.random_cells.outcome`).
 
-    Returns one array per key of :data:`~nflag.population.random_cells.OUTCOME_FIELDS`, of length
-    ``len(Ns) * n_cells``, ordered by N and then by cell index.
+    Parameters
+    ----------
+    population : ~nflag.population.random_cells.Population
+        How the cells are drawn.
+    Ns : sequence of int
+        Numbers of flagella (each :math:`\ge 1`).
+    n_cells : int
+        Cells per ``N`` (:math:`\ge 1`), indices ``0 .. n_cells - 1``.
+    seed : int, optional
+        Seed of the sweep (default 0).
+    n_jobs, scheduler :
+        As in :func:`run`.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        One array per key of :data:`~nflag.population.random_cells.OUTCOME_FIELDS`, of
+        length ``len(Ns) * n_cells``, ordered by N and then by cell index.
     """
     n_cells = require_integer("n_cells", n_cells, 1)
     Ns = [require_integer("N", N, 1) for N in Ns]
@@ -91,8 +118,27 @@ def summarise(
 ) -> dict[str, np.ndarray]:
     r"""Mean of ``results[key]`` for each N with a normal-approximation confidence band.
 
-    Returns ``N``, ``mean``, ``lo``, ``hi`` (the band :math:`\bar x \pm z\,s/\sqrt n`, with
-    :math:`z` the two-sided normal quantile of ``level``), ``sd`` and ``count``.
+    Parameters
+    ----------
+    results : dict of str to numpy.ndarray
+        A sweep (:func:`random_cell_sweep`), with an ``"N"`` array.
+    key : str
+        The outcome to summarise (numeric or boolean).
+    level : float, optional
+        Confidence level, :math:`0 < \text{level} < 1` (default 0.95).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        One entry per distinct N, ascending: ``N``, ``mean``, ``lo``, ``hi`` (the band
+        :math:`\bar x \pm z\,s/\sqrt n`, with :math:`z` the two-sided normal quantile of
+        ``level``), ``sd`` (sample standard deviation, 0 for a single cell) and
+        ``count``.
+
+    Raises
+    ------
+    ParameterError
+        If ``level`` is not in (0, 1).
     """
     if not 0.0 < level < 1.0:
         raise ParameterError(f"level must be in (0, 1), got {level!r}")
