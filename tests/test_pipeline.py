@@ -456,41 +456,6 @@ def test_page_shows_glued_numbers_and_the_run_parameters(tiny_project):
         assert re.search(rf'href="_downloads/[0-9a-f]+/t1-line\.{ext}"', figs), ext
 
 
-@pytest.mark.slow
-def test_changes_re_execute_with_the_reason(tmp_path):
-    root = copy_project(tmp_path / "p")
-    for stale in (root / "notebooks").glob("*.md"):
-        stale.unlink()
-    (root / "notebooks" / "t1.md").write_text(tiny_chapter("t1"))
-    (root / "notebooks" / "t2.md").write_text(tiny_chapter("t2"))
-    entries = [{"chapter": "t1", "parameters": {"n": 3}}, {"chapter": "t2", "parameters": {"n": 3}}]
-    write_manifest(root, entries)
-    assert run_book(root, "quick", "--no-site").returncode == 0
-
-    nb = root / "notebooks" / "t1.md"
-    nb.write_text(nb.read_text().replace("points.", "points in all."))
-    out = run_book(root, "quick", "--no-site").stdout
-    assert re.search(r"\[t1\] executed .*notebooks/t1\.md changed", out), out
-    assert "[t2] reused" in out
-
-    entries[1]["parameters"]["n"] = 4
-    write_manifest(root, entries)
-    out = run_book(root, "quick", "--no-site").stdout
-    assert re.search(r"\[t2\] executed .*parameters changed", out), out
-    assert "[t1] reused" in out
-
-    with (root / "nflag" / "constants.py").open("a") as fh:
-        fh.write("\n# touched by a test\n")
-    out = run_book(root, "quick", "--no-site").stdout
-    # nflag/__init__.py imports nflag.constants, so every chapter used it.
-    assert re.search(r"\[t1\] executed .*nflag/constants\.py changed", out), out
-    assert re.search(r"\[t2\] executed .*nflag/constants\.py changed", out), out
-
-    (root / "book" / "_build" / "quick" / "src" / "figures" / "t1-line.png").unlink()
-    out = run_book(root, "quick", "--no-site").stdout
-    assert re.search(r"\[t1\] executed .*figure file t1-line\.png missing", out), out
-
-
 _HELPER_BODY = textwrap.dedent("""
     ```{code-cell} ipython3
     from nflag import tiny_helper
@@ -520,8 +485,26 @@ def test_used_files_are_the_imported_modules_and_their_packages_data():
     assert "nflag/ledger/snapshot.json" in used and "nflag/ledger/snapshot.py" not in used
 
 
+def _outcomes(out: str) -> dict[str, str]:
+    """Chapter id -> "reused", or the reason it executed, from a build's output."""
+    found = {}
+    for line in out.splitlines():
+        if m := re.match(r"\s*\[(\w+)\] reused ", line):
+            found[m.group(1)] = "reused"
+        elif m := re.match(r"\s*\[(\w+)\] executed in [\d.]+ s -- (.*)$", line):
+            found[m.group(1)] = m.group(2)
+    return found
+
+
 @pytest.mark.slow
-def test_only_the_nflag_modules_a_chapter_imported_re_execute_it(tmp_path):
+def test_changes_re_execute_with_the_reason_and_only_what_they_touch(tmp_path):
+    """Each change runs exactly the chapters it concerns, and the build says why.
+
+    The notebook, the parameters, an nflag module only t1 imported, one every chapter
+    imported, a data file of the package, a figure deleted; and changes that concern
+    no chapter: a module nobody imported, a new module.  Several changes share a
+    build; each chapter's reason names exactly its own.
+    """
     import json
 
     root = copy_project(tmp_path / "p")
@@ -535,6 +518,7 @@ def test_only_the_nflag_modules_a_chapter_imported_re_execute_it(tmp_path):
     write_manifest(root, entries)
     first = run_book(root, "quick", "--no-site")
     assert first.returncode == 0, first.stdout + first.stderr
+    assert _outcomes(first.stdout) == {"t1": "no previous run", "t2": "no previous run"}
 
     tree = Project(root).tree("quick")
     modules = json.loads(tree.record("t1").read_text())["cache_key"]["nflag_modules"]
@@ -546,25 +530,35 @@ def test_only_the_nflag_modules_a_chapter_imported_re_execute_it(tmp_path):
     t2_modules = json.loads(tree.record("t2").read_text())["cache_key"]["nflag_modules"]
     assert "nflag/tiny_helper.py" not in t2_modules
 
-    # A module no chapter imported, and a module that is new: nothing runs.
+    def build() -> dict[str, str]:
+        result = run_book(root, "quick", "--no-site")
+        assert result.returncode == 0, result.stdout
+        return _outcomes(result.stdout)
+
+    # t1's notebook; a module no chapter imported; a module that is new.
+    nb = root / "notebooks" / "t1.md"
+    nb.write_text(nb.read_text().replace("points.", "points in all."))
     with (root / "nflag" / "cli.py").open("a") as fh:
         fh.write("\n# touched by a test\n")
     (root / "nflag" / "brand_new.py").write_text("X = 1\n")
-    out = run_book(root, "quick", "--no-site").stdout
-    assert "[t1] reused" in out and "[t2] reused" in out, out
+    assert build() == {"t1": "notebooks/t1.md changed", "t2": "reused"}
 
-    # A module only t1 imported: t1 runs, named by the module; t2 is reused.
+    # A module only t1 imported; t2's parameters.
     (root / "nflag" / "tiny_helper.py").write_text("VALUE = 1  # edited\n")
-    out = run_book(root, "quick", "--no-site").stdout
-    assert re.search(r"\[t1\] executed .* -- nflag/tiny_helper\.py changed", out), out
-    assert "[t2] reused" in out, out
+    entries[1]["parameters"]["n"] = 4
+    write_manifest(root, entries)
+    assert build() == {"t1": "nflag/tiny_helper.py changed", "t2": "parameters changed"}
 
-    # A data file of the package: every chapter that imported nflag runs again.
-    data = root / "nflag" / "tiny_table.json"
-    data.write_text("[2]\n")
-    out = run_book(root, "quick", "--no-site").stdout
-    for cid in ("t1", "t2"):
-        assert re.search(rf"\[{cid}\] executed .*nflag/tiny_table\.json changed", out), out
+    # A module every chapter imported (nflag/__init__.py imports nflag.constants) and a
+    # data file of the package: both chapters, each naming both files.
+    with (root / "nflag" / "constants.py").open("a") as fh:
+        fh.write("\n# touched by a test\n")
+    (root / "nflag" / "tiny_table.json").write_text("[2]\n")
+    both = "nflag/constants.py changed, nflag/tiny_table.json changed"
+    assert build() == {"t1": both, "t2": both}
+
+    (tree.figures / "t1-line.png").unlink()
+    assert build() == {"t1": "figure file t1-line.png missing", "t2": "reused"}
 
 
 @pytest.mark.slow
