@@ -79,6 +79,7 @@ import numpy as np
 
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.cell import Cell
+from nflag.polygon.affine import affine_onset
 from nflag.polygon.closed_form import critical_rates
 from nflag.polygon.symmetry import AXES, _polygon_N, _sums, as_arrays, block_systems, drag_sums
 from nflag.validation import (
@@ -219,35 +220,6 @@ def torque_spectrum(
     return arr.real if np.all(arr.imag == 0) else arr
 
 
-def _affine_onset(J0: np.ndarray, J1: np.ndarray, direction: np.ndarray):
-    """First ``M`` with ``M * direction > 0`` where ``J0 + M J1`` (2x2) loses stability.
-
-    Returns ``(M, oscillatory)``; ``M = inf * direction`` if it never does.
-    """
-    d0 = np.linalg.det(J0)
-    d2 = np.linalg.det(J1)
-    d1 = (J0[..., 0, 0] * J1[..., 1, 1] + J0[..., 1, 1] * J1[..., 0, 0]
-          - J0[..., 0, 1] * J1[..., 1, 0] - J0[..., 1, 0] * J1[..., 0, 1])
-    disc = d1**2 - 4.0 * d0 * d2
-    sq = np.sqrt(np.maximum(disc, 0.0))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        # Stable form of the two roots of d0 + d1 M + d2 M^2 (d2 may vanish).
-        q = -0.5 * (d1 + np.where(d1 >= 0, sq, -sq))
-        roots = np.stack([np.where(q != 0, d0 / q, np.inf), np.where(d2 != 0, q / d2, np.inf)])
-    ok = (disc >= 0) & np.isfinite(roots) & (roots * direction > 0)
-    crossing = np.where(ok, np.abs(roots), np.inf).min(axis=0)
-    t0 = np.trace(J0, axis1=-2, axis2=-1)
-    t1 = np.trace(J1, axis1=-2, axis2=-1)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        M_h = np.where(t1 != 0, -t0 / t1, np.inf)
-    finite = np.isfinite(M_h)
-    M_hs = np.where(finite, M_h, 0.0)
-    det_h = d0 + d1 * M_hs + d2 * M_hs**2
-    hopf_ok = finite & (M_h * direction > 0) & (det_h > 0)
-    hopf = np.where(hopf_ok, np.abs(M_h), np.inf)
-    return direction * np.minimum(crossing, hopf), hopf < crossing
-
-
 def onset_torques(
     N: Any,
     flagellum: Flagellum,
@@ -279,8 +251,8 @@ def onset_torques(
     Jm = torque_reduced_matrices(N, f, kappa, 1.0, body, model=model)
     out: dict[str, np.ndarray] = {}
     for key, axis in (("in_plane", "y"), ("normal", "z")):
-        M, osc = _affine_onset(J0[axis], Jm[axis] - J0[axis], sign)
-        out[key], out[key + "_oscillatory"] = M, osc
+        found = affine_onset(J0[axis], Jm[axis] - J0[axis], sign)
+        out[key], out[key + "_oscillatory"] = found.drive, found.oscillatory
     first_in_plane = np.abs(out["in_plane"]) <= np.abs(out["normal"])
     out["onset"] = np.where(first_in_plane, out["in_plane"], out["normal"])
     out["oscillatory"] = np.where(first_in_plane, out["in_plane_oscillatory"], out["normal_oscillatory"])
@@ -530,7 +502,8 @@ def appendix_b_onset(
     sign = -np.sign(f["K_T"])
     J0 = appendix_b_matrix(f, kappa, 0.0, body, printed=printed)["matrix"]
     J1 = appendix_b_matrix(f, kappa, 1.0, body, printed=printed)["matrix"] - J0
-    return _affine_onset(J0, J1, sign)
+    found = affine_onset(J0, J1, sign)
+    return found.drive, found.oscillatory
 
 
 #: The box of :func:`sample_helices`: log-uniform arc length L, pitch, helix radius and
