@@ -171,12 +171,34 @@ class View:
         return np.cross(self.camera, self.right)
 
     def project(self, points: Any) -> np.ndarray:
-        """Screen coordinates ``(..., 2)`` of body-frame points ``(..., 3)``."""
+        r"""Screen coordinates ``(..., 2)`` of body-frame points ``(..., 3)``.
+
+        Parameters
+        ----------
+        points : array_like, shape (..., 3)
+            Points in the body frame (cell radii).
+
+        Returns
+        -------
+        numpy.ndarray, shape (..., 2)
+            :math:`(p\cdot r, p\cdot u)`, data coordinates of the drawing.
+        """
         p = np.asarray(points, dtype=float)
         return np.stack([p @ self.right, p @ self.up], axis=-1)
 
     def depth(self, points: Any) -> np.ndarray:
-        """Distance towards the viewer (larger is nearer) of points ``(..., 3)``."""
+        r"""Distance towards the viewer (larger is nearer) of points ``(..., 3)``.
+
+        Parameters
+        ----------
+        points : array_like, shape (..., 3)
+            Points in the body frame.
+
+        Returns
+        -------
+        numpy.ndarray, shape (...)
+            :math:`p\cdot c`, with :math:`c` the :attr:`camera` direction.
+        """
         return np.asarray(points, dtype=float) @ self.camera
 
 
@@ -224,7 +246,18 @@ class CellGeometry:
         return polygon_frames(self.N)[:, :, 2]
 
     def tips(self, length: float) -> np.ndarray:
-        """Ends of straight flagella of ``length``, shape (N, 3)."""
+        """Ends of straight flagella of ``length``, shape (N, 3).
+
+        Parameters
+        ----------
+        length : float
+            Flagellum length, cell radii.
+
+        Returns
+        -------
+        numpy.ndarray, shape (N, 3)
+            :math:`x^{(i)} + L e^{(i)}`.
+        """
         return self.attachments + length * self.axes
 
 
@@ -244,6 +277,25 @@ def polygon_geometry(N: int, theta: Any = 0.0, phi: Any = 0.0) -> CellGeometry:
 
     The frames are :func:`nflag.model.frames.polygon_frames` (finite angles, not the
     linearisation), the attachment points :math:`(\cos\Theta_i, \sin\Theta_i, 0)`.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+    theta : float or array_like of shape (N,), optional
+        In-plane angles :math:`\theta_i`, radians (default 0).
+    phi : float or array_like of shape (N,), optional
+        Out-of-plane angles :math:`\phi_i`, radians (default 0).
+
+    Returns
+    -------
+    CellGeometry
+        Attachments, frames, :math:`\Theta_i` and the angles (body frame, :math:`R = 1`).
+
+    Raises
+    ------
+    ParameterError
+        If ``N < 2`` or an angle array does not broadcast to (N,).
     """
     N = require_integer("N", N, 2)
     theta, phi = _angles(N, theta, "theta"), _angles(N, phi, "phi")
@@ -263,13 +315,43 @@ def flagellum_points(
     handedness: int = -1,
     n: int = 160,
 ) -> np.ndarray:
-    """Centreline of one flagellum in body coordinates, shape ``(n, 3)``.
+    r"""Centreline of one flagellum in body coordinates, shape ``(n, 3)``.
 
     A rod runs from ``base`` along the frame's third column for ``length``.  A helix of
     axial extent ``length`` winds about that axis with ``helix_radius`` and ``pitch``
     (``handedness`` -1: left-handed, the normal *E. coli* form); its radius grows over
     the first quarter pitch so that it leaves the body on the axis.  Schematic sizes:
     the defaults are chosen to be legible, not to scale.
+
+    Parameters
+    ----------
+    base : array_like, shape (3,)
+        Attachment point (body frame, cell radii).
+    frame : array_like, shape (3, 3)
+        The flagellum's frame; its third column is the axis.
+    length : float
+        Axial length, cell radii (> 0).
+    shape : {"rod", "helix"}, optional
+        Draw each flagellum as a straight rod (default) or a helix about its axis
+        (:func:`flagellum_points`).
+    helix_radius : float, optional
+        Helix radius, cell radii (default 0.18).
+    pitch : float, optional
+        Helix pitch, cell radii (> 0; default 0.8).
+    handedness : {-1, 1}, optional
+        -1 left-handed (default), +1 right-handed.
+    n : int, optional
+        Number of points (:math:`\ge 2`; default 160).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        The points, body frame.
+
+    Raises
+    ------
+    ParameterError
+        If a shape, size or ``handedness`` is invalid.
     """
     require_positive("length", length)
     base = np.asarray(base, dtype=float)
@@ -294,11 +376,30 @@ def flagellum_points(
 def mode_angles(
     q: Any, N: int, amplitude: float = math.radians(25.0)
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Split an angle pattern ``q = (theta_1..theta_N, phi_1..phi_N)`` scaled for drawing.
+    r"""Split an angle pattern ``q = (theta_1..theta_N, phi_1..phi_N)`` scaled for drawing.
 
     A complex eigenvector is first rotated so that its largest entry is real (as
-    :func:`nflag.model.modes.modes` does) and its real part is kept; the pattern is then scaled
-    so that its largest angle is ``amplitude`` (radians).  A zero pattern stays zero.
+    :func:`nflag.model.modes.modes` does) and its real part is kept; the pattern is then
+    scaled so that its largest angle is ``amplitude``.  A zero pattern stays zero.
+
+    Parameters
+    ----------
+    q : array_like, shape (2N,)
+        The pattern, ordered as eq. (29) (label eq:90c); real or complex.
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+    amplitude : float, optional
+        Largest drawn angle, radians (default 25 degrees).
+
+    Returns
+    -------
+    theta, phi : numpy.ndarray, shape (N,)
+        The scaled in-plane and out-of-plane angles, radians.
+
+    Raises
+    ------
+    ParameterError
+        If ``q`` does not have 2N entries.
     """
     N = require_integer("N", N, 2)
     q = np.asarray(q)
@@ -325,7 +426,26 @@ def _hidden(points: np.ndarray, view: View, radius: float = 1.0, tol: float = 1e
 
 
 def label(ax: Any, point: Any, text: str, view: View, **kw: Any) -> None:
-    """Text centred at a 3-D point (``kw`` go to :meth:`matplotlib.axes.Axes.text`)."""
+    """Text centred at a 3-D point.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    point : array_like, shape (3,)
+        Where, body frame.
+    text : str
+        The label (mathtext allowed).
+    view : View
+        The camera (:data:`TOP`, :data:`SIDE`, :data:`FRONT`, :data:`OBLIQUE` or any).
+    **kw
+        Passed to :meth:`matplotlib.axes.Axes.text` (defaults: centred, fontsize 8,
+        above the drawing).
+
+    Returns
+    -------
+    None
+    """
     x, y = view.project(point)
     ax.update_datalim([(x, y)])  # so that finish() keeps the label on the axes
     kw.setdefault("ha", "center")
@@ -336,7 +456,20 @@ def label(ax: Any, point: Any, text: str, view: View, **kw: Any) -> None:
 
 
 def segment(a: Any, b: Any, n: int = 64) -> np.ndarray:
-    """A straight segment as ``n`` points (so its hidden part can be cut exactly)."""
+    """A straight segment as ``n`` points (so its hidden part can be cut exactly).
+
+    Parameters
+    ----------
+    a, b : array_like, shape (3,)
+        End points.
+    n : int, optional
+        Number of points, ends included (default 64).
+
+    Returns
+    -------
+    numpy.ndarray, shape (n, 3)
+        Equally spaced points from ``a`` to ``b``.
+    """
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     t = np.linspace(0.0, 1.0, n)[:, None]
     return (1.0 - t) * a + t * b
@@ -351,7 +484,27 @@ def draw_body(
     edgecolor: str = _BODY_EDGE,
     equator: bool = True,
 ) -> None:
-    """The spherical cell body: a shaded disc and the visible half of its equator."""
+    """The spherical cell body: a shaded disc and the visible half of its equator.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    view : View
+        The camera (:data:`TOP`, :data:`SIDE`, :data:`FRONT`, :data:`OBLIQUE` or any).
+    radius : float, optional
+        Sphere radius, cell radii (default 1).
+    color : str, optional
+        Fill colour (default light grey).
+    edgecolor : str, optional
+        Outline and equator colour (default dark grey).
+    equator : bool, optional
+        Draw the front half of the equator :math:`z = 0` (default ``True``).
+
+    Returns
+    -------
+    None
+    """
     from matplotlib.patches import Circle
 
     ax.add_patch(Circle((0.0, 0.0), radius, facecolor=color, edgecolor=edgecolor, lw=0.8,
@@ -379,10 +532,31 @@ def draw_curve(
     **kw: Any,
 ) -> None:
     """A 3-D polyline; the part behind the body (sphere of ``radius``) is omitted,
-    dotted, or shown (``hidden``).  ``kw`` go to :meth:`matplotlib.axes.Axes.plot`.
+    dotted, or shown (``hidden``).
 
     Visibility is decided vertex by vertex, so sample straight segments finely (a
     two-point segment half behind the body would vanish).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    points : array_like, shape (n, 3)
+        The vertices, body frame.
+    view : View
+        The camera (:data:`TOP`, :data:`SIDE`, :data:`FRONT`, :data:`OBLIQUE` or any).
+    hidden : {"omit", "dotted", "show"}, optional
+        What to do with hidden vertices (default ``"omit"``).
+    radius : float, optional
+        Radius of the opaque sphere (default 1).
+    zorder : float, optional
+        Drawing layer.
+    **kw
+        Passed to :meth:`matplotlib.axes.Axes.plot`.
+
+    Returns
+    -------
+    None
     """
     p = np.asarray(points, dtype=float)
     uv = view.project(p)
@@ -431,9 +605,35 @@ def draw_vector(
 ) -> None:
     """A 3-D arrow from ``origin`` to ``origin + vector``, drawn on top of everything.
 
-    ``head`` is the head length in data units (shortened for short arrows); a vector
-    seen end-on is drawn as a dot with a ring (pointing at the viewer) or a cross
-    (pointing away).
+    A vector seen end-on is drawn as a dot with a ring (pointing at the viewer) or a
+    cross (pointing away).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    origin, vector : array_like, shape (3,)
+        Start and displacement, body frame.
+    view : View
+        The camera (:data:`TOP`, :data:`SIDE`, :data:`FRONT`, :data:`OBLIQUE` or any).
+    color : str, optional
+        Colour (default orange, the translation colour).
+    lw : float, optional
+        Shaft width, points.
+    head : float, optional
+        Head length in data units (shortened to 0.45 of a short arrow; default 0.22).
+    text : str or None, optional
+        Label beyond the tip.
+    text_offset : float, optional
+        Distance of the label from the tip, data units (default 0.25).
+    zorder : float, optional
+        Drawing layer.
+    fontsize : float, optional
+        Font size of the label, points.
+
+    Returns
+    -------
+    None
     """
     o, v = np.asarray(origin, dtype=float), np.asarray(vector, dtype=float)
     a, b = view.project(o), view.project(o + v)
@@ -492,6 +692,36 @@ def draw_rotation(
     :math:`\hat\Omega`, and a curved arrow of radius ``ring`` circles the axis at
     ``reach``, turning in the right-handed sense about ``omega`` (so the picture shows the
     sense of rotation in any view).  :func:`draw_motion` sets ``ring`` by the magnitude.
+    Nothing is drawn for ``omega = 0`` or ``ring <= 0``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    center, omega : array_like, shape (3,)
+        Centre and angular velocity (only its direction is used), body frame.
+    view : View
+        The camera (:data:`TOP`, :data:`SIDE`, :data:`FRONT`, :data:`OBLIQUE` or any).
+    reach : float, optional
+        Distance of the ring from ``center`` along the axis (default 1.45).
+    ring : float, optional
+        Ring radius, data units (default 0.32).
+    color : str, optional
+        Colour (default green, the rotation colour).
+    lw : float, optional
+        Line width of the ring.
+    text : str or None, optional
+        Label beyond the ring.
+    axis_line : bool, optional
+        Draw the axis (default ``True``).
+    zorder : float, optional
+        Drawing layer.
+    fontsize : float, optional
+        Font size of the label, points.
+
+    Returns
+    -------
+    None
     """
     c, w = np.asarray(center, dtype=float), np.asarray(omega, dtype=float)
     n = float(np.linalg.norm(w))
@@ -534,7 +764,33 @@ def draw_triad(
     lw: float = 1.2,
     fontsize: float = 8,
 ) -> None:
-    """The three axes (columns of ``frame``) at ``origin``, each labelled (mathtext ok)."""
+    """The three axes (columns of ``frame``) at ``origin``, each labelled (mathtext ok).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    origin : array_like, shape (3,)
+        Where the axes start, body frame.
+    frame : array_like, shape (3, 3)
+        Columns are the three directions.
+    view : View
+        The camera (:data:`TOP`, :data:`SIDE`, :data:`FRONT`, :data:`OBLIQUE` or any).
+    length : float, optional
+        Arrow length, data units (default 0.8).
+    labels : sequence of 3 str, optional
+        Labels of the columns (default ``x, y, z``).
+    colors : sequence of 3 str, optional
+        Colours of the columns.
+    lw : float, optional
+        Line width.
+    fontsize : float, optional
+        Font size of the label, points.
+
+    Returns
+    -------
+    None
+    """
     frame = np.asarray(frame, dtype=float)
     for k in range(3):
         draw_vector(ax, origin, length * frame[:, k], view, color=colors[k], lw=lw, head=0.14,
@@ -558,9 +814,37 @@ def angle_arc(
 ) -> None:
     """The arc of ``radius`` about ``center`` from direction ``start`` to ``end``.
 
-    The directions are 3-D (need not be unit vectors); the arc lies in their plane and
-    is the shorter one.  An arrowhead at ``end`` shows the sense of the angle; ``text``
-    is placed at the arc's midpoint, ``text_radius`` from the centre.
+    The arc lies in the plane of the two directions and is the shorter one; nothing is
+    drawn if they are parallel.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    center : array_like, shape (3,)
+        Vertex of the angle, body frame.
+    start, end : array_like, shape (3,)
+        The two directions (need not be unit vectors).
+    view : View
+        The camera (:data:`TOP`, :data:`SIDE`, :data:`FRONT`, :data:`OBLIQUE` or any).
+    radius : float, optional
+        Arc radius, data units (default 0.6).
+    text : str or None, optional
+        Label at the arc's midpoint.
+    text_radius : float or None, optional
+        Distance of the label from ``center`` (default ``radius + 0.22``).
+    color : str, optional
+        Colour.
+    lw : float, optional
+        Line width.
+    arrow : bool, optional
+        An arrowhead at ``end`` showing the sense of the angle (default ``True``).
+    fontsize : float, optional
+        Font size of the label, points.
+
+    Returns
+    -------
+    None
     """
     c = np.asarray(center, dtype=float)
     u = np.asarray(start, dtype=float)
@@ -616,11 +900,45 @@ def draw_cell(
     helix_radius: float = 0.18,
     pitch: float = 0.8,
 ) -> CellGeometry:
-    """The body and its N flagella at angles ``(theta, phi)`` (radians).
+    r"""The body and its N flagella at angles ``(theta, phi)`` (radians).
 
-    ``shape`` draws each flagellum as a straight rod or as a helix about its axis;
-    ``arrows`` puts an arrowhead at the end of each axis (the direction :math:`e^{(i)}`);
-    ``rest`` adds the rest axes as thin dashed lines.  Returns the geometry drawn.
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+    theta : float or array_like of shape (N,), optional
+        In-plane angles :math:`\theta_i`, radians (default 0).
+    phi : float or array_like of shape (N,), optional
+        Out-of-plane angles :math:`\phi_i`, radians (default 0).
+    view : View, optional
+        The camera (default :data:`OBLIQUE`).
+    length : float, optional
+        Flagellum length, cell radii (default 2.2).
+    shape : {"rod", "helix"}, optional
+        Draw each flagellum as a straight rod (default) or a helix about its axis
+        (:func:`flagellum_points`).
+    colors : str or sequence of str or None, optional
+        One colour for every flagellum, or N colours; ``None``: the default blue.
+    lw : float, optional
+        Line width of the flagella.
+    rest : bool, optional
+        Add the rest axes as thin dashed lines (default ``False``).
+    body : bool, optional
+        Draw the body (default ``True``).
+    arrows : bool, optional
+        An arrowhead at the end of each visible axis, the direction :math:`e^{(i)}`
+        (default ``True``).
+    hidden : {"omit", "dotted", "show"}, optional
+        Parts of flagella behind the body (default ``"dotted"``).
+    helix_radius, pitch : float, optional
+        Helix size for ``shape="helix"``, cell radii.
+
+    Returns
+    -------
+    CellGeometry
+        The geometry drawn (:func:`polygon_geometry`), for further annotation.
     """
     g = polygon_geometry(N, theta, phi)
     cols = _colours(g.N, colors)
@@ -659,10 +977,37 @@ def annotate_polygon(
     step: float = 0.3,
     fontsize: float = 8,
 ) -> None:
-    r"""Label the flagella ``1..N`` near their tips and draw the arcs :math:`\Theta_i`
-    from :math:`+x` for the (0-based) flagella in ``which`` (default: the second), the
-    k-th of them at ``radius + k * step`` from the centre (outside the body, so that
-    they are not drawn over it)."""
+    r"""Label the flagella ``1..N`` near their tips and draw the arcs :math:`\Theta_i`.
+
+    The arcs are measured from :math:`+x` (drawn dotted) for the (0-based) flagella in
+    ``which``, the k-th of them at ``radius + k * step`` from the centre (outside the
+    body, so that they are not drawn over it).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    g : CellGeometry
+        The geometry drawn (e.g. returned by :func:`draw_cell`).
+    view : View
+        The camera (:data:`TOP`, :data:`SIDE`, :data:`FRONT`, :data:`OBLIQUE` or any).
+    which : sequence of int or None, optional
+        Flagella whose :math:`\Theta_i` is drawn; ``None``: the second (none if N = 1).
+    numbers : bool, optional
+        Number the flagella ``1..N`` beyond their tips (default ``True``).
+    length : float, optional
+        Flagellum length drawn, cell radii (default 2.2).
+    radius : float, optional
+        Radius of the first arc (default 1.45).
+    step : float, optional
+        Radial step between arcs (default 0.3).
+    fontsize : float, optional
+        Font size of the label, points.
+
+    Returns
+    -------
+    None
+    """
     if which is None:
         which = [1] if g.N > 1 else []
     ex = np.array([1.0, 0.0, 0.0])
@@ -723,8 +1068,35 @@ def draw_motion(
     but at least ``min_fraction`` of it (so that a small but nonzero part stays
     visible); a float is the magnitude drawn ``motion_length`` long; ``"separate"`` draws
     both ``motion_length`` long.  A part below ``tol`` times the larger is treated as
-    absent and not drawn (e.g. the translation of a pure-rotation mode).  Returns the
-    two drawn lengths.
+    absent and not drawn (e.g. the translation of a pure-rotation mode).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    U, Omega : array_like, shape (3,)
+        Body velocity and angular velocity, body frame (the real part is drawn).
+    view : View
+        The camera (:data:`TOP`, :data:`SIDE`, :data:`FRONT`, :data:`OBLIQUE` or any).
+    scale : float or {"shared", "separate"}, optional
+        How the motion arrows are scaled (:func:`draw_motion`; default ``"shared"``).
+    motion_length : float, optional
+        Length of the longer motion arrow, cell radii (default 1.7).
+    min_fraction : float, optional
+        Shortest drawn fraction of ``motion_length`` for a nonzero part (default 0.35).
+    tol : float, optional
+        A part below ``tol`` times the larger is not drawn (default 1e-6).
+    reach : float, optional
+        Distance of the rotation ring along the axis (default 1.45).
+    ring : float, optional
+        Ring radius at the full drawn length (default 0.42).
+    texts : tuple of (str, str), optional
+        Labels of the two arrows.
+
+    Returns
+    -------
+    tuple of (float, float)
+        The drawn lengths of the translation and rotation arrows (0 when not drawn).
     """
     U = np.real(np.asarray(U, dtype=complex))
     Omega = np.real(np.asarray(Omega, dtype=complex))
@@ -770,16 +1142,58 @@ def draw_mode(
     tol: float = 1e-6,
     numbers: bool = False,
 ) -> ModeDrawing:
-    r"""A mode of the linearised problem: the pattern of hook angles ``q`` (length 2N,
-    ordered as eq:90c) and the rigid-body motion ``(U, Omega)`` it drives.
+    r"""A mode of the linearised problem: the pattern of hook angles ``q`` and the
+    rigid-body motion ``(U, Omega)`` it drives.
 
     The rest flagella are dashed grey, the displaced ones solid; the angles are scaled
     so the largest is ``amplitude`` (:func:`mode_angles`: the picture exaggerates the
-    infinitesimal mode).  An eigenvector's sign is arbitrary; with ``orient`` the
-    pattern and the motion are flipped together so that the largest Cartesian
-    component of the dominant motion (:math:`U` or :math:`\Omega R`) is positive, which
-    makes the picture independent of the eigen-solver.  ``U`` and ``Omega`` must be
-    the motion of the *given* ``q`` (e.g. :attr:`nflag.model.modes.Mode.U`).
+    infinitesimal mode).  A complex pattern and its motion are turned by one phase, so
+    that the largest entry of ``q`` is real.  An eigenvector's sign is arbitrary; with
+    ``orient`` the pattern and the motion are flipped together so that the largest
+    Cartesian component of the dominant motion (:math:`U` or :math:`\Omega R`) is
+    positive, which makes the picture independent of the eigen-solver.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    N : int
+        Number of flagella, :math:`N \ge 2`.
+    q : array_like, shape (2N,)
+        The pattern :math:`(\theta_1..\theta_N, \phi_1..\phi_N)`, ordered as eq. (29)
+        (label eq:90c); real or complex (e.g. :attr:`nflag.model.modes.Mode.vector`).
+    U, Omega : array_like, shape (3,)
+        The motion of the *given* ``q`` (e.g. :attr:`nflag.model.modes.Mode.U`), body
+        frame.
+    view : View, optional
+        The camera (default :data:`OBLIQUE`).
+    amplitude : float, optional
+        Largest drawn angle, radians (default 25 degrees).
+    orient : bool, optional
+        Fix the sign as above (default ``True``).
+    length : float, optional
+        Flagellum length, cell radii (default 2.2).
+    shape : {"rod", "helix"}, optional
+        Draw each flagellum as a straight rod (default) or a helix about its axis
+        (:func:`flagellum_points`).
+    colors : str or sequence of str or None, optional
+        One colour for every flagellum, or N colours; ``None``: the default blue.
+    scale : float or {"shared", "separate"}, optional
+        How the motion arrows are scaled (:func:`draw_motion`; default ``"shared"``).
+    motion_length : float, optional
+        Length of the longer motion arrow, cell radii (default 1.7).
+    min_fraction : float, optional
+        Shortest drawn fraction of ``motion_length`` for a nonzero part (default 0.35).
+    tol : float, optional
+        A part below ``tol`` times the larger is not drawn (default 1e-6).
+    numbers : bool, optional
+        Number the flagella (default ``False``).
+
+    Returns
+    -------
+    ModeDrawing
+        The displaced geometry, the drawn angles, the motion after orientation and the
+        two arrow lengths.
     """
     N = require_integer("N", N, 2)
     q = np.asarray(q)
@@ -823,6 +1237,22 @@ def figure(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float] | Non
     which means "from rcParams" (constrained, in the book's style).  A placeholder
     engine keeps it off.  Place the axes with ``fig.subplots_adjust`` or
     ``fig.add_axes``.
+
+    Parameters
+    ----------
+    nrows, ncols : int, optional
+        Grid of axes (default 1 x 1); if either is 0 no axes are made.
+    figsize : tuple of (float, float) or None, optional
+        Figure size in inches (``None``: from rcParams).
+    **kw
+        Passed to :meth:`matplotlib.figure.Figure.subplots`.
+
+    Returns
+    -------
+    fig : matplotlib.figure.Figure
+        The figure, with a placeholder layout engine.
+    axes : matplotlib.axes.Axes or numpy.ndarray or None
+        As :meth:`~matplotlib.figure.Figure.subplots` returns them (``None`` with no axes).
     """
     import matplotlib.pyplot as plt
     from matplotlib.layout_engine import PlaceHolderLayoutEngine
@@ -837,8 +1267,21 @@ def figure(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float] | Non
 def finish(
     ax: Any, *, margin: float = 0.15, limits: tuple[float, float, float, float] | None = None
 ) -> None:
-    """Equal aspect, no frame; limits are ``limits`` (x0, x1, y0, y1) or the drawn data
-    plus ``margin``."""
+    """Equal aspect, no frame; limits are ``limits`` or the drawn data plus ``margin``.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        The axes to draw on.
+    margin : float, optional
+        Added on each side of the autoscaled limits, data units (default 0.15).
+    limits : tuple of 4 float or None, optional
+        Explicit ``(x0, x1, y0, y1)``; ``None`` (default) autoscales.
+
+    Returns
+    -------
+    None
+    """
     ax.set_aspect("equal")
     ax.set_axis_off()
     if limits is not None:
