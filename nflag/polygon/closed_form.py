@@ -34,11 +34,11 @@ import numpy as np
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.polygon.affine import affine_onset
 from nflag.polygon.symmetry import (
-    _polygon_N,
-    _sums,
     as_arrays,
     drag_sums,
     eig2,
+    flagella_count,
+    polygon_sums,
     reduced_matrices,
 )
 from nflag.validation import (
@@ -119,7 +119,7 @@ def growth_rates(
     f = as_arrays(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
     omega0 = require_real("omega0", omega0)
-    require_broadcast(N=_polygon_N(N), kappa=kappa, omega0=omega0, **f)
+    require_broadcast(N=flagella_count(N), kappa=kappa, omega0=omega0, **f)
     with np.errstate(over="ignore", invalid="ignore"):
         out = _growth_rates(N, f, kappa, omega0, body)
     return require_finite_result("the growth rates", out, kappa=kappa, omega0=omega0)
@@ -127,8 +127,8 @@ def growth_rates(
 
 def _growth_rates(N, f, kappa, omega0, body):
     d = drag_sums(N, f, body)
-    Nf = _polygon_N(N)
-    _, S = _sums(Nf)  # in-plane on the y axis: sum of cos^2
+    Nf = flagella_count(N)
+    _, S = polygon_sums(Nf)  # in-plane on the y axis: sum of cos^2
     kT, kF, KT, KF = f["k_T"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     Delta_T = d["C_D2"] * kF - S * kT**2
@@ -205,7 +205,7 @@ def critical_rates(
     """
     f = as_arrays(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
-    require_broadcast(N=_polygon_N(N), kappa=kappa, **f)
+    require_broadcast(N=flagella_count(N), kappa=kappa, **f)
     if model not in ("paper", "exact"):
         raise ParameterError(f"model must be 'paper' or 'exact', got {model!r}")
     _nonzero(f, "K_T", f["K_T"], "without propulsion there is no critical rate")
@@ -216,8 +216,8 @@ def critical_rates(
                          "eq:153b (eq:81e2) divides by K_T (k_T + k_F)")
         with np.errstate(over="ignore", invalid="ignore"):
             d = drag_sums(N, f, body)
-            Nf = _polygon_N(N)
-            _, S = _sums(Nf)
+            Nf = flagella_count(N)
+            _, S = polygon_sums(Nf)
             kT, kf, KT = f["k_T"], f["k_T"] + f["k_F"], f["K_T"]
             rates = {
                 "omega0T": -kappa * d["C_D2"] / (S * KT * kT),
@@ -229,8 +229,8 @@ def critical_rates(
     # Entry by entry (2x2 algebra on arrays): the grid of Fig. 4 has 10^6 points, where
     # stacking 4x4 blocks and batched LAPACK calls cost 15x the paper's closed forms.
     d = drag_sums(N, f, body)
-    Nf = _polygon_N(N)
-    _, Sc = _sums(Nf)
+    Nf = flagella_count(N)
+    _, Sc = polygon_sums(Nf)
     kT, kD, kF, KT, KF = f["k_T"], f["k_D"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     # (M, L, G') of each axis block (symmetry._blocks): M the rigid-body rows' drag, L the
@@ -469,7 +469,7 @@ def unity_contour(L: Any, N: Any = 2) -> np.ndarray:
         :math:`c^*(L)`, broadcast over ``L`` and ``N`` (negative for :math:`L < 1/2`).
     """
     L = np.asarray(require_positive("L", L), dtype=float)
-    Nf = _polygon_N(N)
+    Nf = flagella_count(N)
     return 3.0 * (2.0 * L - 1.0) / (4.0 * L**2 * (L + 1.0)) * (2.0 / Nf)
 
 

@@ -70,12 +70,12 @@ from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.polygon.symmetry import (
     AXES,
     BRANCHES,
-    _polygon_N,
-    _sums,
     as_arrays,
     block_systems,
     drag_sums,
     eig2,
+    flagella_count,
+    polygon_sums,
 )
 from nflag.validation import (
     ParameterError,
@@ -109,8 +109,8 @@ def chirality_derivative(N: Any) -> dict[str, np.ndarray]:
     of the rigid-body columns.  Unknowns :math:`(U_j, \\Omega_j, \\dot{\\tilde\\theta}_j,
     \\dot{\\tilde\\phi}_j)`.  Shapes ``(..., 4, 4)`` for array ``N``.
     """
-    Nf = _polygon_N(N)
-    Ss, Sc = _sums(Nf)
+    Nf = flagella_count(N)
+    Ss, Sc = polygon_sums(Nf)
     one, zero = np.ones_like(Nf), np.zeros_like(Nf)
 
     def mat(rows):
@@ -156,7 +156,7 @@ def chiral_blocks(
     blocks = block_systems(N, f, kappa, omega0, body)
     if kt_couplings:
         return blocks
-    Ss, Sc = _sums(_polygon_N(N))
+    Ss, Sc = polygon_sums(flagella_count(N))
     out = {}
     for axis, (A, G) in blocks.items():
         A = A.copy()
@@ -332,7 +332,7 @@ def normal_block_first_order(
     f = _base(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
     omega0 = require_real("omega0", omega0)
-    require_broadcast(N=_polygon_N(N), kappa=kappa, omega0=omega0, **f)
+    require_broadcast(N=flagella_count(N), kappa=kappa, omega0=omega0, **f)
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         out = _normal_block_first_order(N, f, kappa, omega0, body)
     return require_finite_result("the normal-block first-order terms", out,
@@ -341,7 +341,7 @@ def normal_block_first_order(
 
 def _normal_block_first_order(N, f, kappa, omega0, body):
     d = drag_sums(N, f, body)
-    Nf = _polygon_N(N)
+    Nf = flagella_count(N)
     kT, kF, KT, KF = f["k_T"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     CD3, CR3 = d["C_D3"], d["C_R3"]

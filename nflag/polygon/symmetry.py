@@ -54,6 +54,7 @@ __all__ = [
     "block_systems",
     "drag_sums",
     "eig2",
+    "flagella_count",
     "labelled_spectrum",
     "polygon_modes",
     "polygon_sums",
@@ -92,29 +93,24 @@ def as_arrays(flagellum: FlagellumConstants | Mapping[str, Any]) -> dict[str, np
     return require_constants(flagellum)
 
 
-def polygon_sums(N: int) -> tuple[float, float]:
-    r""":math:`S_s = \sum_i\sin^2\Theta_i` and :math:`S_c = \sum_i\cos^2\Theta_i` (eq. (55), label eq:79a).
-
-    Both are :math:`N/2` for :math:`N \ge 3`; for :math:`N = 2`, :math:`(0, 2)`.
+def flagella_count(N: Any) -> np.ndarray:
+    """``N`` validated as a number of flagella and returned as a float array.
 
     Parameters
     ----------
-    N : int
-        Number of flagella, :math:`N \ge 2`.
+    N : int or array_like of int
+        Number of flagella, :math:`N \\ge 2` (an array for vectorised callers).
 
     Returns
     -------
-    tuple of (float, float)
-        :math:`(S_s, S_c)`.
+    ndarray
+        ``N`` as floats, ready to broadcast against the constants.
+
+    Raises
+    ------
+    ParameterError
+        If an entry is not an integer >= 2.
     """
-    N = require_integer("N", N, 2)
-    if N == 2:
-        return 0.0, 2.0
-    return N / 2.0, N / 2.0
-
-
-def _polygon_N(N: Any) -> np.ndarray:
-    """``N`` (an integer >= 2, or an array of them) as a float array."""
     if (isinstance(N, np.ndarray) and N.ndim > 0) or isinstance(N, list | tuple):
         N_arr = np.asarray(N)
         if N_arr.dtype.kind not in "iuf":
@@ -125,10 +121,23 @@ def _polygon_N(N: Any) -> np.ndarray:
     return np.asarray(require_integer("N", N, 2), dtype=float)
 
 
-def _sums(N: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    Ss = np.where(N == 2, 0.0, N / 2.0)
-    Sc = np.where(N == 2, 2.0, N / 2.0)
-    return Ss, Sc
+def polygon_sums(N: Any) -> tuple[np.ndarray, np.ndarray]:
+    r""":math:`S_s = \sum_i\sin^2\Theta_i` and :math:`S_c = \sum_i\cos^2\Theta_i` (eq. (55), label eq:79a).
+
+    Both are :math:`N/2` for :math:`N \ge 3`; for :math:`N = 2`, :math:`(0, 2)`.
+
+    Parameters
+    ----------
+    N : int or array_like of int
+        Number of flagella, :math:`N \ge 2`.
+
+    Returns
+    -------
+    tuple of (ndarray, ndarray)
+        :math:`(S_s, S_c)`, entry by entry.
+    """
+    Nf = flagella_count(N)
+    return np.where(Nf == 2, 0.0, Nf / 2.0), np.where(Nf == 2, 2.0, Nf / 2.0)
 
 
 def drag_sums(
@@ -162,9 +171,9 @@ def drag_sums(
     """
     f = as_arrays(flagellum)
     body = require_body(body)
-    Nf = _polygon_N(N)
+    Nf = flagella_count(N)
     require_broadcast(N=Nf, **f)
-    Ss, Sc = _sums(Nf)
+    Ss, Sc = polygon_sums(Nf)
     CD = np.broadcast_to(np.asarray(body.C_D, dtype=float), (3,))
     CR = np.broadcast_to(np.asarray(body.C_R, dtype=float), (3,))
     kk = f["k_C"] + 2 * f["k_T"] + f["k_F"]
@@ -227,7 +236,7 @@ def block_systems(
     f = as_arrays(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
     omega0 = require_real("omega0", omega0)
-    require_broadcast(N=_polygon_N(N), kappa=kappa, omega0=omega0, **f)
+    require_broadcast(N=flagella_count(N), kappa=kappa, omega0=omega0, **f)
     with np.errstate(over="ignore", invalid="ignore"):
         blocks = _blocks(N, f, kappa, omega0, body, couplings)
     require_finite_result("the block systems", [m for pair in blocks.values() for m in pair],
@@ -237,8 +246,8 @@ def block_systems(
 
 def _blocks(N, f, kappa, omega0, body, couplings):
     d = drag_sums(N, f, body)
-    Nf = _polygon_N(N)
-    Ss, Sc = _sums(Nf)
+    Nf = flagella_count(N)
+    Ss, Sc = polygon_sums(Nf)
     kT, kD, kF, KT, KF = f["k_T"], f["k_D"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     on = 1.0 if couplings else 0.0

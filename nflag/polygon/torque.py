@@ -81,7 +81,14 @@ from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.cell import Cell
 from nflag.polygon.affine import affine_onset
 from nflag.polygon.closed_form import critical_rates
-from nflag.polygon.symmetry import AXES, _polygon_N, _sums, as_arrays, block_systems, drag_sums
+from nflag.polygon.symmetry import (
+    AXES,
+    as_arrays,
+    block_systems,
+    drag_sums,
+    flagella_count,
+    polygon_sums,
+)
 from nflag.validation import (
     ParameterError,
     require_broadcast,
@@ -152,7 +159,7 @@ def torque_blocks(
     if not np.all(np.isfinite(omega0)):
         raise ParameterError(f"the spin rate omega0 = M0/|K_F| overflows for M0 = {M0!r}")
     blocks = block_systems(N, f, kappa, omega0, body)
-    Ss, Sc = _sums(_polygon_N(N))
+    Ss, Sc = polygon_sums(flagella_count(N))
     weights = {"x": Sc, "y": Ss, "z": 0.0 * Sc}
     out = {}
     for axis, (A, G) in blocks.items():
@@ -433,8 +440,8 @@ def model_i_critical_rates(
     if np.any(f["k_D"] != 0):
         raise ParameterError("model_i_critical_rates is the k_D = 0 closed form")
     rates = critical_rates(N, f, kappa, body, model="paper")
-    Nf = _polygon_N(N)
-    Ss, Sc = _sums(Nf)
+    Nf = flagella_count(N)
+    Ss, Sc = polygon_sums(Nf)
     d = drag_sums(N, f, body)
     kT, kf, KT, KF = f["k_T"], f["k_T"] + f["k_F"], f["K_T"], f["K_F"]
     kappa = np.asarray(kappa, dtype=float)
