@@ -22,7 +22,7 @@ The rules are REVTeX's (``aps``, ``pra``), as LaTeX applies them:
 
 :func:`numbering` parses a source; :func:`paper_numbering` reads the table stored in
 ``data/numbering.json`` (made by ``python -m nflag.paper.numbering SOURCE``), which
-:mod:`tests.test_numbering` checks against the source and, where TeX is installed,
+tests/paper/test_numbering.py checks against the source and, where TeX is installed,
 against the ``.aux`` file LaTeX writes.
 """
 

@@ -1085,7 +1085,7 @@ def _appendix_b() -> list[Entry]:
 
 
 #: The chapters that use each equation (the book's chapter ids), for the links of the
-#: Verification table; tests/test_ledger.py checks that each chapter mentions the label.
+#: Verification table; tests/paper/test_ledger.py checks that each chapter mentions the label.
 USED_IN: dict[str, tuple[str, ...]] = {
     "eq:90a0": ("02_model", "04_general_n", "80_beyond"),
     "eq:90a": ("02_model", "04_general_n", "05_chirality"),

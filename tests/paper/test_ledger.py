@@ -31,7 +31,7 @@ from nflag.paper.ledger.entries import USED_IN
 from nflag.paper.ledger.render import records
 from nflag.polygon.symmetry import block_systems
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 #: (verdict, method) of every entry, reviewed against the paper; change only with a reason.
 EXPECTED = {

@@ -12,7 +12,7 @@ from nflag.physical import species
 from nflag.physical.species import Datum, Species, model_inputs, predict
 from nflag.validation import ParameterError
 
-BIB = pybtex.database.parse_file(Path(__file__).resolve().parents[1] / "book" / "references.bib")
+BIB = pybtex.database.parse_file(Path(__file__).resolve().parents[2] / "book" / "references.bib")
 
 
 @pytest.mark.parametrize("sp", species.SPECIES, ids=lambda s: s.name)
@@ -85,7 +85,7 @@ def test_many_flagella_saturate_the_threshold():
 
 def test_every_bibliography_entry_is_cited_somewhere():
     """The References page lists the whole .bib (:all:), so every entry must be cited."""
-    root = Path(__file__).resolve().parents[1]
+    root = Path(__file__).resolve().parents[2]
     sources = [*root.glob("notebooks/*.md"), *root.glob("book/*.md"), root / "nflag" / "physical" / "species.py"]
     text = "\n".join(p.read_text() for p in sources)
     uncited = [k for k in BIB.entries if f"`{k}" not in text and f",{k}" not in text

@@ -12,7 +12,7 @@ import pytest
 
 from nflag.paper.numbering import equation_name, numbering, paper_numbering
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 # The paper's LaTeX lies beside the checkout (shared/ in development and in CI).
 SOURCES = sorted((ROOT.parent / "shared" / "paper").glob("*.txt"))
 needs_source = pytest.mark.skipif(not SOURCES, reason="the paper's source is not beside the "
