@@ -1046,41 +1046,62 @@ esac
 """
 
 
-@pytest.fixture
-def make_env(tmp_path):
-    """``make env`` in a copy of the Makefile with a fake uv; returns a runner."""
+def _fake_uv_env(tmp: Path) -> dict[str, str]:
+    env = {
+        **os.environ,
+        "PATH": f"{tmp / 'bin'}{os.pathsep}{os.environ['PATH']}",
+        "FAKE_UV_LOG": str(tmp / "uv.log"),
+    }
+    env.pop("MAKEFLAGS", None)
+    env.pop("MAKELEVEL", None)
+    return env
+
+
+def _make_env_in(tmp: Path) -> subprocess.Popen:
+    return subprocess.Popen(
+        ["make", "env", "ENV_IMPORTS=fakepkg"],
+        cwd=tmp / "proj",
+        env=_fake_uv_env(tmp),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+
+
+@pytest.fixture(scope="module")
+def _made_env(tmp_path_factory):
+    """A copy of the Makefile, a fake uv, and the .venv a first ``make env`` made with them."""
     if shutil.which("make") is None or shutil.which("flock") is None:
         pytest.skip("needs GNU make and flock(1)")
-    root = tmp_path / "proj"
+    tmp = tmp_path_factory.mktemp("make-env")
+    root = tmp / "proj"
     root.mkdir()
     shutil.copy2(ROOT / "Makefile", root / "Makefile")
     (root / "environment.lock").write_text("# pinned\n")
     (root / "pyproject.toml").write_text("[project]\nname = 'x'\n")
-    bin_dir = tmp_path / "bin"
-    bin_dir.mkdir()
-    (bin_dir / "uv").write_text(_FAKE_UV)
-    (bin_dir / "uv").chmod(0o755)
-    log = tmp_path / "uv.log"
-    env = {
-        **os.environ,
-        "PATH": f"{bin_dir}{os.pathsep}{os.environ['PATH']}",
-        "FAKE_UV_LOG": str(log),
-    }
-    env.pop("MAKEFLAGS", None)
-    env.pop("MAKELEVEL", None)
+    (tmp / "bin").mkdir()
+    (tmp / "bin" / "uv").write_text(_FAKE_UV)
+    (tmp / "bin" / "uv").chmod(0o755)
+    proc = _make_env_in(tmp)
+    out, _ = proc.communicate(timeout=120)
+    assert proc.returncode == 0 and (root / ".venv" / "bin" / "python").exists(), out
+    calls = (tmp / "uv.log").read_text().splitlines()
+    assert [c.split()[0:2] for c in calls][:2] == [["venv", "--quiet"], ["pip", "sync"]]
+    (tmp / "uv.log").unlink()
+    return tmp
+
+
+@pytest.fixture
+def make_env(tmp_path, _made_env):
+    """``make env`` in a copy of :func:`_made_env` (modification times kept); returns a runner."""
+    shutil.copytree(_made_env, tmp_path, symlinks=True, dirs_exist_ok=True)
+    root, log = tmp_path / "proj", tmp_path / "uv.log"
 
     def calls() -> list[str]:
         return log.read_text().splitlines() if log.exists() else []
 
     def start() -> subprocess.Popen:
-        return subprocess.Popen(
-            ["make", "env", "ENV_IMPORTS=fakepkg"],
-            cwd=root,
-            env=env,
-            stdout=subprocess.PIPE,
-            stderr=subprocess.STDOUT,
-            text=True,
-        )
+        return _make_env_in(tmp_path)
 
     def run() -> tuple[int, str, float]:
         t = time.perf_counter()
@@ -1089,10 +1110,6 @@ def make_env(tmp_path):
         return proc.returncode, out, time.perf_counter() - t
 
     run.root, run.calls, run.start, run.log = root, calls, start, log
-    code, out, _ = run()
-    assert code == 0 and (root / ".venv" / "bin" / "python").exists(), out
-    assert [c.split()[0:2] for c in calls()][:2] == [["venv", "--quiet"], ["pip", "sync"]]
-    log.unlink()
     return run
 
 
