@@ -38,7 +38,7 @@ class RotationDrive:
     ``rates[i]`` is :math:`\tilde\omega_t^{(i)}` of Section 2B: the angular velocity
     about the flagellum's own axis.  The axial torque needed to keep it is whatever the
     balance requires; only the bending part of the flagellum torque balance is imposed
-    (eq:21a).  Positive rates with ``K_T < 0`` push (pushers, Section 3).
+    (eq. (11) (label eq:21a)).  Positive rates with ``K_T < 0`` push (pushers, Section 3).
     """
 
     rates: np.ndarray
@@ -57,7 +57,7 @@ class TorqueDrive:
     ``model="axis"`` is model (i), :math:`M_{motor} = M_0 e^{(i)}` along the current
     flagellum axis; ``model="normal"`` is model (ii), :math:`M_{motor} = M_0 n^{(i)}`
     along the body normal at the attachment point.  The full three-component torque
-    balance of each flagellum is imposed (eq:T01) and the spin rate is solved for.
+    balance of each flagellum is imposed (eq. (94) (label eq:T01)) and the spin rate is solved for.
     """
 
     torques: np.ndarray
