@@ -1,10 +1,10 @@
 r"""Rotations, cross-product matrices and the flagellum frames of the regular polygon.
 
 Conventions.  A flagellum frame is a rotation matrix :math:`R_i` whose columns are
-:math:`e_x^{(i)}, e_y^{(i)}, e_z^{(i)} = e^{(i)}` written in the body frame (eq:50a);
+:math:`e_x^{(i)}, e_y^{(i)}, e_z^{(i)} = e^{(i)}` written in the body frame (eq. (15) (label eq:50a));
 a tensor :math:`K^{(0)}` of the flagellum frame reads :math:`R_i K^{(0)} R_i^T` in the
 body frame.  ``skew(v) @ w == cross(v, w)``, so the paper's
-:math:`\mathsf{A}_i = -[x^{(i)} + \xi^{(i)}]_\times` (eq:m05).
+:math:`\mathsf{A}_i = -[x^{(i)} + \xi^{(i)}]_\times` (eq. (5) (label eq:m05)).
 
 The regular polygon (Section 2C): flagellum :math:`i` sits at
 :math:`\Theta_i = 2\pi(i-1)/N` in the :math:`x`-:math:`y` plane.  The perturbed frame is
@@ -14,7 +14,7 @@ The regular polygon (Section 2C): flagellum :math:`i` sits at
 
 i.e. :math:`\theta_i` turns the flagellum in the plane about :math:`e_x^{(i)} = e_z` and
 :math:`\phi_i` tilts it out of the plane about its own :math:`e_y^{(i)}`.  This is the
-composition whose first-order expansion is the one the paper prints in eq:90a0; the
+composition whose first-order expansion is the one the paper prints in eq. (26) (label eq:90a0); the
 composition printed on its first line, :math:`R(\phi_i; e_y)\cdot R(\Theta_i+\theta_i; e_x)\cdot B`,
 does not have that expansion (see :func:`printed_polygon_frames` and the errata).
 """
