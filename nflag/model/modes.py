@@ -2,14 +2,14 @@ r"""Eigenmodes of the linearised problem and the rigid-body motion each one carr
 
 An eigenvector :math:`v` of :math:`J` is a pattern of hook angles; the linearised balance
 maps it to a body velocity :math:`(U, \Omega) = [\mathcal{A}^{-1}\mathsf{B}v]_{1..6}`
-(eq:90c).  A mode is classified by that motion:
+(eq. (29) (label eq:90c)).  A mode is classified by that motion:
 
 * ``"none"``: no force or torque (the :math:`2N-6` modes at :math:`\kappa/k_F`, Theorem 4.1);
 * ``"rotation"``: pure rotation (:math:`U = 0`), e.g. the :math:`A_R, A_{R3}` modes;
 * ``"translation"``: pure translation (:math:`\Omega = 0`);
 * ``"translation+rotation"``: both (the :math:`A_T` modes with :math:`K_F \ne 0`, and
   every rigid-body mode once :math:`k_D \ne 0`, Section 5, or once the :math:`K_T`
-  couplings :math:`C_{C1}, C_{C2}` of Eq:ch03a are kept).
+  couplings :math:`C_{C1}, C_{C2}` of eq. (80) (label Eq:ch03a) are kept).
 
 Magnitudes alone do not say which of the paper's branches a mode belongs to (the
 :math:`A_T` mode of an *E. coli*-like helix rotates more than it translates), so for the
