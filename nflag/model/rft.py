@@ -1,14 +1,14 @@
 r"""Resistive-force theory for one rigid filament of arbitrary centreline.
 
 A segment of a filament with unit tangent :math:`t` moving with velocity :math:`u`
-feels the force (eq:m01)
+feels the force (eq. (1) (label eq:m01))
 
 .. math:: dF = \left[C_t\, t t + C_n (1 - t t)\right]\cdot u\, ds,
 
 with negative drag coefficients :math:`C_t, C_n`.  Writing the position along the
-filament relative to its base as :math:`\xi(s)` (eq:m03) and
-:math:`\tilde A = -[\xi]_\times` (eq:m05, so that :math:`\tilde A\cdot\omega = \omega\times\xi`),
-the flagellum-frame tensors of eq:m04, eq:10 and eq:20 are
+filament relative to its base as :math:`\xi(s)` (eq. (3) (label eq:m03)) and
+:math:`\tilde A = -[\xi]_\times` (eq. (5) (label eq:m05), so that :math:`\tilde A\cdot\omega = \omega\times\xi`),
+the flagellum-frame tensors of eq. (4) (label eq:m04), eq. (7) (label eq:10) and eq. (9) (label eq:20) are
 
 .. math::
 
@@ -19,7 +19,7 @@ the flagellum-frame tensors of eq:m04, eq:10 and eq:20 are
 They are computed here by composite Gauss-Legendre quadrature along the centreline.
 A helix is not axisymmetric; following Section 2B the tensors are averaged over the
 rotation phase about the flagellum axis (:func:`rotation_average`), which yields the
-form of eq:90a1 and so the seven constants of :class:`~nflag.constants.FlagellumConstants`.
+form of eq. (25) (label eq:90a1) and so the seven constants of :class:`~nflag.constants.FlagellumConstants`.
 
 Units: lengths in cell radii, viscosity :math:`\mu = 1`.
 """
@@ -71,7 +71,7 @@ class DragCoefficients:
 
     @property
     def gamma(self) -> float:
-        r"""Drag anisotropy :math:`\gamma = C_t / C_n` (eq:82a)."""
+        r"""Drag anisotropy :math:`\gamma = C_t / C_n` (eq. (51) (label eq:82a))."""
         return self.C_t / self.C_n
 
     @property
