@@ -2,7 +2,7 @@ r"""The Discussion's dimensional estimate: critical frequencies of a real cell, 
 assume, how sensitive they are, and the time scales they imply.
 
 The Discussion (search "Using typical parameter values for") turns the critical rates of
-eq:153a and eq:153b into frequencies :math:`\nu_0 = \omega_0/2\pi` for *E. coli*
+eq. (74) (label eq:153a) and eq. (75) (label eq:153b) into frequencies :math:`\nu_0 = \omega_0/2\pi` for *E. coli*
 (:math:`R = 1\,\mu m`, :math:`L = 10\,\mu m`, :math:`N = 4`, :math:`\mu = 10^{-3}`
 Pa s, :math:`\kappa = 5\times10^{-21}` N m, :math:`|K_T| = 7.0\times10^{-16}` N s,
 :math:`c' = 0.13`) and prints 0.36, 0.29, 1.33 and 1.34 Hz.  The parameter sets are the
@@ -14,7 +14,7 @@ presets of :mod:`nflag.physical.presets`; this module adds
 * :func:`growth_rate` and :func:`counter_rotation`: the growth rate of the most unstable
   mode at the motor's rate, and the body's counter-rotation, for the time-scale argument
   of Section 2B;
-* :func:`ordering`: the drag ratio and the ordering eq:153c for any body, e.g. the
+* :func:`ordering`: the drag ratio and the ordering eq. (76) (label eq:153c) for any body, e.g. the
   prolate spheroid of :mod:`nflag.physical.spheroid`.
 
 Nondimensional units are those of :mod:`nflag.physical.units` with a time unit of 1 s, so rates
