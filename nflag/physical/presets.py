@@ -26,9 +26,9 @@ Presets
     RFT of Section 3A with :math:`C_n' = -4\pi\mu c'`, :math:`c' = 0.13`:
     :math:`k_C = C_n'L`, :math:`k_T = C_n'L^2/2`, :math:`k_F = C_n'L^3/3`.  The printed
     frequencies :math:`\nu_{0T} \approx 0.36`, :math:`\nu_{0T3} \approx 0.29`,
-    :math:`\nu_{0R} \approx 1.33`, :math:`\nu_{0R3} \approx 1.34` Hz (eq:153a, eq:153b)
+    :math:`\nu_{0R} \approx 1.33`, :math:`\nu_{0R3} \approx 1.34` Hz (eq. (74) (label eq:153a), eq. (75) (label eq:153b))
     are reproduced only with no axial drag, :math:`K_C = 0`, which the paper does not
-    state: :math:`K_C` enters :math:`C_{D1} = C_D + (N/2)(K_C + k_C)` (eq:96b), and
+    state: :math:`K_C` enters :math:`C_{D1} = C_D + (N/2)(K_C + k_C)` (eq. (53) (label eq:96b)), and
     :math:`K_C = \gamma k_C` with :math:`\gamma = 0.7` gives :math:`\nu_{0T} = 0.52` Hz.
 ``ecoli-complete``
     The same cell with the physics the estimate leaves out: :math:`K_C = \gamma C_n' L`
@@ -46,7 +46,7 @@ resistance, hence :math:`K_C < 0`.  ``ecoli-paper`` stores the paper's idealisat
 :math:`K_C = 0` in its SI values unchanged; :meth:`Preset.nondimensional` passes the
 engine :math:`K_C = -\epsilon|k_C|` with :data:`K_C_REGULARISATION` :math:`\epsilon =
 10^{-12}` and says so in :attr:`Nondimensional.regularised`.  :math:`K_C` enters the
-regular-polygon problem only through :math:`C_{D1}, C_{D2}` (eq:96b) next to the body's
+regular-polygon problem only through :math:`C_{D1}, C_{D2}` (eq. (53)) next to the body's
 :math:`C_D`, so every critical rate and eigenvalue moves by a relative amount below
 :math:`\epsilon (N/2)|k_C|/|C_{D1}| < \epsilon`.
 """
@@ -174,7 +174,7 @@ class Preset:
     """A named, sourced set of dimensional parameters (module docstring).
 
     ``values`` must contain ``R``, ``mu``, ``kappa``, ``C_D``, ``C_R`` and the seven
-    constants of eq:90a1; other entries document how those were obtained.
+    constants of eq. (25) (label eq:90a1); other entries document how those were obtained.
     ``printed`` holds the frequencies the paper prints for this parameter set, if any.
     """
 
@@ -385,7 +385,7 @@ def _stokes(v: Mapping[str, float], symbol: str) -> float:
 
 
 def _rod(v: Mapping[str, float], symbol: str) -> float:
-    """Rod-like RFT of Section 3A with the helix-averaged prefactor c' (eq:82b)."""
+    """Rod-like RFT of Section 3A with the helix-averaged prefactor c' (eq. (52) (label eq:82b))."""
     C_n = -4.0 * math.pi * v["mu"] * v["c_prime"]
     L = v["L"]
     return {"C_n": C_n, "k_C": C_n * L, "k_T": C_n * L**2 / 2.0,
@@ -402,7 +402,7 @@ def _line(v: Mapping[str, float]):
 
 
 def _paper_filament_drag(v: Mapping[str, float]) -> DragCoefficients:
-    r"""Filament coefficients whose helix-averaged normal drag is the paper's c' (eq:82b).
+    r"""Filament coefficients whose helix-averaged normal drag is the paper's c' (eq. (52) (label eq:82b)).
 
     :math:`C_n = C_n'/[1 - \tfrac12(1-\gamma)\sin^2\Psi]`, :math:`C_t = \gamma C_n`, in
     nondimensional units (:math:`\mu = 1`).
