@@ -18,7 +18,7 @@ value without a source is ``"not found"``.
 
 :func:`model_inputs` turns a :class:`Species` into the inputs of the model, filling
 every missing value with the *E. coli* one and saying so, and :func:`predict` gives the
-critical frequencies (eq:153a, eq:153b) for a spherical body of the equivalent radius
+critical frequencies (eq. (74) (label eq:153a), eq. (75) (label eq:153b)) for a spherical body of the equivalent radius
 (:func:`nflag.physical.spheroid.equivalent_sphere_radius`, mobility rule) or for the prolate
 spheroid with the cell's length and width (:meth:`nflag.physical.spheroid.Spheroid.from_rod`),
 flagella in its equatorial plane.  The flagellum constants, propulsion included, come
