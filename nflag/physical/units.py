@@ -10,7 +10,7 @@ A quantity of SI dimension :math:`M^m L^l T^t` is measured in the unit
 .. math:: [q] = \mu^{m}\,R^{\,l+m}\,T^{\,t+m},
 
 the only product of :math:`\mu` (dimension :math:`M L^{-1} T^{-1}`), :math:`R` and
-:math:`T` with that dimension.  This gives the scales of the brief and of eq:90a1:
+:math:`T` with that dimension.  This gives the scales of the brief and of eq. (25) (label eq:90a1):
 
 =====================================  ==================  =========================
 quantity                               SI unit             nondimensionalised by
