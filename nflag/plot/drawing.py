@@ -14,9 +14,9 @@ Body frame as in the paper: the flagella lie in the :math:`x`-:math:`y` plane at
 :math:`\Theta_i = 2\pi(i-1)/N`; :math:`\theta_i` turns flagellum :math:`i` in that plane
 (about :math:`e_x^{(i)} = e_z`), :math:`\phi_i` tilts it out of the plane (about its own
 :math:`e_y^{(i)}`), so that at first order its axis is
-:math:`e^{(i)} \simeq e_r(\Theta_i) + \theta_i e_\Theta + \phi_i e_z` (eq:90a0).
+:math:`e^{(i)} \simeq e_r(\Theta_i) + \theta_i e_\Theta + \phi_i e_z` (eq. (26) (label eq:90a0)).
 An angle pattern is a vector ``q`` of length :math:`2N` ordered
-:math:`(\theta_1..\theta_N, \phi_1..\phi_N)`, as in eq:90c and
+:math:`(\theta_1..\theta_N, \phi_1..\phi_N)`, as in eq. (29) (label eq:90c) and
 :func:`nflag.model.linear.jacobian`, so an eigenvector of the Jacobian can be drawn as it is.
 Lengths are in cell radii (:math:`R = 1`).
 
