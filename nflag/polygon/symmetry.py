@@ -1,6 +1,6 @@
 r"""Symmetry-adapted variables and the O(N) spectrum of the regular polygon (Sections 3-5).
 
-With the combinations of eq:150a and eq:150b,
+With the combinations of eq. (64) (label eq:150a) and eq. (65) (label eq:150b),
 
 .. math:: \tilde\theta_1 = \sum_i \theta_i\sin\Theta_i,\;
           \tilde\theta_2 = \sum_i \theta_i\cos\Theta_i,\;
@@ -15,10 +15,10 @@ exactly into three :math:`4\times4` systems, one per body axis :math:`j`,
 plus :math:`2N-6` combinations orthogonal to :math:`1, \cos\Theta_i, \sin\Theta_i` that
 exert no force or torque and relax at :math:`\kappa/k_F` (Theorems 4.1 and 5.1).  The
 blocks below are derived from the first-principles balance of :mod:`nflag.model.balance`
-(not from eq:75): they keep the translation-rotation couplings
-:math:`C_{C1}, C_{C2}, C_{C3}` of Eq:ch03a, which contain :math:`K_T` and which eq:75 drops,
+(not from eq. (31) (label eq:75)): they keep the translation-rotation couplings
+:math:`C_{C1}, C_{C2}, C_{C3}` of eq. (80) (label Eq:ch03a), which contain :math:`K_T` and which eq. (31) drops,
 and the chiral constant :math:`k_D`.  With :math:`C_{Cj} = k_D = 0` the x and z blocks
-reduce to the paper's pairs eq:151a-eq:151b and eq:152a-eq:152b.  For ``N = 2`` the x
+reduce to the paper's pairs eqs. (66)-(67) (labels eq:151a-eq:151b) and eqs. (70)-(71) (labels eq:152a-eq:152b).  For ``N = 2`` the x
 combinations vanish identically and four eigenvalues remain (Section 3).
 
 All functions broadcast over arrays of parameters.
@@ -94,12 +94,12 @@ def as_arrays(flagellum: FlagellumConstants | Mapping[str, Any]) -> dict[str, np
 
 
 def flagella_count(N: Any) -> np.ndarray:
-    """``N`` validated as a number of flagella and returned as a float array.
+    r"""``N`` validated as a number of flagella and returned as a float array.
 
     Parameters
     ----------
     N : int or array_like of int
-        Number of flagella, :math:`N \\ge 2` (an array for vectorised callers).
+        Number of flagella, :math:`N \ge 2` (an array for vectorised callers).
 
     Returns
     -------
