@@ -3,7 +3,7 @@ r"""Peritrichous cells: flagella at random points of the sphere, of unequal leng
 The paper's equilibrium needs the regular polygon (Section 2C) and identical flagella;
 its Discussion leaves "non-symmetric flagellar configurations, or non-identical
 flagella" to further work.  Such a cell has in general no equilibrium at rest: with the
-hooks unbent the propulsive forces :math:`\omega_0 K_T^{(i)} e^{(i)}` (eq:43a) do not
+hooks unbent the propulsive forces :math:`\omega_0 K_T^{(i)} e^{(i)}` (eq. (23) (label eq:43a)) do not
 cancel, so it starts moving at once.  What it does next is found by integrating the
 nonlinear model (:mod:`nflag.model.dynamics`) from the unbent state and polishing the end of
 the run into a steady state (:func:`nflag.model.dynamics.steady_state`): flagella at rest
