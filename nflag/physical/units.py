@@ -18,8 +18,8 @@ quantity                               SI unit             nondimensionalised by
 :math:`C_D, k_C, K_C`                  N s / m             :math:`\mu R`
 :math:`k_T, K_T, k_D`                  N s                 :math:`\mu R^2`
 :math:`C_R, k_F, K_F`                  N m s               :math:`\mu R^3`
-:math:`\kappa`, motor torque M0       N m                 :math:`\mu R^3 / T`
-:math:`\omega_0`, growth rates        rad / s             :math:`1 / T`
+:math:`\kappa`, motor torque M0        N m                 :math:`\mu R^3 / T`
+:math:`\omega_0`, growth rates         rad / s             :math:`1 / T`
 :math:`C_n, C_t` (drag per length)     Pa s                :math:`\mu`
 lengths :math:`L`, pitch, radii        m                   :math:`R`
 =====================================  ==================  =========================
