@@ -95,7 +95,7 @@ class Population:
                           self.gamma)
 
     def reference_rate(self, N: int) -> float:
-        r""":math:`\sigma_{ref}`: the largest |real part| of the regular ``N``-gon's spectrum.
+        r""":math:`\sigma_{ref}`: the largest absolute real part of the regular ``N``-gon's spectrum.
 
         Parameters
         ----------
