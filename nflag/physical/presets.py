@@ -127,6 +127,7 @@ class Value:
     unit : str
         SI unit (``"1"`` if dimensionless); checked against the quantity's dimension.
     status : {"measured", "estimate", "derived", "assumption"}
+        Provenance of the value.
     source : str
         Citation, or the formula it is derived by.
     """
