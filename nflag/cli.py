@@ -49,7 +49,7 @@ from nflag.model.balance import solve
 from nflag.model.cell import Cell
 from nflag.physical import presets
 from nflag.physical.units import Scales, frequency_from_rate, rate_from_frequency, to_nondimensional
-from nflag.polygon import closed_form, onset, symmetry
+from nflag.polygon import closed_form, onset, rods, symmetry
 from nflag.validation import ParameterError, require_positive
 
 __all__ = ["build_parser", "main"]
@@ -482,7 +482,7 @@ def _cmd_ratio(args: argparse.Namespace) -> Result:
                 f"{name} = {value:g} is outside [{lo:g}, {hi:g}]: the rod constants k_C = "
                 "C_n L, k_T = C_n L^2/2, k_F = C_n L^3/3 (C_n = -4 pi c) would underflow or "
                 f"overflow a float; allowed range {lo:g} <= {name} <= {hi:g}")
-    r = float(np.asarray(closed_form.ratio_r(args.c, args.L, args.N)))
+    r = float(np.asarray(rods.ratio_r(args.c, args.L, args.N)))
     if not math.isfinite(r):
         raise ParameterError(f"r is not finite for c = {args.c!r}, L = {args.L!r}")
     payload = {

@@ -44,7 +44,7 @@ import numpy as np
 from nflag.model import linear
 from nflag.model.cell import Cell
 from nflag.physical import presets
-from nflag.polygon import closed_form, symmetry
+from nflag.polygon import closed_form, rods, symmetry
 
 SPEEDUP_GOAL = 100.0
 SPEEDUP_AT = 512
@@ -136,10 +136,10 @@ def grid_row() -> dict[str, Any]:
     L = np.logspace(-1, 2, GRID_SIZE)[None, :]
 
     def paper() -> dict[str, np.ndarray]:
-        return closed_form.critical_rates(4, closed_form.rod_arrays(c, L), 1.0)
+        return closed_form.critical_rates(4, rods.rod_arrays(c, L), 1.0)
 
     def exact() -> dict[str, np.ndarray]:
-        return closed_form.critical_rates(4, closed_form.rod_arrays(c, L), 1.0, model="exact")
+        return closed_form.critical_rates(4, rods.rod_arrays(c, L), 1.0, model="exact")
 
     t_paper, rates = best_time(paper, budget_s=3.0, max_repeats=5)
     t_exact, exact_rates = best_time(exact, budget_s=3.0, max_repeats=5)

@@ -21,7 +21,7 @@ from nflag.model.cell import Cell
 from nflag.model.frames import polygon_frames, rotation, skew
 from nflag.paper import polygon_blocks
 from nflag.paper import two_flagella as two
-from nflag.polygon import closed_form, perturbation, symmetry, torque
+from nflag.polygon import closed_form, perturbation, rods, symmetry, torque
 from nflag.validation import ParameterError
 
 #: A valid flagellum with propulsion, chirality off and axial rotational drag.
@@ -171,7 +171,7 @@ CASES = [
     case("N-bool", symmetry.block_systems, {**POLY, "N": True}, "N", "integer >= 2"),
     case("N-array", closed_form.critical_rates,
          dict(N=np.array([2, 3.5]), flagellum=F, kappa=1.0), "N", "integers >= 2"),
-    case("N-window", closed_form.rotation_window, dict(c=0.1, N=2.5), "N", "integer >= 2"),
+    case("N-window", rods.rotation_window, dict(c=0.1, N=2.5), "N", "integer >= 2"),
     case("N-torque", torque.torque_spectrum, dict(N=0, flagellum=F, kappa=1.0, M0=1.0),
          "N", "integer >= 2"),
     # --- shapes: the parameter, the shape expected and the one received ---
@@ -328,7 +328,7 @@ def test_mapping_and_dataclass_give_identical_results():
 def test_grids_of_valid_constants_pass_entrywise_checks():
     L = np.linspace(0.5, 5.0, 50)[:, None]
     c = np.linspace(0.1, 0.6, 40)[None, :]
-    rates = closed_form.critical_rates(2, closed_form.rod_arrays(c, L), 1.0)
+    rates = closed_form.critical_rates(2, rods.rod_arrays(c, L), 1.0)
     assert rates["omega0T"].shape == (50, 40)
     assert np.all(np.isfinite(rates["omega0T"]))
 

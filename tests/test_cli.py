@@ -19,7 +19,7 @@ import pytest
 
 from nflag.cli import main
 from nflag.physical import presets
-from nflag.polygon import closed_form, symmetry
+from nflag.polygon import closed_form, rods, symmetry
 
 ROOT = Path(__file__).resolve().parents[1]
 COMMANDS = ("eigen", "critical", "ratio", "presets")
@@ -239,7 +239,7 @@ def test_critical_pullers_have_no_positive_threshold() -> None:
 
 def test_ratio() -> None:
     out = nflag_json("ratio", "--c", "0.13", "--L", "10")
-    assert out["r"] == pytest.approx(float(closed_form.ratio_r(0.13, 10.0, 2)), rel=1e-14)
+    assert out["r"] == pytest.approx(float(rods.ratio_r(0.13, 10.0, 2)), rel=1e-14)
     assert out["N"] == 2 and out["first_unstable"] == "translation"
     # Short flagella: r -> C_D / C_R = 3/4 (Section 3A).
     assert nflag_json("ratio", "--c", "0.13", "--L", "1e-4")["r"] == pytest.approx(0.75, rel=1e-3)

@@ -1,4 +1,4 @@
-"""The cell with two flagella (Section 3): the four 2x2 blocks, the reduced system and Fig. 4.
+"""The cell with two flagella (Section 3): the four 2x2 blocks and the reduced system.
 
 With :math:`N = 2` the flagella sit at :math:`\\Theta = 0, \\pi` and the paper combines
 the angles into :math:`\\theta_\\pm = \\theta_1 \\pm \\theta_2`,
@@ -42,15 +42,12 @@ This module extracts the blocks from the first-principles system of
 :func:`nflag.model.linear.linear_system` (:func:`first_principles_blocks`), types the printed
 ones (:func:`printed_blocks`), gives the modes of each block with the rigid-body motion
 they drive (:func:`block_modes`), the critical rates as the zero crossings of the full
-Jacobian (:func:`jacobian_critical_rates`), and the geometry of Fig. 4 in the
-:math:`(d, L)` plane (:func:`prefactor_from_radius`, :func:`unity_contour_radius`,
-:func:`radius_window`).  The :math:`(c, L)` plane is :func:`nflag.polygon.closed_form.ratio_r`
-and :func:`nflag.polygon.closed_form.unity_contour`.
+Jacobian (:func:`jacobian_critical_rates`).  Fig. 4 (the ratio r of rod-like flagella
+in the :math:`(c, L)` and :math:`(d, L)` planes) is :mod:`nflag.polygon.rods`.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Literal
@@ -61,14 +58,12 @@ from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.cell import Cell
 from nflag.model.linear import LinearSystem, linear_system
 from nflag.paper.variables import pm_names, pm_transform
-from nflag.polygon.closed_form import unity_contour
 from nflag.validation import (
     ParameterError,
     require_body,
     require_cell,
     require_finite_result,
     require_flagellum,
-    require_integer,
     require_positive,
     require_real,
     require_real_scalar,
@@ -84,10 +79,7 @@ __all__ = [
     "growth_rates_printed",
     "jacobian_critical_rates",
     "pm_jacobian",
-    "prefactor_from_radius",
     "printed_blocks",
-    "radius_window",
-    "unity_contour_radius",
 ]
 
 #: :math:`q' = P q`: rows :math:`\theta_+, \phi_+, \phi_-, \theta_-` (the order of eq:81d)
@@ -339,75 +331,3 @@ def jacobian_critical_rates(make_cell: Callable[[float], Cell]) -> np.ndarray:
     # into a pair with a tiny imaginary part, so "real" is judged at 1e-6 relative.
     real = finite[np.abs(finite.imag) <= 1e-6 * np.maximum(np.abs(finite.real), 1e-300)].real
     return np.sort(real)
-
-
-def prefactor_from_radius(L: Any, d: Any) -> np.ndarray:
-    """The RFT prefactor of a slender rod, :math:`c = [\\ln(2L/d) + 1/2]^{-1}` (Section 3A).
-
-    :math:`L` and :math:`d` in cell radii; requires :math:`\\ln(2L/d) + 1/2 > 0`.
-    """
-    L = np.asarray(require_positive("L", L), dtype=float)
-    d = np.asarray(require_positive("d", d), dtype=float)
-    denom = np.log(2.0 * L / d) + 0.5
-    if np.any(denom <= 0):
-        raise ParameterError("ln(2L/d) + 1/2 must be > 0: the flagellum is not slender")
-    return 1.0 / denom
-
-
-def unity_contour_radius(L: Any, N: Any = 2) -> np.ndarray:
-    r"""The :math:`r = 1` contour of Fig. 4(b) in closed form, :math:`d^*(L)`.
-
-    With :math:`c = [\ln(2L/d) + 1/2]^{-1}` the condition :math:`c < c^*(L)` of
-    :func:`nflag.polygon.closed_form.unity_contour` (rotation first) reads
-    :math:`\ln(2L/d) > 1/c^* - 1/2`, i.e.
-
-    .. math:: d < d^*(L) = 2L\,\exp\!\left(\tfrac12 - \frac{1}{c^*(L)}\right)
-              \quad (L > 1/2),
-
-    and :math:`d^* = 0` for :math:`L \le 1/2` (translation always first).
-    """
-    L = np.asarray(require_positive("L", L), dtype=float)
-    cstar = unity_contour(L, N)
-    with np.errstate(divide="ignore", over="ignore"):
-        safe = np.where(cstar > 0, cstar, 1.0)
-        out = np.where(cstar > 0, 2.0 * L * np.exp(0.5 - 1.0 / safe), 0.0)
-    return out
-
-
-def radius_window(d: float, N: int = 2) -> tuple[float, float] | None:
-    """The interval of :math:`L` in which rotation goes unstable first at flagellar
-    radius ``d`` (the roots of :math:`d^*(L) = d`, bracketing the maximum of
-    :math:`d^*`), or ``None`` if ``d`` exceeds that maximum."""
-    d = require_positive("d", require_real_scalar("d", d))
-    N = require_integer("N", N, 2)
-
-    def log_ratio(x: float) -> float:
-        # ln(d*(x)/d) = ln(2x/d) + 1/2 - 1/c*(x), finite for every x > 1/2.
-        return math.log(2.0 * x / d) + 0.5 - 1.0 / float(unity_contour(x, N))
-
-    # d*(L) rises from 0 at L = 1/2 to one maximum and then decays like L exp(-2L^2/3):
-    # golden-section search for the maximum, then Brent's method on each side.
-    a, b = 0.5 + 1e-9, 10.0
-    g = (math.sqrt(5.0) - 1.0) / 2.0
-    for _ in range(200):
-        x1, x2 = b - g * (b - a), a + g * (b - a)
-        if log_ratio(x1) < log_ratio(x2):
-            a = x1
-        else:
-            b = x2
-    L_peak = 0.5 * (a + b)
-    if log_ratio(L_peak) <= 0:
-        return None
-
-    from scipy.optimize import brentq  # imported here: scipy.optimize costs ~0.3 s
-
-    def root(lo: float, hi: float) -> float:
-        # Brent's method to round-off (log_ratio changes sign once on [lo, hi]).
-        return brentq(log_ratio, lo, hi, xtol=1e-300, rtol=4 * np.finfo(float).eps, maxiter=500)
-
-    hi_L = 2.0 * L_peak
-    while log_ratio(hi_L) > 0:
-        hi_L *= 2.0
-    left, right = root(0.5 + 1e-9, L_peak), root(L_peak, hi_L)
-    return float(left), float(right)
-

@@ -7,14 +7,18 @@ r"""The analytic route: the regular N-polygon by its symmetry, in O(N).
 ``closed_form``
     the growth rates and critical rates in closed form (eq. (151c)-(153b), N = 2:
     eq. (81d2a)-(81e2)), the ratio r of Fig. 4 and its unity contour;
+``affine``
+    where a 2x2 block affine in its drive (rotation rate or motor torque) first loses
+    stability, real or oscillatory;
 ``onset``
     the first loss of stability for :math:`\omega_0 > 0`, real or oscillatory;
 ``perturbation``
     the chirality :math:`k_D` to first order (Section 5);
 ``torque``
     the torque-driven cell of Appendix B;
-``mode_selection``
-    which branch goes unstable first over parameter planes.
+``rods``
+    rod-like flagella (Section 3A): the ratio r of Fig. 4, its r = 1 contours in the
+    prefactor and the filament radius, and how N moves them (Section 4D).
 
 Nothing here uses the first-principles balance, except where a docstring says a dense
 check is made; the two routes are compared in :mod:`nflag.paper`.
@@ -22,5 +26,5 @@ check is made; the two routes are compared in :mod:`nflag.paper`.
 
 from nflag._lazy import submodules
 
-__all__ = ["closed_form", "mode_selection", "onset", "perturbation", "symmetry", "torque"]
+__all__ = ["affine", "closed_form", "onset", "perturbation", "rods", "symmetry", "torque"]
 __getattr__, __dir__ = submodules(__name__, __all__)

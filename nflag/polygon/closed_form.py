@@ -45,24 +45,17 @@ from nflag.validation import (
     ParameterError,
     require_broadcast,
     require_finite_result,
-    require_integer,
     require_nonzero,
     require_positive,
     require_real,
-    require_real_scalar,
 )
 
 __all__ = [
     "RATE_NAMES",
-    "UNITY_CONTOUR_PEAK",
     "critical_rates",
     "growth_rates",
     "most_unstable",
     "onset_rates",
-    "ratio_r",
-    "rod_arrays",
-    "rotation_window",
-    "unity_contour",
 ]
 
 #: The four critical rates, in the order of eq:153a, eq:153b.
@@ -372,142 +365,3 @@ def most_unstable(rates: Mapping[str, Any]) -> np.ndarray:
     first = np.argmin(magnitude, axis=0)
     none = np.all(np.isinf(magnitude), axis=0)
     return names[np.where(none, len(RATE_NAMES), first)]
-
-
-def rod_arrays(c: Any, L: Any, K_T: Any = -1.0, gamma: Any = 0.5) -> dict[str, np.ndarray]:
-    r"""Constants of a rod-like active flagellum on a grid (Section 3A).
-
-    :math:`C_n = -4\pi c`, :math:`k_C = C_n L`, :math:`K_C = \gamma C_n L`,
-    :math:`k_T = C_n L^2/2`, :math:`k_F = C_n L^3/3`, :math:`k_D = K_F = 0`; ``K_T`` is the
-    prescribed propulsion (it cancels in the ratio r).
-
-    Parameters
-    ----------
-    c : float or array_like
-        Normal drag prefactor :math:`c > 0` (so :math:`C_n = -4\pi c`, nondimensional).
-    L : float or array_like
-        Flagellum length :math:`L > 0` in units of the body radius.
-    K_T : float or array_like, optional
-        Propulsive coupling :math:`K_T` (real; default -1).
-    gamma : float or array_like, optional
-        Drag anisotropy :math:`\gamma = C_t/C_n > 0` (default 1/2, slender rod).
-
-    Returns
-    -------
-    dict of str to numpy.ndarray
-        The seven constants ``k_C, K_C, k_T, K_T, k_D, k_F, K_F`` broadcast over ``c``
-        and ``L``, accepted as the ``flagellum`` of :func:`critical_rates`.
-    """
-    c = np.asarray(require_positive("c", c), dtype=float)
-    L = np.asarray(require_positive("L", L), dtype=float)
-    Cn = -4.0 * np.pi * c
-    gamma = np.asarray(require_positive("gamma", gamma), dtype=float)
-    return {
-        "k_C": Cn * L, "K_C": gamma * Cn * L, "k_T": 0.5 * Cn * L**2,
-        "K_T": require_real("K_T", K_T) + 0.0 * L, "k_D": 0.0 * L,
-        "k_F": Cn * L**3 / 3.0, "K_F": 0.0 * L,
-    }
-
-
-def ratio_r(c: Any, L: Any, N: Any = 2, body: BodyDrag | None = None) -> np.ndarray:
-    r""":math:`r = \omega_{0T}/\omega_{0R}` for rod-like flagella (Section 3A, Fig. 4).
-
-    For N = 2 this is eq. (49) (label eq:81e1) over eq. (50) (eq:81e2),
-    :math:`r = |C_D + 2k_C|\,|k_T + k_F| / (|C_R + 2k_C + 4k_T + 2k_F|\,|k_T|)`.  For
-    N >= 3 it is the ratio of the lowest translation and rotation thresholds,
-    :math:`\omega_{0T3}/\omega_{0R}` (eq. (76), eq:153c), i.e. the N = 2 ratio with
-    :math:`c \mapsto (N/2)c` (Section 4D).  r < 1: translation goes unstable first.
-
-    Parameters
-    ----------
-    c : float or array_like
-        Normal drag prefactor :math:`c > 0` (:func:`rod_arrays`).
-    L : float or array_like
-        Flagellum length :math:`L > 0` in units of the body radius.
-    N : int or array_like of int, optional
-        Number of flagella, :math:`N \ge 2` (default 2).
-    body : BodyDrag or None, optional
-        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
-        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
-
-    Returns
-    -------
-    numpy.ndarray
-        The ratio :math:`\omega_{0T3}/\omega_{0R}` of the ``model="paper"`` rates
-        (:math:`\kappa = 1`, which cancels), broadcast over ``c``, ``L`` and ``N``.
-    """
-    rates = critical_rates(N, rod_arrays(c, L), 1.0, body, model="paper")
-    return np.asarray(rates["omega0T3"] / rates["omega0R"])
-
-
-def unity_contour(L: Any, N: Any = 2) -> np.ndarray:
-    r"""The contour :math:`r = 1` of Fig. 4(a) in closed form, :math:`c^*(L)`.
-
-    For rod-like flagella with the sphere's :math:`C_D = -6\pi`, :math:`C_R = -8\pi`,
-    writing :math:`a = 4\pi c` the ratio of :func:`ratio_r` (N = 2) is
-
-    .. math:: r = \frac{(6\pi + 2aL)(1 + 2L/3)}{8\pi + 2aL + 2aL^2 + \tfrac23 aL^3},
-
-    and :math:`r = 1` is linear in :math:`a`:
-
-    .. math:: c^*(L) = \frac{3(2L - 1)}{4L^2(L + 1)}\,\frac{2}{N},
-
-    the factor :math:`2/N` from :math:`c \mapsto (N/2)c` (Section 4D).  Rotation goes
-    unstable first (r > 1) exactly when :math:`c < c^*(L)`; for :math:`L \le 1/2`
-    translation always wins.
-
-    Parameters
-    ----------
-    L : float or array_like
-        Flagellum length :math:`L > 0` in units of the body radius.
-    N : int or array_like of int, optional
-        Number of flagella, :math:`N \ge 2` (default 2).
-
-    Returns
-    -------
-    numpy.ndarray
-        :math:`c^*(L)`, broadcast over ``L`` and ``N`` (negative for :math:`L < 1/2`).
-    """
-    L = np.asarray(require_positive("L", L), dtype=float)
-    Nf = flagella_count(N)
-    return 3.0 * (2.0 * L - 1.0) / (4.0 * L**2 * (L + 1.0)) * (2.0 / Nf)
-
-
-#: Maximum of :func:`unity_contour` for N = 2: at :math:`L^* = (1+\sqrt{33})/8`, where
-#: :math:`d c^*/dL = 0 \Leftrightarrow 4L^2 - L - 2 = 0`.  Above :math:`c^*(L^*)`
-#: translation is always the first instability (the paper's "c ≈ 0.4").
-UNITY_CONTOUR_PEAK = {
-    "L": (1.0 + np.sqrt(33.0)) / 8.0,
-    "c": float(3.0 * (2.0 * (1.0 + np.sqrt(33.0)) / 8.0 - 1.0)
-               / (4.0 * ((1.0 + np.sqrt(33.0)) / 8.0) ** 2 * ((1.0 + np.sqrt(33.0)) / 8.0 + 1.0))),
-}
-
-
-def rotation_window(c: float, N: int = 2) -> tuple[float, float] | None:
-    r"""The interval of :math:`L` in which rotation goes unstable first (r > 1).
-
-    The roots of :math:`c^*(L) = c`, i.e. of :math:`4c' L^3 + 4c' L^2 - 6L + 3 = 0` with
-    :math:`c' = (N/2)c`, that bracket :math:`L^*` (:data:`UNITY_CONTOUR_PEAK`).
-
-    Parameters
-    ----------
-    c : float
-        Normal drag prefactor :math:`c > 0` (a real scalar).
-    N : int, optional
-        Number of flagella, :math:`N \ge 2` (default 2).
-
-    Returns
-    -------
-    tuple of (float, float) or None
-        The smallest and largest real roots above :math:`L = 1/2` (lengths in units of
-        the body radius); ``None`` when :math:`c' \ge c^*(L^*)` (no window: translation
-        always wins).
-    """
-    c = require_positive("c", require_real_scalar("c", c))
-    c_eff = c * float(require_integer("N", N, 2)) / 2.0
-    if c_eff >= UNITY_CONTOUR_PEAK["c"]:
-        return None
-    roots = np.roots([4.0 * c_eff, 4.0 * c_eff, -6.0, 3.0])
-    real = np.sort(roots[np.abs(roots.imag) < 1e-9].real)
-    inside = real[real > 0.5]
-    return float(inside[0]), float(inside[-1])

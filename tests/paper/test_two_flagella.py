@@ -23,13 +23,17 @@ from nflag.paper.two_flagella import (
     first_principles_blocks,
     growth_rates_printed,
     jacobian_critical_rates,
-    prefactor_from_radius,
     printed_blocks,
-    radius_window,
-    unity_contour_radius,
 )
 from nflag.physical import presets
-from nflag.polygon.closed_form import UNITY_CONTOUR_PEAK, critical_rates, growth_rates, ratio_r
+from nflag.polygon.closed_form import critical_rates, growth_rates
+from nflag.polygon.rods import (
+    UNITY_CONTOUR_PEAK,
+    radius_window,
+    ratio_r,
+    slender_rod_prefactor,
+    unity_contour_radius,
+)
 from nflag.validation import ParameterError
 from tests.strategies import helices, kappas
 
@@ -183,9 +187,9 @@ def test_unity_contour_over_radius_and_length():
     """Fig. 4(b): r = 1 on d*(L) = 2L exp(1/2 - 1/c*(L)); rotation first below it."""
     L = np.linspace(0.6, 6.0, 60)
     d = unity_contour_radius(L)
-    np.testing.assert_allclose(ratio_r(prefactor_from_radius(L, d), L), 1.0, rtol=1e-12)
-    assert np.all(ratio_r(prefactor_from_radius(L, 0.9 * d), L) > 1)
-    assert np.all(ratio_r(prefactor_from_radius(L, 1.1 * d), L) < 1)
+    np.testing.assert_allclose(ratio_r(slender_rod_prefactor(L, d), L), 1.0, rtol=1e-12)
+    assert np.all(ratio_r(slender_rod_prefactor(L, 0.9 * d), L) > 1)
+    assert np.all(ratio_r(slender_rod_prefactor(L, 1.1 * d), L) < 1)
     assert np.all(unity_contour_radius(np.array([0.1, 0.5])) == 0)
 
 
@@ -193,10 +197,10 @@ def test_radius_window_and_the_ecoli_cell():
     """At the E. coli radius d = 0.02 rotation is first only for L of order 1 (the paper:
     'if L ~ 1'), and at the E. coli length L = 10 translation is first."""
     lo, hi = radius_window(0.02)
-    np.testing.assert_allclose(ratio_r(prefactor_from_radius(np.array([lo, hi]), 0.02),
+    np.testing.assert_allclose(ratio_r(slender_rod_prefactor(np.array([lo, hi]), 0.02),
                                        np.array([lo, hi])), 1.0, rtol=1e-10)
     assert 0.5 < lo < 1.0 < hi < 3.0
-    assert ratio_r(prefactor_from_radius(10.0, 0.02), 10.0) < 1
+    assert ratio_r(slender_rod_prefactor(10.0, 0.02), 10.0) < 1
     # "a robust range of flagellar radius": at L = 1 rotation is first up to d ~ 0.2.
     assert unity_contour_radius(1.0) == pytest.approx(2 * math.exp(0.5 - 8 / 3))
     assert radius_window(0.5) is None
@@ -205,7 +209,7 @@ def test_radius_window_and_the_ecoli_cell():
 def test_paper_values_of_section_3a():
     """c ~ 0.13 for d ~ 0.02, L ~ 10; c' ~ 0.13 for gamma ~ 0.7, Psi ~ 30 deg (eq:82b);
     the critical c ~ 0.4 (the contour's peak)."""
-    c = float(prefactor_from_radius(10.0, 0.02))
+    c = float(slender_rod_prefactor(10.0, 0.02))
     assert round(c, 2) == pytest.approx(0.13, abs=0.011)  # 0.135: the paper's "c ~ 0.13"
     Cn_prime = effective_normal_coefficient(-4 * math.pi * c, 0.7, math.radians(30.0))
     c_prime = -Cn_prime / (4 * math.pi)

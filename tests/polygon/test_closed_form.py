@@ -16,9 +16,8 @@ from nflag.polygon.closed_form import (
     growth_rates,
     most_unstable,
     onset_rates,
-    ratio_r,
-    rod_arrays,
 )
+from nflag.polygon.rods import ratio_r, rod_arrays
 from nflag.polygon.symmetry import eig2, reduced_matrices
 from nflag.validation import ParameterError
 from tests.strategies import helices, kappas
@@ -210,7 +209,7 @@ def test_bad_inputs():
 
 def test_unity_contour_is_r_equal_one():
     """Closed form of the r = 1 contour of Fig. 4(a): c*(L) = 3(2L-1) / (4 L^2 (L+1)) (2/N)."""
-    from nflag.polygon.closed_form import UNITY_CONTOUR_PEAK, rotation_window, unity_contour
+    from nflag.polygon.rods import UNITY_CONTOUR_PEAK, rotation_window, unity_contour
 
     L = np.linspace(0.55, 30.0, 200)
     for N in (2, 3, 6):

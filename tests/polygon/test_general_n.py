@@ -31,16 +31,13 @@ from nflag.paper.polygon_blocks import (
     verified_pairs,
 )
 from nflag.physical import presets
-from nflag.polygon.closed_form import (
+from nflag.polygon.closed_form import critical_rates, onset_rates
+from nflag.polygon.rods import (
     UNITY_CONTOUR_PEAK,
-    critical_rates,
-    onset_rates,
     ratio_r,
-    rotation_window,
-)
-from nflag.polygon.mode_selection import (
     rotation_bound,
     rotation_bound_fixed_radius,
+    rotation_window,
     slender_rod_prefactor,
     window_closing_N,
 )
