@@ -18,7 +18,6 @@ from nflag.physical.estimate import (
 from nflag.physical.species import E_COLI
 from nflag.physical.spheroid import Spheroid, body_drag
 
-
 __all__ = ["ERRATA", "ecoli_spheroid_body"]
 
 

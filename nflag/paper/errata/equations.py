@@ -22,7 +22,6 @@ from nflag.paper.ledger import symbolic as S
 from nflag.paper.ledger.entries import all_entries
 from nflag.polygon.closed_form import critical_rates
 
-
 __all__ = ["ERRATA"]
 
 
