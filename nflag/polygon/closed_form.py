@@ -202,23 +202,34 @@ def critical_rates(
     if model not in ("paper", "exact"):
         raise ParameterError(f"model must be 'paper' or 'exact', got {model!r}")
     _nonzero(f, "K_T", f["K_T"], "without propulsion there is no critical rate")
-    if model == "paper":
-        # eq:153a divides by K_T k_T, eq:153b by K_T (k_T + k_F).
-        _nonzero(f, "k_T", f["k_T"], "eq:153a (eq:81e1) divides by K_T k_T")
-        _nonzero(f, "k_T + k_F", f["k_T"] + f["k_F"],
-                         "eq:153b (eq:81e2) divides by K_T (k_T + k_F)")
-        with np.errstate(over="ignore", invalid="ignore"):
-            d = drag_sums(N, f, body)
-            Nf = flagella_count(N)
-            _, S = polygon_sums(Nf)
-            kT, kf, KT = f["k_T"], f["k_T"] + f["k_F"], f["K_T"]
-            rates = {
-                "omega0T": -kappa * d["C_D2"] / (S * KT * kT),
-                "omega0T3": -kappa * d["C_D3"] / (Nf * KT * kT),
-                "omega0R": -kappa * d["C_R3"] / (Nf * KT * kf),
-                "omega0R3": -kappa * d["C_R2"] / (S * KT * kf),
-            }
-        return require_finite_result("the critical rates", rates, kappa=kappa)
+    rates = (_paper_rates if model == "paper" else _exact_rates)(N, f, kappa, body)
+    return require_finite_result("the critical rates", rates, kappa=kappa)
+
+
+def _paper_rates(N: Any, f: Mapping[str, np.ndarray], kappa: np.ndarray,
+                 body: BodyDrag | None) -> dict[str, np.ndarray]:
+    """eq. (74)-(75) (labels eq:153a, eq:153b), signed."""
+    # eq:153a divides by K_T k_T, eq:153b by K_T (k_T + k_F).
+    _nonzero(f, "k_T", f["k_T"], "eq:153a (eq:81e1) divides by K_T k_T")
+    _nonzero(f, "k_T + k_F", f["k_T"] + f["k_F"],
+             "eq:153b (eq:81e2) divides by K_T (k_T + k_F)")
+    with np.errstate(over="ignore", invalid="ignore"):
+        d = drag_sums(N, f, body)
+        Nf = flagella_count(N)
+        _, S = polygon_sums(Nf)
+        kT, kf, KT = f["k_T"], f["k_T"] + f["k_F"], f["K_T"]
+        return {
+            "omega0T": -kappa * d["C_D2"] / (S * KT * kT),
+            "omega0T3": -kappa * d["C_D3"] / (Nf * KT * kT),
+            "omega0R": -kappa * d["C_R3"] / (Nf * KT * kf),
+            "omega0R3": -kappa * d["C_R2"] / (S * KT * kf),
+        }
+
+
+def _exact_rates(N: Any, f: Mapping[str, np.ndarray], kappa: np.ndarray,
+                 body: BodyDrag | None) -> dict[str, np.ndarray]:
+    """The zero crossings of the first-principles blocks: eigenvalues of
+    :math:`\\kappa\\,G'^{-1} M L^{-1}` (module docstring)."""
     # Entry by entry (2x2 algebra on arrays): the grid of Fig. 4 has 10^6 points, where
     # stacking 4x4 blocks and batched LAPACK calls cost 15x the paper's closed forms.
     d = drag_sums(N, f, body)
@@ -251,8 +262,7 @@ def critical_rates(
             K = np.stack(np.broadcast_arrays(*(scale * p for p in P)), axis=-1)
             first, second = eig2(K.reshape(*K.shape[:-1], 2, 2))
         out[names[0]], out[names[1]] = first, second
-    return require_finite_result("the critical rates", {name: out[name] for name in RATE_NAMES},
-                                 kappa=kappa)
+    return {name: out[name] for name in RATE_NAMES}
 
 
 Pair = tuple[Any, Any, Any, Any]
