@@ -1123,6 +1123,26 @@ class ModeDrawing:
     lengths: tuple[float, float]
 
 
+def _real_oriented(q, U, Omega, orient: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A mode's pattern and motion made real (one phase for both: they are one linear
+    image) and, with ``orient``, signed so that the largest motion component is positive."""
+    q = np.asarray(q)
+    U = np.asarray(U)
+    Omega = np.asarray(Omega)
+    if np.iscomplexobj(q) or np.iscomplexobj(U) or np.iscomplexobj(Omega):
+        qc = q.astype(complex)
+        phase = np.exp(-1j * np.angle(qc[np.argmax(np.abs(qc))]))
+        q, U, Omega = (np.real(x * phase) for x in (qc, U.astype(complex), Omega.astype(complex)))
+    q, U, Omega = (np.asarray(x, dtype=float) for x in (q, U, Omega))
+    if orient:
+        motion = U if np.linalg.norm(U) >= np.linalg.norm(Omega) else Omega
+        if np.linalg.norm(motion) > 0:
+            k = int(np.argmax(np.abs(motion)))
+            if motion[k] < 0:
+                q, U, Omega = -q, -U, -Omega
+    return q, U, Omega
+
+
 def draw_mode(
     ax: Any,
     N: int,
@@ -1196,21 +1216,7 @@ def draw_mode(
         two arrow lengths.
     """
     N = require_integer("N", N, 2)
-    q = np.asarray(q)
-    U = np.asarray(U)
-    Omega = np.asarray(Omega)
-    if np.iscomplexobj(q) or np.iscomplexobj(U) or np.iscomplexobj(Omega):
-        # Same phase for the pattern and its motion (they are one linear image).
-        qc = q.astype(complex)
-        phase = np.exp(-1j * np.angle(qc[np.argmax(np.abs(qc))]))
-        q, U, Omega = (np.real(x * phase) for x in (qc, U.astype(complex), Omega.astype(complex)))
-    q, U, Omega = (np.asarray(x, dtype=float) for x in (q, U, Omega))
-    if orient:
-        motion = U if np.linalg.norm(U) >= np.linalg.norm(Omega) else Omega
-        if np.linalg.norm(motion) > 0:
-            k = int(np.argmax(np.abs(motion)))
-            if motion[k] < 0:
-                q, U, Omega = -q, -U, -Omega
+    q, U, Omega = _real_oriented(q, U, Omega, orient)
     theta, phi = mode_angles(q, N, amplitude)
     draw_body(ax, view)
     rest = polygon_geometry(N)
