@@ -751,70 +751,85 @@ def _theorems() -> list[Entry]:
     return out
 
 
+#: (axis block, sub-block of the branch) of each critical rate of Section IV D.
+_CRITICAL_WHERE = {"omega0T": ("x", [0, 2]), "omega0R3": ("x", [1, 3]),
+                   "omega0T3": ("z", [0, 3]), "omega0R": ("z", [1, 2])}
+
+
+
+def _gx(a: bool) -> S.Block:
+    return general("x", couplings=not a)
+
+
+def _gz() -> S.Block:
+    return general("z")
+
+
+def _gjx(a: bool) -> S.ODE:
+    return general_ode("x", couplings=not a)
+
+
+def _gjz() -> S.ODE:
+    return general_ode("z")
+
+
+def _general_ctx(a: bool = False) -> dict:
+    return {**P.general_coefficients(),
+            named("Delta_T"): det(_gx(True).sub([0, 2])),
+            named("Delta_R3"): det(_gx(True).sub([1, 3])),
+            named("Delta_T3"): det(_gz().sub([0, 3])), named("Delta_R"): det(_gz().sub([1, 2]))}
+
+
+
+def _general_critical(name: str) -> Callable[[bool], Claim]:
+    def build(a: bool) -> Claim:
+        axis, sub = _CRITICAL_WHERE[name]
+        rates153 = P.eq153()
+        block = _gx(a) if axis == "x" else _gz()
+        w = rates153[name].xreplace(P.general_coefficients()).doit()
+        branch = sp.numer(sp.together(own_rate(block.sub(sub))))
+        return Claim(f"\\omega_0 = {sp.latex(rates153[name])}: \\text{{a static state exists "
+                     "and the branch's growth rate vanishes}",
+                     zero=(S.static_determinant(block).subs(omega0, w),
+                           sp.expand(branch.subs(omega0, w))),
+                     display=r"\det\left[M_{:,(U,\Omega)}\,\middle|\,-G\right] = 0"
+                             r"\ \text{(the axis block has a static state) and the "
+                             r"numerator of the branch's growth rate} = 0")
+    return build
+
+
+def _general_c153(a: bool) -> Claim | None:
+    if not a:
+        return None  # the in-plane rates have no closed form with the couplings
+    wT = critical_rate(own_rate(_gx(True).sub([0, 2])))
+    wR3 = critical_rate(own_rate(_gx(True).sub([1, 3])))
+    wT3, wR = critical_rate(own_rate(_gz().sub([0, 3]))), critical_rate(own_rate(_gz().sub([1, 2])))
+    return Claim(r"\omega_{0T3} < \omega_{0T},\ \omega_{0R} < \omega_{0R3}",
+                 positive=(wT - wT3, wR3 - wR))
+
+
+def _general_scaling(a: bool) -> Claim:
+    J2 = two_ode()
+    sub = {k_C: N / 2 * k_C, k_T: N / 2 * k_T, k_F: N / 2 * k_F}
+    wT2, wR2 = critical_rate(J2.matrix[1, 1]), critical_rate(J2.matrix[0, 0])
+    wT3, wR = critical_rate(own_rate(_gz().sub([0, 3]))), critical_rate(own_rate(_gz().sub([1, 2])))
+    return Claim(r"\omega_{0T3},\ \omega_{0R} \text{ are eq:81e1, eq:81e2 with } "
+                 r"k_{C,T,F} \mapsto (N/2)k_{C,T,F}",
+                 zero=(wT3 - wT2.subs(sub, simultaneous=True),
+                       wR - wR2.subs(sub, simultaneous=True)))
+
+
+def _general_positivity(a: bool) -> Claim:
+    return Claim(r"\Delta_T > 0,\ \Delta_{R3} > 0",
+                 positive=(det(_gx(True).sub([0, 2])), det(_gx(True).sub([1, 3]))))
+
+
 def _general_n() -> list[Entry]:
     gc = _ctx(P.general_coefficients)
-
-    def x(a: bool) -> S.Block:
-        return general("x", couplings=not a)
-
-    def z() -> S.Block:
-        return general("z")
-
-    def jx(a: bool) -> S.ODE:
-        return general_ode("x", couplings=not a)
-
-    def jz() -> S.ODE:
-        return general_ode("z")
-
-    def ctx(a: bool = False) -> dict:
-        return {**P.general_coefficients(),
-                named("Delta_T"): det(x(True).sub([0, 2])),
-                named("Delta_R3"): det(x(True).sub([1, 3])),
-                named("Delta_T3"): det(z().sub([0, 3])), named("Delta_R"): det(z().sub([1, 2]))}
-
     rates = P.in_plane_rates(N / 2)
-    rates153 = P.eq153()
-    # (axis block, sub-block of the branch) of each critical rate
-    where = {"omega0T": ("x", [0, 2]), "omega0R3": ("x", [1, 3]),
-             "omega0T3": ("z", [0, 3]), "omega0R": ("z", [1, 2])}
-
-    def critical(name: str) -> Callable[[bool], Claim]:
-        def build(a: bool) -> Claim:
-            axis, sub = where[name]
-            block = x(a) if axis == "x" else z()
-            w = rates153[name].xreplace(P.general_coefficients()).doit()
-            branch = sp.numer(sp.together(own_rate(block.sub(sub))))
-            return Claim(f"\\omega_0 = {sp.latex(rates153[name])}: \\text{{a static state exists "
-                         "and the branch's growth rate vanishes}",
-                         zero=(S.static_determinant(block).subs(omega0, w),
-                               sp.expand(branch.subs(omega0, w))),
-                         display=r"\det\left[M_{:,(U,\Omega)}\,\middle|\,-G\right] = 0"
-                                 r"\ \text{(the axis block has a static state) and the "
-                                 r"numerator of the branch's growth rate} = 0")
-        return build
-
-    def c153(a: bool) -> Claim | None:
-        if not a:
-            return None  # the in-plane rates have no closed form with the couplings
-        wT = critical_rate(own_rate(x(True).sub([0, 2])))
-        wR3 = critical_rate(own_rate(x(True).sub([1, 3])))
-        wT3, wR = critical_rate(own_rate(z().sub([0, 3]))), critical_rate(own_rate(z().sub([1, 2])))
-        return Claim(r"\omega_{0T3} < \omega_{0T},\ \omega_{0R} < \omega_{0R3}",
-                     positive=(wT - wT3, wR3 - wR))
-
-    def scaling(a: bool) -> Claim:
-        J2 = two_ode()
-        sub = {k_C: N / 2 * k_C, k_T: N / 2 * k_T, k_F: N / 2 * k_F}
-        wT2, wR2 = critical_rate(J2.matrix[1, 1]), critical_rate(J2.matrix[0, 0])
-        wT3, wR = critical_rate(own_rate(z().sub([0, 3]))), critical_rate(own_rate(z().sub([1, 2])))
-        return Claim(r"\omega_{0T3},\ \omega_{0R} \text{ are eq:81e1, eq:81e2 with } "
-                     r"k_{C,T,F} \mapsto (N/2)k_{C,T,F}",
-                     zero=(wT3 - wT2.subs(sub, simultaneous=True),
-                           wR - wR2.subs(sub, simultaneous=True)))
-
-    def positivity(a: bool) -> Claim:
-        return Claim(r"\Delta_T > 0,\ \Delta_{R3} > 0",
-                     positive=(det(x(True).sub([0, 2])), det(x(True).sub([1, 3]))))
+    x, z, jx, jz, ctx = _gx, _gz, _gjx, _gjz, _general_ctx
+    critical, c153, scaling = _general_critical, _general_c153, _general_scaling
+    positivity = _general_positivity
 
     approx = {"approximation": "no-couplings", "errata": ("eq75-drops-KT-couplings",)}
     return [
@@ -952,15 +967,62 @@ def _appendix_a() -> list[Entry]:
     return out
 
 
+def _torque_blocks(a: bool) -> dict[str, S.Block]:
+    """The N = 2 blocks of the torque drive about the body normal (model (ii)); ``a``:
+    the paper's approximation k_D = 0."""
+    return two_blocks("normal", chirality=not a)
+
+
+def _appendix_b_t14(a: bool) -> Claim | None:
+    """eq:T14 as a claim: the torque-driven onset lies between the two rotation-given
+    thresholds (needs the k_D = 0 reduction)."""
+    if not a:
+        return None  # the 2x2 reduction behind eq:T14 needs k_D = 0
+    J = torque_ode(True).matrix
+    b = _torque_blocks(True)
+    defs = P.two_flagella_definitions()
+    DR, DD = det(b["Omega_z"]), det(b["U_z"])
+    CpD, CpR = defs[named("C'_D")], defs[named("C'_R")]
+    kf = k_T + k_F
+    proof_form = ((2 * ab(K_T * kf) * omega0 - ab(CpR) * kappa)
+                  * (2 * ab(K_T * k_T) * omega0 - ab(CpD) * kappa)
+                  + omega0**2 * ab(CpD) * K_F**2 * (ab(CpR) - 2 * ab(kf)))
+    return Claim(r"\min\{\omega_{0T},\omega_{0R}\} \le \omega_0^* \le "
+                 r"\max\{\omega_{0T},\omega_{0R}\}",
+                 zero=(sp.cancel(J.det() * DR * DD).subs(M0, -K_F * omega0)
+                       - proof_form.doit(),),
+                 positive=((ab(CpR) - 2 * ab(kf)).doit(), DR, DD),
+                 display=r"\begin{gathered}\Delta_R\Delta_D\det J = (2|K_T(k_T+k_F)|\omega_0"
+                         r" - |C_R'|\kappa)(2|K_Tk_T|\omega_0 - |C_D'|\kappa) \\"
+                         r" + \omega_0^2|C_D'|K_F^2(|C_R'| - 2|k_T+k_F|), \\"
+                         r" |C_R'| - 2|k_T+k_F| = -(C_R + 2k_C + 2k_T) > 0,\quad"
+                         r" \Delta_R, \Delta_D > 0\end{gathered}")
+
+def _appendix_b_signs(printed_signs: bool) -> Callable[[bool], Claim]:
+    """The signs of A_T, A_RT, A_R, A_TR for M_0 < 0: as printed, or as derived."""
+    def build(a: bool) -> Claim:
+        J = torque_ode(a).matrix
+        A_R, A_RT, A_TR, A_T = J[0, 0], J[0, 1], J[1, 0], J[1, 1]
+        if printed_signs:
+            return Claim(r"A_T,\ A_{RT},\ A_R < 0,\ A_{TR} > 0 \text{ for } M_0 < 0",
+                         positive=(-A_T, -A_RT, -A_R, A_TR),
+                         display=r"-A_T,\ -A_{RT},\ -A_R,\ A_{TR} > 0 \text{ for the "
+                                 r"derived } J \text{ of eq:T11b, } M_0 < 0")
+        return Claim(r"A_T,\ A_R,\ A_{TR} < 0,\ A_{RT} > 0;\ \det J > 0,\ "
+                     r"\operatorname{tr}J < 0 \text{ for } M_0 < 0",
+                     positive=(-A_T, A_RT, -A_R, -A_TR, J.det(), -(A_R + A_T)),
+                     display=r"-A_T,\ A_{RT},\ -A_R,\ -A_{TR},\ \det J,\ "
+                             r"-\operatorname{tr}J > 0 \text{ for the derived } J, M_0 < 0")
+    return build
+
+
 def _appendix_b() -> list[Entry]:
     rot, axis, normal = lin("rotation"), lin("axis"), lin("normal")
     wM = {omega0: -M0 / K_F}  # eq:T09, the equilibrium spin of a torque drive
     defs = P.two_flagella_definitions()
     tp, pp = _pm("theta", "+"), _pm("phi", "+")
 
-    def blocks(a: bool) -> dict[str, S.Block]:
-        return two_blocks("normal", chirality=not a)
-
+    blocks = _torque_blocks
     ode_ii = torque_ode
 
     def t11_ctx(a: bool) -> dict:
@@ -971,44 +1033,6 @@ def _appendix_b() -> list[Entry]:
     def dets(a: bool) -> dict:
         b = blocks(True)
         return {**defs, named("Delta_D"): det(b["U_z"]), named("Delta_R"): det(b["Omega_z"])}
-
-    def t14(a: bool) -> Claim | None:
-        if not a:
-            return None  # the 2x2 reduction behind eq:T14 needs k_D = 0
-        J = ode_ii(True).matrix
-        b = blocks(True)
-        DR, DD = det(b["Omega_z"]), det(b["U_z"])
-        CpD, CpR = defs[named("C'_D")], defs[named("C'_R")]
-        kf = k_T + k_F
-        proof_form = ((2 * ab(K_T * kf) * omega0 - ab(CpR) * kappa)
-                      * (2 * ab(K_T * k_T) * omega0 - ab(CpD) * kappa)
-                      + omega0**2 * ab(CpD) * K_F**2 * (ab(CpR) - 2 * ab(kf)))
-        return Claim(r"\min\{\omega_{0T},\omega_{0R}\} \le \omega_0^* \le "
-                     r"\max\{\omega_{0T},\omega_{0R}\}",
-                     zero=(sp.cancel(J.det() * DR * DD).subs(M0, -K_F * omega0)
-                           - proof_form.doit(),),
-                     positive=((ab(CpR) - 2 * ab(kf)).doit(), DR, DD),
-                     display=r"\begin{gathered}\Delta_R\Delta_D\det J = (2|K_T(k_T+k_F)|\omega_0"
-                             r" - |C_R'|\kappa)(2|K_Tk_T|\omega_0 - |C_D'|\kappa) \\"
-                             r" + \omega_0^2|C_D'|K_F^2(|C_R'| - 2|k_T+k_F|), \\"
-                             r" |C_R'| - 2|k_T+k_F| = -(C_R + 2k_C + 2k_T) > 0,\quad"
-                             r" \Delta_R, \Delta_D > 0\end{gathered}")
-
-    def signs(printed_signs: bool) -> Callable[[bool], Claim]:
-        def build(a: bool) -> Claim:
-            J = ode_ii(a).matrix
-            A_R, A_RT, A_TR, A_T = J[0, 0], J[0, 1], J[1, 0], J[1, 1]
-            if printed_signs:
-                return Claim(r"A_T,\ A_{RT},\ A_R < 0,\ A_{TR} > 0 \text{ for } M_0 < 0",
-                             positive=(-A_T, -A_RT, -A_R, A_TR),
-                             display=r"-A_T,\ -A_{RT},\ -A_R,\ A_{TR} > 0 \text{ for the "
-                                     r"derived } J \text{ of eq:T11b, } M_0 < 0")
-            return Claim(r"A_T,\ A_R,\ A_{TR} < 0,\ A_{RT} > 0;\ \det J > 0,\ "
-                         r"\operatorname{tr}J < 0 \text{ for } M_0 < 0",
-                         positive=(-A_T, A_RT, -A_R, -A_TR, J.det(), -(A_R + A_T)),
-                         display=r"-A_T,\ A_{RT},\ -A_R,\ -A_{TR},\ \det J,\ "
-                                 r"-\operatorname{tr}J > 0 \text{ for the derived } J, M_0 < 0")
-        return build
 
     approx = {"approximation": "no-chirality"}
     tb = {key: (lambda a, key=key: blocks(a)[key]) for key in ("U_z", "Omega_z", "U_y", "Omega_y")}
@@ -1072,10 +1096,11 @@ def _appendix_b() -> list[Entry]:
               corrected=lambda: P.eqT13b(corrected=True),
               errata=("eqT13b-sign", "eqT10a1-motor-sign"), **approx),
         Entry("App. B", "pullers", r"the signs of $A_T, A_{RT}, A_R, A_{TR}$ for $M_0 < 0$",
-              "B", FULL, kind="claim", printed=signs(True), corrected=signs(False),
+              "B", FULL, kind="claim", printed=_appendix_b_signs(True),
+              corrected=_appendix_b_signs(False),
               domain={"M_0": -1}, constraints=wM, errata=("eqT13b-sign",), **approx),
         Entry("eq:T14", "", r"the torque-driven onset lies between $\omega_{0T}$ and "
-              r"$\omega_{0R}$", "B", FULL, kind="claim", printed=t14, constraints=wM,
+              r"$\omega_{0R}$", "B", FULL, kind="claim", printed=_appendix_b_t14, constraints=wM,
               errata=("eqT14-assumptions",), **approx,
               note=r"proof: below $\min$ both diagonal entries are negative and, by the "
                    r"identity, $\det J > 0$: stable; at $\max$, $\operatorname{tr} J > 0$: "
