@@ -56,3 +56,33 @@ def test_nflag_never_imports_book_tooling():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True, env=env)
     assert out.stdout.strip() == ""
+
+
+def test_shared_parameter_descriptions_are_inserted():
+    """nflag._docs writes the recurring polygon parameters once; the decorator puts them
+    at the top of a Parameters section, in the order named."""
+    from nflag._docs import PARAMETERS, shared_parameters
+    from nflag.polygon import closed_form, symmetry
+
+    @shared_parameters("N", "kappa")
+    def f(N, kappa, extra):
+        """Summary.
+
+        Parameters
+        ----------
+        extra : int
+            Something else.
+        """
+
+    doc = f.__doc__
+    assert doc.index("N : int") < doc.index("kappa : float") < doc.index("extra : int")
+    assert "        Hook stiffness" in doc  # indented like the section's own entries
+    def g():
+        """No sections."""
+
+    with pytest.raises(ValueError, match="no Parameters section"):
+        shared_parameters("N")(g)
+    for func in (closed_form.growth_rates, symmetry.reduced_matrices):
+        for name in ("N", "flagellum", "kappa", "omega0", "body"):
+            first_line = PARAMETERS[name].splitlines()[0]
+            assert func.__doc__.count(first_line) == 1, (func.__name__, name)

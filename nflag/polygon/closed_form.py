@@ -31,6 +31,7 @@ from typing import Any, Literal
 
 import numpy as np
 
+from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.polygon.affine import affine_onset
 from nflag.polygon.symmetry import (
@@ -64,6 +65,7 @@ RATE_NAMES = ("omega0T", "omega0T3", "omega0R", "omega0R3")
 Flagellum = FlagellumConstants | Mapping[str, Any]
 
 
+@shared_parameters("N", "flagellum", "kappa", "omega0", "body")
 def growth_rates(
     N: Any, flagellum: Flagellum, kappa: Any, omega0: Any, body: BodyDrag | None = None
 ) -> dict[str, np.ndarray]:
@@ -75,21 +77,6 @@ def growth_rates(
 
     Parameters
     ----------
-    N : int or array_like of int
-        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
-    flagellum : FlagellumConstants or mapping of str to array_like
-        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
-        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
-        grid, and a missing ``k_D`` means zero chirality (validated by
-        :func:`~nflag.polygon.symmetry.as_arrays`).
-    kappa : float or array_like
-        Hook stiffness :math:`\kappa > 0` (nondimensional).
-    omega0 : float or array_like
-        Signed flagellar rotation rate :math:`\omega_0` relative to the body
-        (nondimensional); pushing flagella have :math:`\omega_0 K_T < 0`.
-    body : BodyDrag or None, optional
-        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
-        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
 
     Returns
     -------
@@ -285,6 +272,7 @@ def _nonzero(f: Mapping[str, np.ndarray], name: str, value: Any, why: str) -> No
     require_nonzero(name, value, why, **{k: f[k] for k in ("k_T", "K_T", "k_D", "k_F")})
 
 
+@shared_parameters("N", "flagellum", "kappa", "body")
 def onset_rates(
     N: Any, flagellum: Flagellum, kappa: Any, body: BodyDrag | None = None
 ) -> dict[str, np.ndarray]:
@@ -303,18 +291,6 @@ def onset_rates(
 
     Parameters
     ----------
-    N : int or array_like of int
-        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
-    flagellum : FlagellumConstants or mapping of str to array_like
-        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
-        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
-        grid, and a missing ``k_D`` means zero chirality (validated by
-        :func:`~nflag.polygon.symmetry.as_arrays`).
-    kappa : float or array_like
-        Hook stiffness :math:`\kappa > 0` (nondimensional).
-    body : BodyDrag or None, optional
-        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
-        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
 
     Returns
     -------

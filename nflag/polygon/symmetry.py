@@ -31,6 +31,7 @@ from typing import Any
 
 import numpy as np
 
+from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.frames import polygon_angles
 from nflag.validation import (
@@ -140,6 +141,7 @@ def polygon_sums(N: Any) -> tuple[np.ndarray, np.ndarray]:
     return np.where(Nf == 2, 0.0, Nf / 2.0), np.where(Nf == 2, 2.0, Nf / 2.0)
 
 
+@shared_parameters("N", "flagellum", "body")
 def drag_sums(
     N: Any, flagellum: FlagellumConstants | Mapping[str, Any], body: BodyDrag | None = None
 ) -> dict[str, np.ndarray]:
@@ -152,16 +154,6 @@ def drag_sums(
 
     Parameters
     ----------
-    N : int or array_like of int
-        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
-    flagellum : FlagellumConstants or mapping of str to array_like
-        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
-        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
-        grid, and a missing ``k_D`` means zero chirality (validated by
-        :func:`~nflag.polygon.symmetry.as_arrays`).
-    body : BodyDrag or None, optional
-        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
-        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
 
     Returns
     -------
@@ -190,6 +182,7 @@ def drag_sums(
     }
 
 
+@shared_parameters("N", "flagellum", "kappa", "omega0", "body")
 def block_systems(
     N: Any,
     flagellum: FlagellumConstants | Mapping[str, Any],
@@ -208,21 +201,6 @@ def block_systems(
 
     Parameters
     ----------
-    N : int or array_like of int
-        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
-    flagellum : FlagellumConstants or mapping of str to array_like
-        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
-        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
-        grid, and a missing ``k_D`` means zero chirality (validated by
-        :func:`~nflag.polygon.symmetry.as_arrays`).
-    kappa : float or array_like
-        Hook stiffness :math:`\kappa > 0` (nondimensional).
-    omega0 : float or array_like
-        Signed flagellar rotation rate :math:`\omega_0` relative to the body
-        (nondimensional); pushing flagella have :math:`\omega_0 K_T < 0`.
-    body : BodyDrag or None, optional
-        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
-        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
     couplings : bool, optional
         Keep the translation-rotation couplings :math:`C_{C1}, C_{C2}, C_{C3}` (default);
         ``False`` drops them as eq. (31) (label eq:75) does (the paper's approximation).
@@ -276,6 +254,7 @@ def _blocks(N, f, kappa, omega0, body, couplings):
     return {"x": (A_x, G_x), "y": (A_y, G_y), "z": (A_z, G_z)}
 
 
+@shared_parameters("N", "flagellum", "kappa", "omega0", "body")
 def reduced_matrices(
     N: Any,
     flagellum: FlagellumConstants | Mapping[str, Any],
@@ -294,21 +273,6 @@ def reduced_matrices(
 
     Parameters
     ----------
-    N : int or array_like of int
-        Number of flagella on the regular polygon, :math:`N \ge 2` (broadcasts).
-    flagellum : FlagellumConstants or mapping of str to array_like
-        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
-        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
-        grid, and a missing ``k_D`` means zero chirality (validated by
-        :func:`~nflag.polygon.symmetry.as_arrays`).
-    kappa : float or array_like
-        Hook stiffness :math:`\kappa > 0` (nondimensional).
-    omega0 : float or array_like
-        Signed flagellar rotation rate :math:`\omega_0` relative to the body
-        (nondimensional); pushing flagella have :math:`\omega_0 K_T < 0`.
-    body : BodyDrag or None, optional
-        Body drag :math:`C_D, C_R`; ``None`` is the Stokes sphere of unit radius,
-        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
     couplings : bool, optional
         Keep the translation-rotation couplings :math:`C_{C1}, C_{C2}, C_{C3}` (default);
         ``False`` drops them as eq. (31) (label eq:75) does (the paper's approximation).
