@@ -28,7 +28,8 @@ export UV_PYTHON_DOWNLOADS := never
 # uv from PATH, else as a module of $(PYTHON) (installed with pip on first use).
 UV = $(shell command -v uv 2>/dev/null || echo "$(PYTHON) -m uv")
 
-.PHONY: help env env-locked book test test-package test-quick-book test-site lock clean
+.PHONY: help env env-locked book test test-package test-units test-pipeline test-quick-book \
+  test-site lock clean
 
 help:
 	@echo "make book   execute the chapters (cached) and build the site -> book/_build/html"
@@ -96,17 +97,32 @@ env-locked:
 book: env
 	@$(PY) -m nflag_book build --profile full --jobs $(JOBS)
 
-# Three steps; each prints its own summary.  -k runs all three even when one
+# Three steps; each prints its own summary.  -k runs all of them even when one
 # fails, so one run shows every problem; the target still fails.  pytest's exit
 # status 5 ("no tests collected") is reported and fails rather than passing unnoticed.
 # The quick build comes first: the pipeline tests compare a clean build of the real
-# chapters with it (byte for byte) instead of building them twice themselves.
+# chapters with it (byte for byte) instead of building them twice themselves, and the
+# browser checks read its site.  Then the package tests (in two pytest processes: the
+# pipeline's and the rest) and the browser checks run side by side, one per core, most
+# of them single-threaded or waiting; --output-sync prints each one's output whole,
+# as it finishes.
 test: env
-	@$(MAKE) -k test-quick-book test-package test-site
+	@rc=0; $(MAKE) test-quick-book || rc=$$?; \
+	$(MAKE) -k -j3 --output-sync=target test-units test-pipeline test-site || rc=$$?; \
+	exit $$rc
 
 test-package: env
-	@echo "== package and pipeline tests"
-	@$(PY) -m pytest -m "not site" || { rc=$$?; \
+	@$(MAKE) -k -j2 --output-sync=target test-units test-pipeline
+
+# The package tests but the pipeline's (tests/test_pipeline.py, next target).
+test-units: env
+	@echo "== package tests"
+	@$(PY) -m pytest -m "not site" --ignore=tests/test_pipeline.py || { rc=$$?; \
+	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
+
+test-pipeline: env
+	@echo "== pipeline tests (the book's runner, cache, failures, determinism)"
+	@$(PY) -m pytest -m "not site" tests/test_pipeline.py || { rc=$$?; \
 	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
 
 test-quick-book: env
