@@ -354,6 +354,15 @@ def test_manifest_values_are_checked(bare_project, entries, message):
     assert str(info.value).startswith("book/manifest.yml: "), info.value
 
 
+def test_the_manifest_schema_is_a_valid_json_schema():
+    import jsonschema
+    from nflag_book import schema
+
+    jsonschema.Draft202012Validator.check_schema(schema.SCHEMA)
+    real = yaml.safe_load((ROOT / "book" / "manifest.yml").read_text())
+    assert schema.first_problem(real) is None
+
+
 def test_manifest_values_in_range_are_accepted(bare_project):
     (bare_project / "notebooks" / "t2.md").write_text(
         tiny_chapter("t2", params='n = 3\nscale = 1.0\nevidence_digits = 4\nlabel = "a"')
