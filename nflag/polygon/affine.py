@@ -20,7 +20,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["AffineOnset", "affine_onset"]
+from nflag.validation import ParameterError
+
+__all__ = ["AffineOnset", "affine_onset", "scale_onset"]
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,12 @@ def affine_onset(
     """
     J0, J1 = np.asarray(J0, dtype=float), np.asarray(J1, dtype=float)
     sign = np.asarray(direction, dtype=float)
+    if not (np.all(np.isfinite(J0)) and np.all(np.isfinite(J1))):
+        raise ParameterError("the block matrices J0, J1 must be finite (a non-finite entry "
+                             "means the constants or the drive left double precision)")
+    if np.any(np.abs(sign) != 1.0):
+        raise ParameterError("direction must be +1 or -1 entry by entry (the sign of the "
+                             "drive that pushes; 0 means no propulsion, K_T = 0)")
     a0, b0, c0_, d0 = J0[..., 0, 0], J0[..., 0, 1], J0[..., 1, 0], J0[..., 1, 1]
     a1, b1, c1_, d1 = J1[..., 0, 0], J1[..., 0, 1], J1[..., 1, 0], J1[..., 1, 1]
     # In the distance s = w * direction >= 0 travelled along the drive.
@@ -107,8 +115,10 @@ def affine_onset(
     onset[undriven] = 0.0
     for k in range(3):
         s = candidates[..., k]
-        after = candidates[..., k + 1] if k < 2 else np.full_like(s, np.inf)
-        after = np.where(np.isfinite(after), after, 2.0 * s)
+        # The next distinct root (a double root of the determinant appears twice): the
+        # signs are read half-way to it, where neither polynomial vanishes.
+        later = np.where(candidates > s[..., None], candidates, np.inf).min(axis=-1)
+        after = np.where(np.isfinite(later), later, 2.0 * s)
         with np.errstate(invalid="ignore", over="ignore"):
             lost = np.isfinite(s) & ~found & ~stable(0.5 * (s + after))
         onset = np.where(lost, s, onset)
@@ -119,3 +129,39 @@ def affine_onset(
     oscillatory = found & ~undriven & at_trace & (det_there > 0.0)
     frequency = np.where(oscillatory, np.sqrt(np.maximum(det_there, 0.0)), 0.0)
     return AffineOnset(sign * onset, oscillatory, frequency, undriven)
+
+
+def scale_onset(kappa: np.ndarray, unit: np.ndarray, what: str) -> np.ndarray:
+    r"""An onset found at :math:`\kappa = 1`, scaled to ``kappa``.
+
+    Every block is homogeneous of degree one in the hook stiffness and the drive together
+    (the balance is forced by :math:`\kappa\theta` and by the drive, linearly), so
+    :math:`J(\kappa, w) = \kappa J(1, w/\kappa)` and the onset is :math:`\kappa` times
+    the onset at :math:`\kappa = 1`: exact for any :math:`\kappa`, where building the
+    blocks at an extreme :math:`\kappa` would under- or overflow their determinant.
+
+    Parameters
+    ----------
+    kappa : ndarray
+        Hook stiffness :math:`\kappa > 0`.
+    unit : ndarray
+        The onset at :math:`\kappa = 1` (``inf`` for none).
+    what : str
+        The onset's name, for the error message.
+
+    Returns
+    -------
+    ndarray
+        ``kappa * unit``; ``inf`` stays "never unstable".
+
+    Raises
+    ------
+    ParameterError
+        If a finite onset overflows a float.
+    """
+    with np.errstate(over="ignore", invalid="ignore"):
+        scaled = kappa * unit
+    if np.any(np.isfinite(unit) & ~np.isfinite(scaled)):
+        raise ParameterError(f"the {what} onset overflows a float for kappa = {kappa!r}; "
+                             "give a smaller kappa (onsets below 1.8e308)")
+    return scaled

@@ -33,7 +33,7 @@ import numpy as np
 
 from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
-from nflag.polygon.affine import affine_onset
+from nflag.polygon.affine import affine_onset, scale_onset
 from nflag.polygon.symmetry import (
     as_arrays,
     drag_sums,
@@ -301,14 +301,17 @@ def onset_rates(
         whether that onset is through a complex pair.
     """
     f = as_arrays(flagellum)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
+    _nonzero(f, "K_T", f["K_T"], "without propulsion nothing pushes: no onset direction")
     direction = -np.sign(f["K_T"])
-    J0 = reduced_matrices(N, f, kappa, 0.0, body)
-    at_one = reduced_matrices(N, f, kappa, 1.0, body)
+    # Blocks at kappa = 1, onsets scaled (nflag.polygon.affine.scale_onset).
+    J0 = reduced_matrices(N, f, 1.0, 0.0, body)
+    at_one = reduced_matrices(N, f, 1.0, 1.0, body)
     out: dict[str, np.ndarray] = {}
     for key, axis in (("in_plane", "y"), ("normal", "z")):
         found = affine_onset(J0[axis], at_one[axis] - J0[axis], direction)
-        out[key] = found.drive
-        out[key + "_oscillatory"] = found.oscillatory
+        out[key] = scale_onset(kappa, found.drive, key)
+        out[key + "_oscillatory"] = np.broadcast_to(found.oscillatory, out[key].shape)
     return out
 
 

@@ -79,7 +79,7 @@ import numpy as np
 
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.cell import Cell
-from nflag.polygon.affine import affine_onset
+from nflag.polygon.affine import affine_onset, scale_onset
 from nflag.polygon.closed_form import critical_rates
 from nflag.polygon.symmetry import (
     AXES,
@@ -254,12 +254,16 @@ def onset_torques(
     sign = -np.sign(f["K_T"]) * (1.0 if direction == "push" else -1.0)
     if np.any(sign == 0):
         raise ParameterError("K_T must be nonzero: without propulsion nothing pushes or pulls")
-    J0 = torque_reduced_matrices(N, f, kappa, 0.0, body, model=model)
-    Jm = torque_reduced_matrices(N, f, kappa, 1.0, body, model=model)
+    # J(kappa, M0) = kappa J(1, M0/kappa) (the balance is forced by kappa theta and M0):
+    # blocks at kappa = 1, onsets scaled, so extreme kappa cannot under- or overflow.
+    kappa_arr = np.asarray(kappa, dtype=float)
+    J0 = torque_reduced_matrices(N, f, 1.0, 0.0, body, model=model)
+    Jm = torque_reduced_matrices(N, f, 1.0, 1.0, body, model=model)
     out: dict[str, np.ndarray] = {}
     for key, axis in (("in_plane", "y"), ("normal", "z")):
         found = affine_onset(J0[axis], Jm[axis] - J0[axis], sign)
-        out[key], out[key + "_oscillatory"] = found.drive, found.oscillatory
+        out[key] = scale_onset(kappa_arr, found.drive, key)
+        out[key + "_oscillatory"] = np.broadcast_to(found.oscillatory, out[key].shape)
     first_in_plane = np.abs(out["in_plane"]) <= np.abs(out["normal"])
     out["onset"] = np.where(first_in_plane, out["in_plane"], out["normal"])
     out["oscillatory"] = np.where(first_in_plane, out["in_plane_oscillatory"], out["normal_oscillatory"])
@@ -506,11 +510,16 @@ def appendix_b_onset(
     the printed entries change.  The matrix is affine in :math:`M_0` (module docstring).
     """
     f = _constants(flagellum)
+    kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
     sign = -np.sign(f["K_T"])
-    J0 = appendix_b_matrix(f, kappa, 0.0, body, printed=printed)["matrix"]
-    J1 = appendix_b_matrix(f, kappa, 1.0, body, printed=printed)["matrix"] - J0
+    if np.any(sign == 0):
+        raise ParameterError("K_T must be nonzero: without propulsion nothing pushes")
+    # At kappa = 1, scaled (nflag.polygon.affine.scale_onset).
+    J0 = appendix_b_matrix(f, 1.0, 0.0, body, printed=printed)["matrix"]
+    J1 = appendix_b_matrix(f, 1.0, 1.0, body, printed=printed)["matrix"] - J0
     found = affine_onset(J0, J1, sign)
-    return found.drive, found.oscillatory
+    drive = scale_onset(kappa, found.drive, "eq:T11b")
+    return drive, np.broadcast_to(found.oscillatory, drive.shape)
 
 
 #: The box of :func:`sample_helices`: log-uniform arc length L, pitch, helix radius and

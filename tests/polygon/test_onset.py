@@ -166,3 +166,53 @@ def test_onset_bad_input_names_the_parameter(kwargs, name):
     args = {"N": 4, "kappa": 1.0, **kwargs}
     with pytest.raises(ParameterError, match=name):
         first_onset(args["N"], README, args["kappa"])
+
+
+def test_a_double_root_of_the_determinant_is_no_onset():
+    """J(s) = [[0, s-1], [-(s-1), -1]]: tr = -1 and det = (s-1)^2 >= 0, touching zero at
+    s = 1 without any eigenvalue entering Re > 0: stable for every drive."""
+    from nflag.polygon.affine import affine_onset
+
+    J1 = np.array([[0.0, 1.0], [-1.0, 0.0]])
+    for J0, direction in ((np.array([[0.0, -1.0], [1.0, -1.0]]), 1.0),
+                          (np.array([[0.0, -3.0], [3.0, -1.0]]), 1.0),
+                          (np.array([[0.0, -1.0], [1.0, -1.0]]), -1.0)):
+        found = affine_onset(J0, J1, direction)
+        assert np.isinf(found.drive) and np.sign(found.drive) == direction
+    # A simple root is still found: det = (s - 1)(s - 2) < 0 between 1 and 2.
+    found = affine_onset(np.array([[-1.0, 0.0], [0.0, -2.0]]), np.array([[1.0, 0.0], [0.0, 1.0]]))
+    assert float(found.drive) == 1.0 and not found.oscillatory
+
+
+def test_affine_onset_refuses_what_it_cannot_search():
+    from nflag.polygon.affine import affine_onset
+
+    J = np.eye(2)
+    with pytest.raises(ParameterError, match="finite"):
+        affine_onset(np.full((2, 2), np.nan), J)
+    with pytest.raises(ParameterError, match="direction"):
+        affine_onset(-J, J, 0.0)
+
+
+@pytest.mark.parametrize("kappa", [1e-160, 1e-30, 1e30, 1e160])
+def test_vectorised_onsets_scale_exactly_with_kappa(kappa):
+    """onset_rates and onset_torques build the blocks at kappa = 1 and scale: exact at
+    stiffnesses where the determinant at that kappa under- or overflows."""
+    from nflag.polygon.closed_form import onset_rates
+    from nflag.polygon.torque import onset_torques
+
+    for N in (2, 4):
+        base, far = onset_rates(N, README, 1.0), onset_rates(N, README, kappa)
+        for key in ("in_plane", "normal"):
+            np.testing.assert_allclose(far[key], kappa * base[key], rtol=1e-13, atol=0.0)
+            assert far[key + "_oscillatory"] == base[key + "_oscillatory"]
+        tb, tf = onset_torques(N, README, 1.0), onset_torques(N, README, kappa)
+        np.testing.assert_allclose(tf["onset"], kappa * tb["onset"], rtol=1e-13, atol=0.0)
+
+
+def test_vectorised_onsets_refuse_no_propulsion():
+    from nflag.polygon.closed_form import onset_rates
+
+    f = {**README.as_dict(), "K_T": np.array([-1.08, 0.0, 1.08])}
+    with pytest.raises(ParameterError, match="K_T"):
+        onset_rates(4, f, 1.0)
