@@ -217,28 +217,32 @@ def _homogeneous_scale(
     return s, (kappa / s, drive / s)
 
 
-#: Largest relative difference accepted between a dense eigenvalue and the same
-#: eigenvalue from the symmetry blocks (they agree to ~1e-11 in well-scaled problems).
-RESOLVED_RTOL = 1e-6
+#: Smallest size, relative to the spectral radius, at which a dense eigenvalue of a
+#: motion-free mode is trusted: the eigensolver's error is about 1e-16 of the radius
+#: (times the eigenvector conditioning), so below 1e-8 of it such an eigenvalue would
+#: keep fewer than about eight digits.
+RESOLVED_FRACTION = 1e-8
 
 
-def _check_resolved(dense: np.ndarray, structured: np.ndarray, kappa: float, omega0: float) -> None:
-    """Refuse a dense spectrum whose small eigenvalues are round-off.
+def _check_resolved(found: Sequence[modes.Mode], kappa: float, option: str, drive: float) -> None:
+    """Refuse a dense spectrum whose motion-free eigenvalues are round-off.
 
-    A dense eigensolver is accurate to ~1e-16 of the spectral radius in absolute terms;
-    when kappa and omega0 are decades apart, the hook eigenvalues kappa/k_F fall below
-    that and come out as noise (e.g. kappa = 1, omega0 = 1e160).  The symmetry blocks
-    give every eigenvalue to full relative precision, so each dense eigenvalue is held to
-    its nearest structured one.
+    When the hook stiffness and the drive are decades apart (kappa = 1, omega0 = 1e160;
+    M0 / kappa = 1e16), the 2N - 6 motion-free modes (kappa/k_F for a rotation drive)
+    are far below the round-off of the largest eigenvalue and a dense eigensolver returns
+    noise for them.  The modes that carry motion may be near zero legitimately (at an
+    onset) and are not held to this.
     """
-    gap = np.abs(dense[:, None] - structured[None, :]).min(axis=1)
-    worst = int(np.argmax(gap / np.abs(dense)))
-    if gap[worst] > RESOLVED_RTOL * abs(dense[worst]):
+    radius = max(abs(m.eigenvalue) for m in found)
+    small = [abs(m.eigenvalue) for m in found if m.kind == "none"]
+    if radius > 0 and small and min(small) < RESOLVED_FRACTION * radius:
+        alternative = ("use --method structured, exact for every eigenvalue"
+                       if option == "--omega0" else
+                       "bring --M0 and --kappa closer (the spectrum scales with both)")
         raise ParameterError(
-            f"the dense spectrum cannot resolve the eigenvalues at kappa = {kappa:g}, "
-            f"omega0 = {omega0:g}: the smallest are below the round-off of the largest "
-            f"(an eigenvalue is off by {gap[worst] / abs(dense[worst]):.1e} of itself); use "
-            "--method structured, exact for every eigenvalue")
+            f"the dense spectrum cannot resolve the motion-free eigenvalues at kappa = "
+            f"{kappa:g}, {option.lstrip('-')} = {drive:g}: they are {min(small) / radius:.1e} "
+            f"of the largest, below the eigensolver's round-off; {alternative}")
 
 
 def _drive_value(option: str, value: float, given: float, unit: str) -> float:
@@ -295,8 +299,7 @@ def _cmd_eigen(args: argparse.Namespace) -> Result:
         else:
             cell = Cell.polygon(N, f, kappa_s, omega0=omega0_s, body=body)
             found = modes.modes(linear.linear_system(cell), labels=labels)
-            _check_resolved(np.array([m.eigenvalue for m in found]),
-                            np.array([value for value, _, _ in labels]), kappa, omega0)
+            _check_resolved(found, kappa, "--omega0", omega0)
             for mode in found:
                 entries.append({**_complex_entry(scale * mode.eigenvalue), "label": mode.label,
                                 "kind": mode.kind, "axis": mode.axis})
@@ -311,9 +314,17 @@ def _cmd_eigen(args: argparse.Namespace) -> Result:
                  "equilibrium_spin": spin}
         # The paper's branch names belong to the rotation drive (labelled_spectrum); a
         # torque-driven mode is named by the motion it carries only.
-        for mode in modes.cell_modes(cell):
+        found = modes.cell_modes(cell)
+        _check_resolved(found, kappa, "--M0", M0)
+        for mode in found:
             entries.append({**_complex_entry(scale * mode.eigenvalue), "label": None,
                             "kind": mode.kind, "axis": mode.axis})
+    # A degenerate real eigenvalue comes out of the dense solver with an imaginary part of
+    # round-off size (1e-17 of the radius); a reader (or `imag == 0`) should see it real.
+    radius = max(math.hypot(e["real"], e["imag"]) for e in entries)
+    for e in entries:
+        if abs(e["imag"]) <= 1e-12 * radius:
+            e["imag"] = 0.0
     entries.sort(key=lambda e: (-e["real"], -e["imag"]))
     max_real = entries[0]["real"]
     payload = {
@@ -357,14 +368,15 @@ def _eigen_text(p: dict[str, Any]) -> str:
 def _cmd_critical(args: argparse.Namespace) -> Result:
     inputs = _resolve(args)
     f, kappa = inputs.flagellum, inputs.kappa
-    # eq:153a divides by K_T k_T and eq:153b by K_T (k_T + k_F); the exact crossings
-    # invert the same hook-row couplings (closed_form module docstring).
-    if f.k_T == 0.0:
-        raise ParameterError("k_T must be nonzero for a critical rate (eq:153a divides by "
-                             "K_T k_T; allowed range k_T != 0)")
-    if f.k_T + f.k_F == 0.0:
-        raise ParameterError("k_T + k_F must be nonzero for a critical rate (eq:153b divides "
-                             "by K_T (k_T + k_F))")
+    # eq:153a divides by K_T k_T and eq:153b by K_T (k_T + k_F); the exact crossings need
+    # only k_T (k_T + k_F) + k_D^2 != 0, which closed_form.critical_rates checks.
+    if args.model == "paper" and f.k_T == 0.0:
+        raise ParameterError("k_T must be nonzero for the paper's critical rates (eq:153a "
+                             "divides by K_T k_T; allowed range k_T != 0; --model exact "
+                             "needs only k_T (k_T + k_F) + k_D^2 != 0)")
+    if args.model == "paper" and f.k_T + f.k_F == 0.0:
+        raise ParameterError("k_T + k_F must be nonzero for the paper's critical rates "
+                             "(eq:153b divides by K_T (k_T + k_F))")
     if f.K_T == 0.0:
         raise ParameterError("K_T must be nonzero for a critical rate: without propulsion "
                              "there is no instability (allowed range K_T != 0)")
@@ -646,7 +658,9 @@ def main(argv: Sequence[str] | None = None) -> int:
               "closer to 1 (rates scale with kappa and the drive together)", file=sys.stderr)
         return EXIT_USAGE
     try:
-        for warning in payload.get("warnings", []):
+        # The text output already ends with its warnings; JSON readers get them on stderr
+        # too, besides the "warnings" field.
+        for warning in payload.get("warnings", []) if args.json else []:
             print(f"{prog}: warning: {warning}", file=sys.stderr)
         print(output, flush=True)
     except BrokenPipeError:

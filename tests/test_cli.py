@@ -315,6 +315,8 @@ BAD_INPUT = [
     (["eigen", "--N", "501", *GOOD, "--omega0", "3"], r"--N 501 is too large.*--method structured"),
     (["eigen", "--N", "1000000", *GOOD, "--M0", "1"], r"too large.*no structured method"),
     (["eigen", "--N", "4", *GOOD, "--omega0", "1e160"], r"cannot resolve.*--method structured"),
+    (["eigen", "--N", "4", *HELIX_ARGS, "--kappa", "1", "--M0", "1e12"],
+     r"cannot resolve the motion-free eigenvalues.*M0 = 1e\+12"),
     (["eigen", "--N", "4", *GOOD, "--omega0", "1e300"], r"--omega0 = 1e\+300 is more than 1e290"),
     (["eigen", "--preset", "ecoli-complete", "--M0", "1e300"], r"--M0 = 1e\+300 N m is beyond"),
     (["ratio", "--c", "0.1", "--L", "1e-300"], r"L = 1e-300 is outside \[1e-50, 1e\+50\]"),
@@ -407,3 +409,32 @@ def test_closed_pipe_exits_quietly() -> None:
     proc.stderr.close()
     assert proc.wait(timeout=120) == 141
     assert err == ""
+
+
+def test_dense_spectrum_near_an_onset_is_answered() -> None:
+    """An eigenvalue near zero at a threshold is no resolution problem (only the
+    motion-free eigenvalues are held to the eigensolver's round-off)."""
+    crit = nflag_json("critical", "--preset", "ecoli-paper")
+    for factor, growing in ((1 - 1e-9, 0), (1 + 1e-9, 1)):
+        out = nflag_json("eigen", "--preset", "ecoli-paper",
+                         "--omega0", repr(factor * crit["onset_omega0"]))
+        assert out["unstable_count"] == growing
+    # A degenerate real eigenvalue is reported real, not with a round-off imaginary part.
+    readme = ["--kC", "-27.5", "--KC", "-19.5", "--kT", "-119.7", "--KT", "-1.08",
+              "--kD", "0.54", "--kF", "-694.9", "--KF", "-1.04"]
+    spec = nflag_json("eigen", "--N", "4", *readme, "--kappa", "1", "--omega0", "3")
+    structured = symmetry.labelled_spectrum(4, dict(zip(
+        ("k_C", "K_C", "k_T", "K_T", "k_D", "k_F", "K_F"), map(float, readme[1::2]))), 1.0, 3.0)
+    assert all(v.imag == 0 for v, _, _ in structured)  # every eigenvalue real here
+    assert all(e["imag"] == 0.0 for e in spec["eigenvalues"]), spec["eigenvalues"]
+
+
+def test_exact_critical_rates_do_not_need_k_T() -> None:
+    """eq:153a divides by K_T k_T; the exact crossings need only k_T (k_T + k_F) + k_D^2."""
+    options = dict(zip(ROD_ARGS[::2], ROD_ARGS[1::2]))
+    options.update({"--kT": "0", "--kD": "0.5"})  # k_T (k_T + k_F) + k_D^2 = 0.25
+    with_chirality = [x for pair in options.items() for x in pair]
+    out = nflag_json("critical", "--N", "4", *with_chirality, "--kappa", "5", "--model", "exact")
+    assert out["model"] == "exact" and "onset_kind" in out
+    proc = nflag("critical", "--N", "4", *with_chirality, "--kappa", "5")
+    assert proc.returncode == 2 and "k_T must be nonzero" in proc.stderr
