@@ -1169,3 +1169,24 @@ def test_two_makes_at_once_create_the_environment_once(make_env):
     venvs = [c for c in make_env.calls() if c.startswith("venv ")]
     assert len(venvs) == 1, (make_env.calls(), outs)
     assert (make_env.root / ".venv" / "bin" / "python").exists()
+
+
+def test_another_blas_kernel_setting_runs_the_chapter_again(tiny_project, tmp_path):
+    """Chapter outputs agree across OpenBLAS kernels only to round-off, so a run recorded
+    under another OPENBLAS_CORETYPE is not reused.  (The variable is never set here: the
+    record is edited to say it ran under another setting.)"""
+    import json
+
+    src_root, _ = tiny_project
+    root = tmp_path / "p"
+    shutil.copytree(src_root, root)
+    record = Project(root).tree("quick").record("t1")
+    data = json.loads(record.read_text())
+    assert "blas" in data["cache_key"]["components"]
+    data["cache_key"]["components"]["blas"] = "OPENBLAS_CORETYPE=SomeOtherKernel"
+    record.write_text(json.dumps(data))
+    changed = run_book(root, "quick", "--no-site")
+    assert re.search(r"\[t1\] executed .*the BLAS kernel setting changed "
+                     r"\(OPENBLAS_CORETYPE=SomeOtherKernel -> ", changed.stdout), changed.stdout
+    again = run_book(root, "quick", "--no-site")
+    assert "[t1] reused" in again.stdout, again.stdout

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
@@ -74,8 +75,20 @@ def chapter_key(project: Project, chapter_id: str, params: dict[str, Any]) -> Ca
         "params": params_hash(params),
         "lock": sha256_file(project.lock),
         "tooling": _digest({name: sha256_file(tools / name) for name in _TOOLING}),
+        "blas": blas_setting(),
     }
     return CacheKey(components)
+
+
+#: The variables by which a machine selects its OpenBLAS kernel.  Results agree across
+#: kernels only to round-off (a glued 1.0000000000000002 becomes ...04), so a chapter run
+#: under another setting is run again rather than reused; they are read, never set.
+BLAS_VARIABLES = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
+
+
+def blas_setting() -> str:
+    """The machine's OpenBLAS kernel setting, e.g. ``"OPENBLAS_CORETYPE=Haswell"``."""
+    return " ".join(f"{v}={os.environ[v]}" for v in BLAS_VARIABLES if v in os.environ)
 
 
 def used_files(imported: Iterable[str], files: dict[str, str]) -> list[str]:
@@ -157,6 +170,9 @@ def stale_reasons(
         reasons.append("environment.lock changed")
     if oc.get("tooling") != new.components["tooling"]:
         reasons.append("book tooling changed (nflag_book.chapter/execute)")
+    if "blas" in oc and oc["blas"] != new.components["blas"]:
+        reasons.append(f"the BLAS kernel setting changed ({oc['blas'] or 'machine default'}"
+                       f" -> {new.components['blas'] or 'machine default'})")
     if not reasons and set(oc) != set(new.components):
         reasons.append("cache key changed")
     return reasons
