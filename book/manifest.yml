@@ -161,7 +161,10 @@ parts:
         quick:
           rtol: 1.0e-5
           decay_efoldings: 1.0
-          saturation_efoldings: 14.0
+          # Long enough to saturate, as in the full profile: after 14 e-foldings the run
+          # ended near the rest state, where the glued angles were round-off and differed
+          # from one BLAS kernel to another.
+          saturation_efoldings: 24.0
           n_snapshots: 4
   - caption: Verification
     entries:

@@ -23,8 +23,21 @@ import math
 import sys
 from pathlib import Path
 
+#: Agreement required under the BLAS core the snapshot was taken with (a refactoring must
+#: change nothing), and under another core, where results agree only to round-off
+#: amplified by the computation (fits, error estimates: up to ~0.2 % in the book) and
+#: values below ROUND_OFF (residuals of order 1e-16) are not results at all.
 RTOL = 1e-12
+CROSS_CORE_RTOL = 1e-2
+ROUND_OFF = 1e-9
 MIME = "application/papermill.record/text/plain"
+
+
+def current_core() -> str:
+    """The OpenBLAS core this process computes with (nflag_book.cachekey.blas_core)."""
+    from nflag_book.cachekey import blas_core
+
+    return blas_core()
 
 
 def glued_scalars(notebook: Path) -> dict[str, float]:
@@ -57,17 +70,26 @@ def new_keys(now: dict, then: dict) -> list[str]:
             for key in sorted(set(now[chapter]) - set(then.get(chapter, {})))]
 
 
+def tolerance(then: dict) -> tuple[float, float]:
+    """(rtol, floor): strict under the snapshot's own BLAS core, else the cross-core rule."""
+    if then.get("_blas", {}).get("core") == current_core():
+        return RTOL, 0.0
+    return CROSS_CORE_RTOL, ROUND_OFF
+
+
 def differences(now: dict, then: dict) -> list[str]:
-    """Stored scalars that are missing from the build or changed beyond RTOL."""
+    """Stored scalars that are missing from the build or changed beyond the tolerance."""
+    rtol, floor = tolerance(then)
     problems = []
-    for chapter in sorted(then):
+    for chapter in sorted(c for c in then if not c.startswith("_")):
         a, b = now.get(chapter, {}), then[chapter]
         for key in sorted(set(b) - set(a)):
             problems.append(f"{chapter}: {key} is no longer glued")
         for key in sorted(set(a) & set(b)):
             x, y = a[key], b[key]
             same = (x == y or (math.isnan(x) and math.isnan(y))
-                    or abs(x - y) <= RTOL * max(abs(x), abs(y)) + 1e-300)
+                    or max(abs(x), abs(y)) < floor
+                    or abs(x - y) <= rtol * max(abs(x), abs(y)) + 1e-300)
             if not same:
                 problems.append(f"{chapter}: {key} = {x!r}, snapshot {y!r}")
     return problems
@@ -82,7 +104,8 @@ def main(argv: list[str] | None = None) -> int:
     now = snapshot(args.chapters)
     if args.action == "write":
         args.snapshot.parent.mkdir(parents=True, exist_ok=True)
-        args.snapshot.write_text(json.dumps(now, indent=1, sort_keys=True) + "\n")
+        stored = {"_blas": {"core": current_core()}, **now}
+        args.snapshot.write_text(json.dumps(stored, indent=1, sort_keys=True) + "\n")
         print(f"wrote {sum(map(len, now.values()))} glued scalars of {len(now)} chapters "
               f"to {args.snapshot}")
         return 0
@@ -93,6 +116,9 @@ def main(argv: list[str] | None = None) -> int:
     for line in problems:
         print(line)
     count = sum(map(len, now.values()))
+    rtol, _ = tolerance(then)
+    print(f"compared at rtol {rtol:g} (snapshot core {then.get('_blas', {}).get('core')}, "
+          f"this process {current_core()})")
     print(f"{count} glued scalars of {len(now)} chapters: "
           + ("identical to the snapshot" if not problems else f"{len(problems)} differ"))
     return 1 if problems else 0

@@ -87,8 +87,16 @@ def test_glued_numbers_match_the_snapshot(site_dir) -> None:
                 else ROOT / "book" / "chapters")
     stored = json.loads((ROOT / "tests" / "data" /
                          f"glue-{'quick' if quick else 'full'}.json").read_text())
+    core = stored.get("_blas", {}).get("core")
+    if core != snap.current_core():
+        # Under another BLAS core the numbers agree only to round-off amplified by the
+        # computation (fitted rates, error estimates: up to ~10 % of a 1e-4 fit error in
+        # the quick profile); the snapshot proves refactorings on the core it was taken on.
+        pytest.skip(f"glue snapshot taken under the OpenBLAS core {core}, this machine "
+                    f"computes with {snap.current_core()} (compare by hand: "
+                    "scripts/glue_snapshot.py check, cross-core tolerance)")
     now = snap.snapshot(chapters)
-    assert sum(map(len, stored.values())) > 300
+    assert sum(len(v) for k, v in stored.items() if not k.startswith("_")) > 300
     assert snap.differences(now, stored) == []
 
 

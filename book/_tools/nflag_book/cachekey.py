@@ -87,8 +87,37 @@ BLAS_VARIABLES = ("OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
 
 
 def blas_setting() -> str:
-    """The machine's OpenBLAS kernel setting, e.g. ``"OPENBLAS_CORETYPE=Haswell"``."""
-    return " ".join(f"{v}={os.environ[v]}" for v in BLAS_VARIABLES if v in os.environ)
+    """The OpenBLAS kernel NumPy runs with here, e.g. ``"core=SkylakeX"`` (what the machine
+    picks by default or ``OPENBLAS_CORETYPE`` selects), with ``OPENBLAS_L2_SIZE`` if set."""
+    parts = [f"core={blas_core()}"]
+    parts += [f"{v}={os.environ[v]}" for v in BLAS_VARIABLES[1:] if v in os.environ]
+    return " ".join(parts)
+
+
+def blas_core() -> str:
+    """The name of the OpenBLAS core NumPy's BLAS uses in this process (``"unknown"`` when
+    it cannot be asked, e.g. another BLAS; then ``OPENBLAS_CORETYPE`` stands in)."""
+    import ctypes
+    import re
+
+    import numpy  # noqa: F401  (loads the BLAS library this asks)
+
+    try:
+        maps = Path("/proc/self/maps").read_text()
+    except OSError:
+        maps = ""
+    for lib in sorted(set(re.findall(r"(/\S*openblas\S*\.so\S*)", maps))):
+        try:
+            handle = ctypes.CDLL(lib)
+        except OSError:
+            continue
+        for name in ("scipy_openblas_get_corename64_", "scipy_openblas_get_corename",
+                     "openblas_get_corename64_", "openblas_get_corename"):
+            func = getattr(handle, name, None)
+            if func is not None:
+                func.restype = ctypes.c_char_p
+                return func().decode()
+    return os.environ.get("OPENBLAS_CORETYPE", "unknown")
 
 
 def used_files(imported: Iterable[str], files: dict[str, str]) -> list[str]:
