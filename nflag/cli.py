@@ -50,6 +50,7 @@ from nflag.model.cell import Cell
 from nflag.physical import presets
 from nflag.physical.units import Scales, frequency_from_rate, rate_from_frequency, to_nondimensional
 from nflag.polygon import closed_form, onset, rods, symmetry
+from nflag.polygon.affine import scale_onset
 from nflag.validation import ParameterError, require_positive
 
 __all__ = ["build_parser", "main"]
@@ -398,7 +399,7 @@ def _cmd_critical(args: argparse.Namespace) -> Result:
                             f"block's crossing rates are complex, {kappa * value:.6g}); "
                             "see onset_kind")
         else:
-            payload[name] = real[name] = _scaled(name, value.real, kappa)
+            payload[name] = real[name] = float(scale_onset(kappa, value.real, name))
     if args.model == "exact":
         first = onset.first_onset(inputs.N, f, kappa, inputs.body)
     else:
@@ -434,15 +435,6 @@ def _cmd_critical(args: argparse.Namespace) -> Result:
             payload["printed_frequencies_Hz"] = dict(inputs.preset.printed)
     payload["warnings"] = warnings
     return payload, _critical_text(payload)
-
-
-def _scaled(name: str, unit_rate: float, kappa: float) -> float:
-    with np.errstate(over="ignore", under="ignore"):
-        value = kappa * unit_rate
-    if not math.isfinite(value):
-        raise ParameterError(f"{name} = kappa * {unit_rate:.6g} overflows a float for "
-                             f"kappa = {kappa!r}; give a smaller kappa (rates below 1.8e308)")
-    return value
 
 
 def _critical_text(p: dict[str, Any]) -> str:

@@ -132,7 +132,8 @@ def affine_onset(
 
 
 def scale_onset(kappa: np.ndarray, unit: np.ndarray, what: str) -> np.ndarray:
-    r"""An onset found at :math:`\kappa = 1`, scaled to ``kappa``.
+    r"""An onset (or a critical rate, or a frequency there) found at :math:`\kappa = 1`,
+    scaled to ``kappa``.
 
     Every block is homogeneous of degree one in the hook stiffness and the drive together
     (the balance is forced by :math:`\kappa\theta` and by the drive, linearly), so
@@ -147,7 +148,7 @@ def scale_onset(kappa: np.ndarray, unit: np.ndarray, what: str) -> np.ndarray:
     unit : ndarray
         The onset at :math:`\kappa = 1` (``inf`` for none).
     what : str
-        The onset's name, for the error message.
+        What is scaled, for the error message (e.g. ``"the normal onset"``).
 
     Returns
     -------
@@ -162,6 +163,7 @@ def scale_onset(kappa: np.ndarray, unit: np.ndarray, what: str) -> np.ndarray:
     with np.errstate(over="ignore", invalid="ignore"):
         scaled = kappa * unit
     if np.any(np.isfinite(unit) & ~np.isfinite(scaled)):
-        raise ParameterError(f"the {what} onset overflows a float for kappa = {kappa!r}; "
-                             "give a smaller kappa (onsets below 1.8e308)")
+        raise ParameterError(f"{what} (kappa times its value at kappa = 1) overflows a float "
+                             f"for kappa = {kappa!r}; give a smaller kappa (values below "
+                             "1.8e308)")
     return scaled

@@ -310,7 +310,7 @@ def onset_rates(
     out: dict[str, np.ndarray] = {}
     for key, axis in (("in_plane", "y"), ("normal", "z")):
         found = affine_onset(J0[axis], at_one[axis] - J0[axis], direction)
-        out[key] = scale_onset(kappa, found.drive, key)
+        out[key] = scale_onset(kappa, found.drive, f"the {key} onset")
         out[key + "_oscillatory"] = np.broadcast_to(found.oscillatory, out[key].shape)
     return out
 

@@ -42,7 +42,7 @@ from typing import Any, Literal
 import numpy as np
 
 from nflag.constants import BodyDrag, FlagellumConstants
-from nflag.polygon.affine import affine_onset
+from nflag.polygon.affine import affine_onset, scale_onset
 from nflag.polygon.closed_form import critical_rates
 from nflag.polygon.symmetry import eig2, reduced_matrices
 from nflag.validation import ParameterError, require_integer, require_positive
@@ -172,12 +172,8 @@ def first_onset(
     if best is None:
         return Onset(None, None, None, None, None, None)
     w1, kind, freq1, block = best
-    with np.errstate(over="ignore"):
-        omega0, frequency = kappa * w1, kappa * freq1
-    if not (math.isfinite(omega0) and math.isfinite(frequency)):
-        raise ParameterError(
-            f"the onset rate kappa * {w1:.6g} overflows a float for kappa = {kappa!r}; "
-            "allowed range: kappa small enough that the rates stay below 1.8e308")
+    omega0 = float(scale_onset(kappa, w1, "the onset rate"))
+    frequency = float(scale_onset(kappa, freq1, "the onset frequency"))
     names = BLOCK_RATES[block]
     if kind == "oscillatory":
         return Onset(omega0, kind, frequency, block, "/".join(names), None)

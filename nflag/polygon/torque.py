@@ -262,7 +262,7 @@ def onset_torques(
     out: dict[str, np.ndarray] = {}
     for key, axis in (("in_plane", "y"), ("normal", "z")):
         found = affine_onset(J0[axis], Jm[axis] - J0[axis], sign)
-        out[key] = scale_onset(kappa_arr, found.drive, key)
+        out[key] = scale_onset(kappa_arr, found.drive, f"the {key} onset torque")
         out[key + "_oscillatory"] = np.broadcast_to(found.oscillatory, out[key].shape)
     first_in_plane = np.abs(out["in_plane"]) <= np.abs(out["normal"])
     out["onset"] = np.where(first_in_plane, out["in_plane"], out["normal"])
@@ -518,7 +518,7 @@ def appendix_b_onset(
     J0 = appendix_b_matrix(f, 1.0, 0.0, body, printed=printed)["matrix"]
     J1 = appendix_b_matrix(f, 1.0, 1.0, body, printed=printed)["matrix"] - J0
     found = affine_onset(J0, J1, sign)
-    drive = scale_onset(kappa, found.drive, "eq:T11b")
+    drive = scale_onset(kappa, found.drive, "the onset torque of eq:T11b")
     return drive, np.broadcast_to(found.oscillatory, drive.shape)
 
 
