@@ -47,7 +47,7 @@ _TOKEN = re.compile(
     r"\\begin\{(?P<begin>[A-Za-z*]+)\}|\\end\{(?P<end>[A-Za-z*]+)\}"
     r"|\\label\{(?P<label>[^}]*)\}|(?P<nonumber>\\nonumber|\\notag)"
     r"|(?P<row>\\\\)|\\(?P<sec>section|subsection|subsubsection)(?P<star>\*?)\s*[\[{]"
-    r"|(?P<appendix>\\appendix\b)|(?P<dollar>\$)"
+    r"|(?P<dollar>\$)"
 )
 _ROMAN = ["", "I", "II", "III", "IV", "V", "VI", "VII", "VIII", "IX", "X", "XI", "XII"]
 
@@ -188,10 +188,6 @@ def numbering(source: str) -> Numbering:
         elif kind == "sec":
             if not m.group("star"):
                 n.step_section(m.group("sec"))
-        elif kind == "appendix":
-            # REVTeX's \appendix with starred appendix headings steps no counter: the
-            # equations run on in one sequence, and a label there names the last section.
-            pass
     out.count = n.equation
     return out
 
