@@ -381,8 +381,8 @@ def _cmd_critical(args: argparse.Namespace) -> Result:
     if f.K_T == 0.0:
         raise ParameterError("K_T must be nonzero for a critical rate: without propulsion "
                              "there is no instability (allowed range K_T != 0)")
-    # Every rate is linear in kappa (J(kappa, omega0) = kappa J(1, omega0/kappa), nflag.polygon.onset),
-    # so the rates are computed at kappa = 1 and scaled: exact for any representable kappa.
+    # Every rate is linear in kappa (J(kappa, omega0) = kappa J(1, omega0/kappa)), so the
+    # rates are computed at kappa = 1 and scaled: exact for any representable kappa.
     unit = closed_form.critical_rates(inputs.N, f, 1.0, inputs.body, model=args.model)
     payload: dict[str, Any] = {"command": "critical", **inputs.describe(), "model": args.model}
     warnings = []
@@ -406,13 +406,10 @@ def _cmd_critical(args: argparse.Namespace) -> Result:
         # The paper's blocks are triangular (eq:131a, eq:133): every onset is a real
         # crossing, the smallest positive closed-form rate.
         positive = {k: v for k, v in real.items() if v > 0}
-        name = min(positive, key=positive.__getitem__) if positive else None
-        block = None if name is None else next(
-            b for b, names in onset.BLOCK_RATES.items() if name in names)
-        first = onset.Onset(None if name is None else positive[name],
-                            None if name is None else "real", None if name is None else 0.0,
-                            block, name, None if name is None else "A_" + name[6:],
-                            search="every omega0 > 0: the four closed forms eq:153a-b")
+        search = "every omega0 > 0: the four closed forms eq:153a-b"
+        first = (onset.Onset.real_crossing(min(positive, key=positive.__getitem__),
+                                           min(positive.values()), search)
+                 if positive else onset.Onset.none(search))
     payload.update(first.as_dict())
     payload["most_unstable"] = first.branch
     if first.omega0 is None:

@@ -95,6 +95,18 @@ class Onset:
     eigenvalue_branch: str | None
     search: str = SEARCH
 
+    @classmethod
+    def real_crossing(cls, rate_name: str, omega0: float, search: str = SEARCH) -> Onset:
+        """The onset that is the real critical rate ``rate_name`` (e.g. ``"omega0T3"``)."""
+        block = next(b for b, names in BLOCK_RATES.items() if rate_name in names)
+        return cls(omega0, "real", 0.0, block, rate_name,
+                   "A_" + rate_name.removeprefix("omega0"), search)
+
+    @classmethod
+    def none(cls, search: str = SEARCH) -> Onset:
+        """No onset for any omega0 > 0."""
+        return cls(None, None, None, None, None, None, search)
+
     def as_dict(self) -> dict[str, Any]:
         """The JSON fields of ``nflag critical``: ``onset_omega0``, ``onset_kind``, ..."""
         return {"onset_omega0": self.omega0, "onset_kind": self.kind,
@@ -170,7 +182,7 @@ def first_onset(
             kind = "oscillatory" if bool(found.oscillatory) else "real"
             best = (w, kind, float(found.frequency), block)
     if best is None:
-        return Onset(None, None, None, None, None, None)
+        return Onset.none()
     w1, kind, freq1, block = best
     omega0 = float(scale_onset(kappa, w1, "the onset rate"))
     frequency = float(scale_onset(kappa, freq1, "the onset frequency"))
@@ -190,4 +202,4 @@ def first_onset(
         name = names[int(np.argmin(np.abs(values)))]
     else:
         name = min(names, key=lambda n: abs(complex(np.asarray(rates[n])) - w1))
-    return Onset(omega0, kind, 0.0, block, name, "A_" + name.removeprefix("omega0"))
+    return Onset.real_crossing(name, omega0)
