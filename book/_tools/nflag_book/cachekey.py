@@ -24,6 +24,7 @@ module a chapter never imported, or adding a new one, leaves the chapter alone.
 
 from __future__ import annotations
 
+import functools
 import hashlib
 import json
 import os
@@ -94,9 +95,13 @@ def blas_setting() -> str:
     return " ".join(parts)
 
 
+@functools.cache
 def blas_core() -> str:
-    """The name of the OpenBLAS core NumPy's BLAS uses in this process (``"unknown"`` when
-    it cannot be asked, e.g. another BLAS; then ``OPENBLAS_CORETYPE`` stands in)."""
+    """The name of the OpenBLAS core NumPy's BLAS uses in this process.
+
+    Asked once (the core is chosen when the library loads); ``OPENBLAS_CORETYPE``, or
+    ``"unknown"``, stands in when the library cannot be asked (e.g. another BLAS).
+    """
     import ctypes
     import re
 
