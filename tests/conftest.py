@@ -59,6 +59,8 @@ def pages(site_dir) -> list[str]:
 @pytest.fixture(scope="session")
 def browser_report(site_dir, pages):
     """Every page of the site, opened once (not Jupyter Book's redirect to the landing
-    chapter, which navigates away before it can be inspected)."""
+    chapter, which navigates away before it can be inspected), and the search page's
+    results for a word one chapter is about (tests/test_site_pages.py)."""
     with serve(site_dir) as server:
-        return open_pages(server, [p for p in pages if not is_redirect(site_dir / p)])
+        return open_pages(server, [p for p in pages if not is_redirect(site_dir / p)],
+                          search="chirality")

@@ -74,13 +74,15 @@ class _QuietHandler(http.server.SimpleHTTPRequestHandler):
         pass
 
 
-def open_pages(server: str, pages: list[str], workers: int = 2) -> dict:
+def open_pages(server: str, pages: list[str], workers: int = 2,
+               search: str | None = None) -> dict:
     """Open each page in chromium; return what each did and every off-site request.
 
     The pages are shared round-robin among ``workers`` browsers, each driven from a thread
     of its own (Playwright's sync API allows one instance per thread): typesetting a
     page's math keeps one core busy, and the checks run beside the pipeline tests on a
-    two-core machine whose other core is idle once those finish.
+    two-core machine whose other core is idle once those finish.  With ``search``, the
+    first browser then searches the site for it: ``report["search"]``, the results.
     """
     if not CHROMIUM.exists():
         pytest.fail(f"{CHROMIUM} not found: install Debian's chromium (apt-get install chromium)")
@@ -90,7 +92,8 @@ def open_pages(server: str, pages: list[str], workers: int = 2) -> dict:
 
     def work(index: int) -> None:
         try:
-            reports[index] = _open_share(server, shares[index])
+            reports[index] = _open_share(server, shares[index],
+                                         search if index == 0 else None)
         except BaseException as exc:  # re-raised in the calling thread below
             errors.append(exc)
 
@@ -104,10 +107,11 @@ def open_pages(server: str, pages: list[str], workers: int = 2) -> dict:
     merged = {"offsite": [u for r in reports for u in r["offsite"]],
               "pages": {name: r["pages"][name] for r in reports for name in r["pages"]}}
     merged["pages"] = {name: merged["pages"][name] for name in pages}
+    merged["search"] = reports[0].get("search") if reports else None
     return merged
 
 
-def _open_share(server: str, pages: list[str]) -> dict:
+def _open_share(server: str, pages: list[str], search: str | None = None) -> dict:
     """One browser's part of :func:`open_pages`."""
     from playwright.sync_api import sync_playwright
 
@@ -147,25 +151,56 @@ def _open_share(server: str, pages: list[str]) -> dict:
                 page.wait_for_function("() => window.__nflagTypeset !== undefined",
                                        timeout=60_000)
             page.evaluate(_LOAD_IMAGES)
-            layout = {}
-            for width in WIDTHS:
-                page.set_viewport_size({"width": width, "height": 900})
-                layout[width] = page.evaluate(_MEASURE)
-            page.set_viewport_size({"width": WIDTHS[0], "height": 900})
-            report["pages"][name] = {
+            # Everything but the narrow layout is read at the first width; the narrow one
+            # comes last, because each resize re-lays out the typeset math (~0.3 s a page).
+            record = {
                 "errors": errors,
                 "requests": requests,
                 "typeset_ms": page.evaluate("() => window.__nflagTypeset ?? null")
                 if has_mathjax else None,
                 "inner_text": page.evaluate(
                     "() => (document.querySelector('main') || document.body).innerText"),
-                "layout": layout,
+                "figures": page.evaluate(_FIGURES),
+                "layout": {WIDTHS[0]: page.evaluate(_MEASURE)},
                 **page.evaluate(_INSPECT),
             }
+            for width in WIDTHS[1:]:
+                page.set_viewport_size({"width": width, "height": 900})
+                record["layout"][width] = page.evaluate(_MEASURE)
+            report["pages"][name] = record
+            page.close()
+        if search:
+            page = context.new_page()
+            report["search"] = _search(page, server, search)
             page.close()
         context.close()
         browser.close()
     return report
+
+
+def _search(page, server: str, query: str) -> dict:
+    """The search page's results for ``query``: result links and snippets, in order."""
+    page.set_viewport_size({"width": WIDTHS[0], "height": 900})
+    page.goto(f"{server}search.html?q={query}", wait_until="load")
+    page.wait_for_function(
+        "() => { const s = document.querySelector('#search-results .search-summary, "
+        "#search-results p'); return s && /found|did not match/i.test(s.textContent); }",
+        timeout=20000,
+    )
+    # Summaries are fetched one result after the other: wait until each has its own.
+    page.wait_for_function(
+        "() => Array.from(document.querySelectorAll('#search-results ul.search li'))"
+        ".every(li => li.querySelector('p.context') || li.dataset.nosummary)",
+        timeout=20000,
+    )
+    return page.evaluate("""() => ({
+      results: Array.from(document.querySelectorAll('#search-results ul.search li')).map(
+        li => ({href: li.querySelector('a').getAttribute('href'),
+                summary: (li.querySelector('p.context') || {textContent: ''}).textContent})),
+      hooked: typeof Search !== 'undefined' && Search.nflagPlain === true,
+      plain: window.nflagPlainText
+        ? nflagPlainText(String.raw`\\(k_{D}\\), \\(\\omega_{0T}\\)`) : null,
+    })""")
 
 
 # The widths every page is measured at: a 1366-px laptop screen and a 390-px phone.
@@ -217,6 +252,25 @@ _LOAD_IMAGES = """async () => {
   await Promise.all(imgs.map(i => i.complete ? null :
     new Promise(res => { i.onload = res; i.onerror = res; setTimeout(res, 5000); })));
 }"""
+
+# Each figure of the page: its image as shown (at the width the page is measured at) and
+# as a file, its link, alt text and caption with the caption's links.
+_FIGURES = """() => Array.from(document.querySelectorAll('main figure')).map(f => {
+  const img = f.querySelector('img');
+  if (!img) return null;
+  const link = img.closest('a');
+  const cap = f.querySelector('figcaption');
+  return {
+    src: img.getAttribute('src'),
+    shown: img.getBoundingClientRect().width,
+    natural: img.naturalWidth,
+    alt: img.getAttribute('alt'),
+    href: link ? link.getAttribute('href') : null,
+    caption: cap ? cap.innerText : '',
+    files: cap ? Array.from(cap.querySelectorAll('a[href]')).map(a => a.getAttribute('href')) : [],
+  };
+}).filter(x => x)"""
+
 
 _INSPECT = """() => {
   const math = Array.from(document.querySelectorAll('.math'));

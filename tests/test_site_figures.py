@@ -17,12 +17,12 @@ from urllib.parse import unquote, urljoin, urlsplit
 
 import pytest
 
-from tests.site_support import CHROMIUM, CHROMIUM_ARGS, ROOT, serve
+from tests.site_support import _FIGURES, CHROMIUM, CHROMIUM_ARGS, ROOT, WIDTHS, serve
 
 pytestmark = pytest.mark.site
 
 # The screen the requirement names (a common laptop) and the smallest text on it.
-SCREEN = {"width": 1366, "height": 900}
+SCREEN = {"width": WIDTHS[0], "height": 900}
 MIN_CSS_PX = 10.0
 # The full-size PNG a reader opens on a phone: zoomed until its smallest text reads
 # 10 CSS px on a 2x display, that text must span 20 of the file's own pixels, or
@@ -34,23 +34,6 @@ def _figures_dir(site: Path) -> Path:
     """Where the built site's figures and sidecars are (quick tree or the book)."""
     quick = site.parents[1] / "src" / "figures"
     return quick if quick.is_dir() else ROOT / "book" / "figures"
-
-
-_FIGURES = """() => Array.from(document.querySelectorAll('main figure')).map(f => {
-  const img = f.querySelector('img');
-  if (!img) return null;
-  const link = img.closest('a');
-  const cap = f.querySelector('figcaption');
-  return {
-    src: img.getAttribute('src'),
-    shown: img.getBoundingClientRect().width,
-    natural: img.naturalWidth,
-    alt: img.getAttribute('alt'),
-    href: link ? link.getAttribute('href') : null,
-    caption: cap ? cap.innerText : '',
-    files: cap ? Array.from(cap.querySelectorAll('a[href]')).map(a => a.getAttribute('href')) : [],
-  };
-}).filter(x => x)"""
 
 
 def _open(site: Path, names: list[str], *, dark: bool = False, shots: bool = False) -> dict:
@@ -103,8 +86,9 @@ def chapter_pages(site_dir) -> list[str]:
 
 
 @pytest.fixture(scope="session")
-def figures_shown(site_dir, chapter_pages) -> dict[str, list[dict]]:
-    shown = _open(site_dir, chapter_pages)
+def figures_shown(chapter_pages, browser_report) -> dict[str, list[dict]]:
+    # Measured at 1366 px in the one pass that opens every page (tests/conftest.py).
+    shown = {name: browser_report["pages"][name]["figures"] for name in chapter_pages}
     assert sum(map(len, shown.values())) >= 2, "the chapters should show figures"
     return shown
 

@@ -15,11 +15,7 @@ from urllib.parse import urljoin, urlsplit
 import pytest
 
 from tests.site_support import (
-    _MEASURE,
     _RAW_TEX,
-    _TIME_MATHJAX,
-    CHROMIUM,
-    CHROMIUM_ARGS,
     ROOT,
     WIDTHS,
     _parse,
@@ -40,83 +36,11 @@ NOT_SEARCHED = ("execution-report", "figure-index")
 
 
 
-def _browse(server: str, names: list[str], query: str | None = None) -> dict[str, dict]:
-    if not CHROMIUM.exists():
-        pytest.fail(f"{CHROMIUM} not found: install Debian's chromium (apt-get install chromium)")
-    from playwright.sync_api import sync_playwright
-
-    origin = urlsplit(server).netloc
-    out: dict[str, dict] = {}
-    with sync_playwright() as pw:
-        browser = pw.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
-        context = browser.new_context(viewport={"width": WIDTHS[0], "height": 900})
-        context.route(
-            "**/*",
-            lambda r: r.abort()
-            if urlsplit(r.request.url).netloc not in ("", origin)
-            and urlsplit(r.request.url).scheme in {"http", "https", "ws", "wss"}
-            else r.continue_(),
-        )
-        context.add_init_script(_TIME_MATHJAX)
-        page = context.new_page()
-        for name in names:
-            page.set_viewport_size({"width": WIDTHS[0], "height": 900})
-            page.goto(server + name, wait_until="load", timeout=120_000)
-            has_mathjax = page.evaluate("() => !!document.querySelector('script[src*=mathjax]')")
-            typeset_ms = None
-            if has_mathjax:
-                page.wait_for_function("() => window.__nflagTypeset !== undefined",
-                                       timeout=TYPESET_BUDGET_MS * 3)
-                typeset_ms = page.evaluate("() => window.__nflagTypeset")
-            record = {
-                "typeset_ms": typeset_ms,
-                "inner_text": page.evaluate(
-                    "() => (document.querySelector('main') || document.body).innerText"),
-                "layout": {},
-            }
-            for width in WIDTHS:
-                page.set_viewport_size({"width": width, "height": 900})
-                record["layout"][width] = page.evaluate(_MEASURE)
-            out[name] = record
-        if query:
-            out["__search__"] = _search(page, server, query)
-        context.close()
-        browser.close()
-    return out
-
-
-def _search(page, server: str, query: str) -> dict:
-    """The search page's results for ``query``: result links and snippets, in order."""
-    page.set_viewport_size({"width": WIDTHS[0], "height": 900})
-    page.goto(f"{server}search.html?q={query}", wait_until="load")
-    page.wait_for_function(
-        "() => { const s = document.querySelector('#search-results .search-summary, "
-        "#search-results p'); return s && /found|did not match/i.test(s.textContent); }",
-        timeout=20000,
-    )
-    # Summaries are fetched one result after the other: wait until each has its own.
-    page.wait_for_function(
-        "() => Array.from(document.querySelectorAll('#search-results ul.search li'))"
-        ".every(li => li.querySelector('p.context') || li.dataset.nosummary)",
-        timeout=20000,
-    )
-    return page.evaluate("""() => ({
-      results: Array.from(document.querySelectorAll('#search-results ul.search li')).map(
-        li => ({href: li.querySelector('a').getAttribute('href'),
-                summary: (li.querySelector('p.context') || {textContent: ''}).textContent})),
-      hooked: typeof Search !== 'undefined' && Search.nflagPlain === true,
-      plain: window.nflagPlainText
-        ? nflagPlainText(String.raw`\\(k_{D}\\), \\(\\omega_{0T}\\)`) : null,
-    })""")
-
-
 @pytest.fixture(scope="module")
-def seen(site_dir, browser_report):
-    # Every page was opened once, for all the browser checks (tests/test_site.py); the
-    # search page is opened here.
-    with serve(site_dir) as server:
-        search = _browse(server, [], query="chirality")["__search__"]
-    return {**browser_report["pages"], "__search__": search}
+def seen(browser_report):
+    # Every page, and the search page, was opened once for all the browser checks
+    # (tests/conftest.py).
+    return {**browser_report["pages"], "__search__": browser_report["search"]}
 
 
 def _pages(seen: dict) -> dict[str, dict]:
@@ -185,14 +109,15 @@ def test_every_page_typesets_its_math_within_5_s(seen, site_dir, record_property
              if r["typeset_ms"] is not None}
     assert any(n.startswith("chapters/") for n in timed), "no chapter loads MathJax"
     # The pages were timed while other tests shared the two cores.  A page over budget
-    # is timed again, alone, twice: a page counts as slow only if its best time is, as
-    # a benchmark takes the minimum of its repeats to see past the machine's load.
-    over = sorted(n for n, ms in timed.items() if ms > TYPESET_BUDGET_MS)
-    if over:
-        with serve(site_dir) as server:
-            for _ in range(2):
-                again = open_pages(server, over)["pages"]
-                timed.update({n: min(timed[n], again[n]["typeset_ms"]) for n in over})
+    # is timed again, up to twice: a page counts as slow only if its best time is, as a
+    # benchmark takes the minimum of its repeats to see past the machine's load.
+    with serve(site_dir) as server:
+        for _ in range(2):
+            over = sorted(n for n, ms in timed.items() if ms > TYPESET_BUDGET_MS)
+            if not over:
+                break
+            again = open_pages(server, over)["pages"]
+            timed.update({n: min(timed[n], again[n]["typeset_ms"]) for n in over})
     for name, ms in sorted(timed.items()):
         record_property(f"typeset_ms {name}", round(ms))
     print("\nMathJax typeset, ms after navigation start (best of the repeats): " +
@@ -281,8 +206,7 @@ def test_the_page_checks_can_fail(tmp_path):
         "<div style='width:2000px'>wide</div></main></body></html>"
     )
     with serve(tmp_path) as server:
-        r = _browse(server, ["bad.html"])
-    page = r["bad.html"]
+        page = open_pages(server, ["bad.html"])["pages"]["bad.html"]
     assert page["layout"][390]["scrollWidth"] > page["layout"][390]["clientWidth"]
     assert "{cite" in page["inner_text"]
     hits = {m.group(0) for _, p in _label_patterns() for m in p.finditer(page["inner_text"])}
