@@ -73,6 +73,20 @@ def best_time(
     return best, result
 
 
+def best_times_alternating(
+    fns: tuple[Callable[[], Any], ...], repeats: int
+) -> list[tuple[float, Any]]:
+    """Best wall time of each of ``fns``, called in turn ``repeats`` times each."""
+    best = [np.inf] * len(fns)
+    results: list[Any] = [None] * len(fns)
+    for _ in range(repeats):
+        for i, fn in enumerate(fns):
+            t0 = time.perf_counter()
+            results[i] = fn()
+            best[i] = min(best[i], time.perf_counter() - t0)
+    return list(zip(best, results, strict=True))
+
+
 def matched_relative_difference(dense: np.ndarray, structured: np.ndarray) -> float:
     """Largest :math:`|\\lambda_d - \\lambda_s|/|\\lambda_s|` after pairing with multiplicity.
 
@@ -141,8 +155,9 @@ def grid_row() -> dict[str, Any]:
     def exact() -> dict[str, np.ndarray]:
         return closed_form.critical_rates(4, rods.rod_arrays(c, L), 1.0, model="exact")
 
-    t_paper, rates = best_time(paper, budget_s=3.0, max_repeats=5)
-    t_exact, exact_rates = best_time(exact, budget_s=3.0, max_repeats=5)
+    # Alternately, a fixed number of times each: a machine whose load changes during the
+    # run slows both alike, and neither is left with one (first, cold) repeat.
+    (t_paper, rates), (t_exact, exact_rates) = best_times_alternating((paper, exact), 7)
     finite = all(np.all(np.isfinite(v)) for v in rates.values())
     return {
         "points": int(rates["omega0T"].size),

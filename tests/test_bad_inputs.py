@@ -314,6 +314,22 @@ def test_eig2_extreme_magnitudes_match_the_scaled_matrix():
         np.testing.assert_allclose(second, s * r2, rtol=1e-14)
 
 
+def test_eig2_entries_equal_eig2_of_the_stacked_matrices():
+    # The entrywise form (the exact critical rates on a grid) is eig2 itself, to the bit,
+    # for real, complex and extreme matrices, with entries that broadcast.
+    rng = np.random.default_rng(3)
+    M = rng.normal(size=(50, 2, 2))
+    for case in (M, 1e-300 * M, 1e300 * M, M + 1j * rng.normal(size=M.shape)):
+        got = symmetry.eig2_entries(case[:, 0, 0], case[:, 0, 1], case[:, 1, 0], case[:, 1, 1])
+        for a, b in zip(got, symmetry.eig2(case), strict=True):
+            assert np.array_equal(a, b)
+    first, second = symmetry.eig2_entries(2.0, 0.0, np.arange(3.0), -1.0)
+    assert first.shape == (3,) and np.array_equal(first, np.full(3, 2.0))
+    assert np.array_equal(second, np.full(3, -1.0))
+    with pytest.raises(ParameterError, match="entries a, b, c, d must be numeric"):
+        symmetry.eig2_entries("a", 0.0, 0.0, 1.0)
+
+
 # --- valid input is unchanged ---------------------------------------------------------
 
 

@@ -38,7 +38,7 @@ from nflag.polygon.affine import affine_onset, scale_onset
 from nflag.polygon.symmetry import (
     as_arrays,
     drag_sums,
-    eig2,
+    eig2_entries,
     flagella_count,
     polygon_sums,
     reduced_matrices,
@@ -218,8 +218,9 @@ def _exact_rates(N: Any, f: Mapping[str, np.ndarray], kappa: np.ndarray,
                  body: BodyDrag | None) -> dict[str, np.ndarray]:
     """The zero crossings of the first-principles blocks: eigenvalues of
     :math:`\\kappa\\,G'^{-1} M L^{-1}` (module docstring)."""
-    # Entry by entry (2x2 algebra on arrays): the grid of Fig. 4 has 10^6 points, where
-    # stacking 4x4 blocks and batched LAPACK calls cost 15x the paper's closed forms.
+    # Entry by entry (2x2 algebra on arrays, never stacked): the grid of Fig. 4 has 10^6
+    # points, where stacking 4x4 blocks and batched LAPACK calls cost 15x the paper's
+    # closed forms.
     d = drag_sums(N, f, body)
     Nf = flagella_count(N)
     _, Sc = polygon_sums(Nf)
@@ -247,8 +248,7 @@ def _exact_rates(N: Any, f: Mapping[str, np.ndarray], kappa: np.ndarray,
             # K = kappa G'^-1 M L^-1 = kappa adj(G') M adj(L) / (det G' det L); det G' = -K_T^2.
             P = _mul2(_mul2(_adj2(Gp), M), _adj2(L))
             scale = np.asarray(kappa) / ((Gp[0] * Gp[3] - Gp[1] * Gp[2]) * det_L)
-            K = np.stack(np.broadcast_arrays(*(scale * p for p in P)), axis=-1)
-            first, second = eig2(K.reshape(*K.shape[:-1], 2, 2))
+            first, second = eig2_entries(*(scale * p for p in P))
         out[names[0]], out[names[1]] = first, second
     return {name: out[name] for name in RATE_NAMES}
 

@@ -56,6 +56,7 @@ __all__ = [
     "block_systems",
     "drag_sums",
     "eig2",
+    "eig2_entries",
     "flagella_count",
     "labelled_spectrum",
     "polygon_modes",
@@ -416,19 +417,41 @@ def eig2(M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         raise ParameterError(f"M must have shape (..., 2, 2), got shape {M.shape}")
     if M.dtype.kind not in "iufc":
         raise ParameterError(f"M must be a numeric array, got dtype {M.dtype}")
-    big = float(np.abs(M).max(initial=0.0)) if M.size else 0.0
+    return eig2_entries(M[..., 0, 0], M[..., 0, 1], M[..., 1, 0], M[..., 1, 1])
+
+
+def eig2_entries(a: Any, b: Any, c: Any, d: Any) -> tuple[np.ndarray, np.ndarray]:
+    r"""Eigenvalues of the 2x2 matrices :math:`\begin{pmatrix} a & b \\ c & d\end{pmatrix}`
+    given entry by entry: :func:`eig2` without stacking the entries into matrices (the
+    arrays of a 10^6-point grid are then never copied).
+
+    Parameters
+    ----------
+    a, b, c, d : array_like
+        The entries, numeric, broadcast against each other.
+
+    Returns
+    -------
+    first, second : numpy.ndarray
+        As for :func:`eig2`, of the broadcast shape.
+    """
+    a, b, c, d = np.broadcast_arrays(*(np.asarray(e) for e in (a, b, c, d)))
+    if any(e.dtype.kind not in "iufc" for e in (a, b, c, d)):
+        raise ParameterError("the entries a, b, c, d must be numeric arrays")
+    mags = [np.abs(e) for e in (a, b, c, d)]
+    big = max((float(m.max(initial=0.0)) for m in mags), default=0.0) if a.size else 0.0
     if big > _SCALE_ABOVE or 0.0 < big < _SCALE_BELOW:
         # Extreme magnitudes: the squares below would overflow (or underflow).  Scale each
         # matrix by a power of two (exact) and scale the eigenvalues back.
-        m = np.abs(M).max(axis=(-2, -1))
+        m = np.maximum.reduce(mags)
         e = np.frexp(np.where(m > 0, m, 1.0))[1] - 1
-        first, second = eig2(M * np.ldexp(1.0, -e)[..., None, None])
+        down = np.ldexp(1.0, -e)
+        first, second = eig2_entries(a * down, b * down, c * down, d * down)
         back = np.ldexp(1.0, e)
         return first * back, second * back
-    a, b, c, d = M[..., 0, 0], M[..., 0, 1], M[..., 1, 0], M[..., 1, 1]
     half_tr = 0.5 * (a + d)
     disc = (0.5 * (a - d)) ** 2 + b * c
-    if M.dtype.kind != "c" and np.all(disc >= 0):
+    if np.result_type(a, b, c, d).kind != "c" and np.all(disc >= 0):
         # Every eigenvalue real: the same values as the complex branch, in real arithmetic
         # (half the cost on the 10^6-point grids of Fig. 4).
         root = np.sqrt(disc)
