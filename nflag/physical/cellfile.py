@@ -92,7 +92,7 @@ import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.rft import DragCoefficients, flagellum_constants, helix
@@ -124,7 +124,7 @@ __all__ = [
 
 DragLaw = Literal["lighthill", "gray-hancock", "coefficients", "rod"]
 #: The drag laws of ``[drag] law`` (module docstring).
-DRAG_LAWS: tuple[DragLaw, ...] = ("lighthill", "gray-hancock", "coefficients", "rod")
+DRAG_LAWS: tuple[DragLaw, ...] = get_args(DragLaw)
 _HELIX_LAWS = ("lighthill", "gray-hancock", "coefficients")
 
 #: Largest N accepted: the CLI's own range is any integer >= 2; a million flagella keep the

@@ -61,7 +61,7 @@ from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 import numpy as np
 
@@ -96,7 +96,7 @@ __all__ = [
 ]
 
 Status = Literal["measured", "estimate", "derived", "assumption"]
-STATUSES: tuple[Status, ...] = ("measured", "estimate", "derived", "assumption")
+STATUSES: tuple[Status, ...] = get_args(Status)
 
 #: Relative size of the axial drag passed to the engine for the idealisation K_C = 0.
 K_C_REGULARISATION = 1e-12

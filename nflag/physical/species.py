@@ -30,7 +30,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
-from typing import Literal
+from typing import Literal, get_args
 
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.rft import DragCoefficients, flagellum_constants, helix
@@ -53,7 +53,7 @@ __all__ = [
 ]
 
 Status = Literal["measured", "estimate", "derived", "assumed", "not found"]
-STATUSES: tuple[Status, ...] = ("measured", "estimate", "derived", "assumed", "not found")
+STATUSES: tuple[Status, ...] = get_args(Status)
 
 #: Viscosity of water (Pa s), as in the paper's Discussion.
 WATER = 1e-3

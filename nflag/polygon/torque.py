@@ -50,7 +50,7 @@ Units: cell radius :math:`R = 1`, viscosity :math:`\\mu = 1`.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 import numpy as np
 
@@ -93,9 +93,8 @@ __all__ = [
 ]
 
 #: The two motor models of Appendix B: (i) along the flagellum, (ii) along the normal.
-MODELS = ("axis", "normal")
-
 Model = Literal["axis", "normal"]
+MODELS: tuple[Model, ...] = get_args(Model)
 Flagellum = FlagellumConstants | Mapping[str, Any]
 
 

@@ -29,7 +29,7 @@ import pkgutil
 import re
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any, Literal, get_args
 
 __all__ = ["Erratum", "Evidence", "EvidenceValue", "link_text", "reader_text", "registry"]
 
@@ -125,7 +125,7 @@ class Erratum:
     reference: str = ""
 
     def __post_init__(self) -> None:
-        if self.kind not in ("typo", "approximation", "assumption", "claim"):
+        if self.kind not in get_args(Kind):
             raise ValueError(f"unknown erratum kind {self.kind!r}")
 
 

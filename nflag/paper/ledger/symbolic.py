@@ -42,7 +42,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cache
-from typing import Literal
+from typing import Literal, get_args
 
 import sympy as sp
 
@@ -211,7 +211,7 @@ def flagellum_linearisation(drive: Drive = "rotation", *, chirality: bool = True
     (:math:`M_0 n^{(i)}`, model (ii)).  For the torque drives the equilibrium spin is
     the symbol :math:`\\omega_0`, tied to :math:`M_0` by the z component of ``T0``.
     """
-    if drive not in ("rotation", "axis", "normal"):
+    if drive not in get_args(Drive):
         raise ValueError(f"drive must be 'rotation', 'axis' or 'normal', got {drive!r}")
     lin = _rotation_linearisation()
     if drive != "rotation":
