@@ -31,6 +31,9 @@ repository:
 
 html:
   baseurl: ""
+  # The tab's icon (book/_static): without one every browser asks for /favicon.ico and
+  # logs its 404 as an error on the first page it opens.
+  favicon: "_static/favicon.svg"
   use_repository_button: false
   use_issues_button: false
   use_edit_page_button: false

@@ -38,6 +38,10 @@ CHROMIUM_ARGS = [
     "--disable-extensions",
     "--disable-quic",
     "--disable-features=Translate,OptimizationHints,MediaRouter",
+    # No name but the loopback address resolves: a request to another host fails without
+    # leaving the machine (and is recorded).  Intercepting every request instead would turn
+    # off the browser's cache.
+    "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
 ]
 # Sphinx's own pages besides the book's, which must work offline too (index.html is
 # Jupyter Book's redirect to the landing chapter).
@@ -72,6 +76,12 @@ def serve(directory: Path):
 class _QuietHandler(http.server.SimpleHTTPRequestHandler):
     def log_message(self, *args):  # keep pytest's output readable
         pass
+
+    def end_headers(self):
+        # As a static host does: the browser keeps the theme's scripts and MathJax from one
+        # page to the next, as a reader's would, instead of fetching and compiling them anew.
+        self.send_header("Cache-Control", "max-age=3600")
+        super().end_headers()
 
 
 def open_pages(server: str, pages: list[str], workers: int = 2,
@@ -122,15 +132,12 @@ def _open_share(server: str, pages: list[str], search: str | None = None) -> dic
         context = browser.new_context(viewport={"width": WIDTHS[0], "height": 900})
         context.add_init_script(_TIME_MATHJAX)
 
-        def route(r):
-            url = urlsplit(r.request.url)
+        def offsite(request):
+            url = urlsplit(request.url)
             if url.scheme in {"http", "https", "ws", "wss"} and url.netloc != origin:
-                report["offsite"].append(r.request.url)
-                r.abort()
-            else:
-                r.continue_()
+                report["offsite"].append(request.url)
 
-        context.route("**/*", route)
+        context.on("request", offsite)
         for name in pages:
             page = context.new_page()
             errors: list[str] = []
