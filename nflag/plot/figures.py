@@ -364,10 +364,16 @@ def _write_files(fig: Any, out: Path, label: str, metadata: Mapping[str, Any],
     # few passes) runs once instead of four times.
     smallest = smallest_text(fig)
     engine = fig.get_layout_engine()
-    fig.set_layout_engine("none")
+    # No engine at all rather than "none": with any engine set, even matplotlib's
+    # placeholder, savefig draws the figure once more before drawing it into the file.
+    # Unset needs the rc's automatic layouts off, and they stay off while saving, since
+    # savefig re-applies the figure's engine when it is done (unset would else turn
+    # back into constrained layout, which the next format's save would run again).
+    no_layout = {"figure.autolayout": False, "figure.constrained_layout.use": False}
     try:
         # The hash salt fixes the ids matplotlib writes into SVGs (otherwise random).
-        with mpl.rc_context({"svg.hashsalt": f"nflag:{label}"}):
+        with mpl.rc_context({**no_layout, "svg.hashsalt": f"nflag:{label}"}):
+            fig.set_layout_engine(None)
             for fmt in FORMATS:
                 path = out / f"{label}.{fmt}"
                 fig.savefig(path, format=fmt, metadata=metadata[fmt])
