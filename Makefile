@@ -29,7 +29,8 @@ export UV_PYTHON_DOWNLOADS := never
 UV = $(shell command -v uv 2>/dev/null || echo "$(PYTHON) -m uv")
 
 .PHONY: help env env-locked book test test-package test-units test-pipeline test-quick-book \
-  test-site lock clean
+  test-site lock clean _test-all _test-units-a _test-units-b _test-site-on-book \
+  _test-pipeline-on-book
 
 help:
 	@echo "make book   execute the chapters (cached) and build the site -> book/_build/html"
@@ -97,26 +98,46 @@ env-locked:
 book: env
 	@$(PY) -m nflag_book build --profile full --jobs $(JOBS)
 
-# Four steps in two stages; each prints its own summary.  -k runs all of them even
-# when one fails, so one run shows every problem; the target still fails.  pytest's
-# exit status 5 ("no tests collected") is reported and fails rather than passing
-# unnoticed.  The package tests need no book, so they run beside the quick build (whose
-# kernels wait on their start-up much of the time); the pipeline tests compare a clean
-# build of real chapters with the quick tree (byte for byte) and the browser checks read
-# its site, so they run once it is made, side by side.  --output-sync prints each
-# step's output whole, as it finishes.
+# Five steps on two job slots, each started as soon as a slot is free and what it
+# reads exists, so that neither core idles while work remains: the quick build of every
+# chapter; the package tests, in two halves (they need no book); then, once the quick
+# tree is built, the browser checks of its site and the pipeline tests (which compare a
+# clean build of real chapters with that tree, byte for byte).  -k runs every step even
+# when one fails, so one run shows every problem; the target still fails.  pytest's exit
+# status 5 ("no tests collected") is reported and fails rather than passing unnoticed.
+# --output-sync prints each step's output whole, as it finishes.
 test: env
-	@rc=0; $(MAKE) -k -j2 --output-sync=target test-quick-book test-units || rc=$$?; \
-	$(MAKE) -k -j2 --output-sync=target test-pipeline test-site || rc=$$?; \
-	exit $$rc
+	@$(MAKE) -k -j2 --output-sync=target _test-all
+
+_test-all: test-quick-book _test-units-a _test-site-on-book _test-units-b _test-pipeline-on-book
+
+_test-site-on-book: test-quick-book
+	@$(MAKE) test-site
+
+_test-pipeline-on-book: test-quick-book
+	@$(MAKE) test-pipeline
 
 test-package: env
 	@$(MAKE) -k -j2 --output-sync=target test-units test-pipeline
 
-# The package tests but the pipeline's (tests/test_pipeline.py, next target).
+# The package tests but the pipeline's (tests/test_pipeline.py, next target); `make test`
+# runs them as two halves of about equal length, UNITS_A and the rest.
+UNITS_A := tests/stokeslets tests/model tests/plot tests/physical
+PYTEST_UNITS = $(PY) -m pytest -m "not site" --ignore=tests/test_pipeline.py
+
 test-units: env
 	@echo "== package tests"
-	@$(PY) -m pytest -m "not site" --ignore=tests/test_pipeline.py || { rc=$$?; \
+	@$(PYTEST_UNITS) || { rc=$$?; \
+	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
+
+_test-units-a: env
+	@echo "== package tests, first half ($(UNITS_A))"
+	@$(PYTEST_UNITS) $(UNITS_A) || { rc=$$?; \
+	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
+
+_test-units-b: env
+	@echo "== package tests, second half (all but $(UNITS_A))"
+	@$(PYTEST_UNITS) $(addprefix --ignore=,$(UNITS_A)) || { rc=$$?; \
 	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
 
 test-pipeline: env
