@@ -103,9 +103,10 @@ book: env
 # chapter; the package tests, in two halves (they need no book); then, once the quick
 # tree is built, the browser checks of its site and the pipeline tests (which compare a
 # clean build of real chapters with that tree, byte for byte).  -k runs every step even
-# when one fails, so one run shows every problem; the target still fails.  pytest's exit
-# status 5 ("no tests collected") is reported and fails rather than passing unnoticed.
-# --output-sync prints each step's output whole, as it finishes.
+# when another fails, so one run shows every problem, except the two that read the quick
+# tree when its build failed (that failure names the chapter and cell); the target still
+# fails.  pytest's exit status 5 ("no tests collected") is reported and fails rather
+# than passing unnoticed.  --output-sync prints each step's output whole, as it finishes.
 test: env
 	@$(MAKE) -k -j2 --output-sync=target _test-all
 
