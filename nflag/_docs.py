@@ -69,6 +69,10 @@ PARAMETERS: dict[str, str] = {
     (one entry per mode); each mode takes the name of the nearest labelled
     eigenvalue, each label used once, ties between degenerate branches broken by
     axis.  ``None`` (default) leaves ``label`` unset.""",
+    # The linearised Stokeslet cell of nflag.stokeslets.stability.
+    "lin": r"""lin : Linearisation
+    The Jacobians :math:`J = \kappa J_\kappa + \omega_0 J_\omega` of a Stokeslet cell
+    (:func:`~nflag.stokeslets.stability.linearise`, or a shipped run's).""",
     # A random cell of nflag.population.
     "population": r"""population : Population
     How the cell is drawn.""",

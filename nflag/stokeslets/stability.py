@@ -90,6 +90,7 @@ import numpy as np
 import scipy.linalg
 from tqdm import tqdm
 
+from nflag._docs import shared_parameters
 from nflag.model.balance import elastic_torque
 from nflag.model.frames import polygon_frames, rotation, skew
 from nflag.model.modes import classify
@@ -554,6 +555,7 @@ def _classify_cluster(lin: Linearisation, kappa: float, cluster: list[float],
             for j, omega in enumerate(cluster)]
 
 
+@shared_parameters("lin", "kappa:scalar")
 def critical_rates(lin: Linearisation, kappa: float,
                    real_tol: float = SYMMETRY_TOL) -> list[Crossing]:
     r"""The real crossings, ascending: finite real eigenvalues of :math:`(\kappa J_\kappa,
@@ -561,10 +563,6 @@ def critical_rates(lin: Linearisation, kappa: float,
 
     Parameters
     ----------
-    lin : Linearisation
-    kappa : float
-        Hook stiffness :math:`\kappa > 0`.
-
     real_tol : float, optional
         A pencil eigenvalue with :math:`|\operatorname{Im}\omega| \le` ``real_tol``
         :math:`|\omega|` counts as real (its real part is reported); default
@@ -652,6 +650,7 @@ class HookModes:
     invariance_defect: float
 
 
+@shared_parameters("lin")
 def hook_modes(lin: Linearisation, kappa: float, omega0: float) -> HookModes:
     r"""The eigenvalues of the hook modes that move neither body nor cell (Theorem IV.1).
 
@@ -667,7 +666,6 @@ def hook_modes(lin: Linearisation, kappa: float, omega0: float) -> HookModes:
 
     Parameters
     ----------
-    lin : Linearisation
     kappa, omega0 : float
         Hook stiffness :math:`\kappa > 0` and spin rate.
 
@@ -740,6 +738,7 @@ def lowest_by_label(crossings: list[Crossing]) -> dict[str, float]:
     return out
 
 
+@shared_parameters("lin", "kappa:scalar")
 def first_onset(lin: Linearisation, kappa: float, real_tol: float = SYMMETRY_TOL) -> Onset:
     r"""The first loss of stability as :math:`\omega_0 > 0` grows, real or oscillatory.
 
@@ -748,9 +747,6 @@ def first_onset(lin: Linearisation, kappa: float, real_tol: float = SYMMETRY_TOL
 
     Parameters
     ----------
-    lin : Linearisation
-    kappa : float
-        Hook stiffness :math:`\kappa > 0`.
     real_tol : float, optional
         As for :func:`critical_rates`.
 
