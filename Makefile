@@ -131,14 +131,15 @@ test-units: env
 	@$(PYTEST_UNITS) || { rc=$$?; \
 	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
 
+# The halves run at the same time: each keeps its own pytest cache (its last failures).
 _test-units-a: env
 	@echo "== package tests, first half ($(UNITS_A))"
-	@$(PYTEST_UNITS) $(UNITS_A) || { rc=$$?; \
+	@$(PYTEST_UNITS) -o cache_dir=.pytest_cache/units-a $(UNITS_A) || { rc=$$?; \
 	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
 
 _test-units-b: env
 	@echo "== package tests, second half (all but $(UNITS_A))"
-	@$(PYTEST_UNITS) $(addprefix --ignore=,$(UNITS_A)) || { rc=$$?; \
+	@$(PYTEST_UNITS) -o cache_dir=.pytest_cache/units-b $(addprefix --ignore=,$(UNITS_A)) || { rc=$$?; \
 	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
 
 test-pipeline: env

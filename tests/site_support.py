@@ -42,6 +42,8 @@ CHROMIUM_ARGS = [
     # leaving the machine (and is recorded).  Intercepting every request instead would turn
     # off the browser's cache.
     "--host-resolver-rules=MAP * ~NOTFOUND, EXCLUDE 127.0.0.1",
+    # ... and no proxy from the environment carries it elsewhere.
+    "--no-proxy-server",
 ]
 # Sphinx's own pages besides the book's, which must work offline too (index.html is
 # Jupyter Book's redirect to the landing chapter).
@@ -140,6 +142,8 @@ def _open_share(server: str, pages: list[str], search: str | None = None) -> dic
         context.on("request", offsite)
         for name in pages:
             page = context.new_page()
+            # WebSockets are not requests: a page's own are recorded as they open.
+            page.on("websocket", offsite)
             errors: list[str] = []
             requests: list[str] = []
             page.on(
@@ -178,7 +182,10 @@ def _open_share(server: str, pages: list[str], search: str | None = None) -> dic
             page.close()
         if search:
             page = context.new_page()
-            report["search"] = _search(page, server, search)
+            try:
+                report["search"] = _search(page, server, search)
+            except Exception as exc:  # the search test reports it; the others go on
+                report["search"] = {"error": f"{type(exc).__name__}: {exc}"}
             page.close()
         context.close()
         browser.close()

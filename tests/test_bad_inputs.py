@@ -314,20 +314,39 @@ def test_eig2_extreme_magnitudes_match_the_scaled_matrix():
         np.testing.assert_allclose(second, s * r2, rtol=1e-14)
 
 
-def test_eig2_entries_equal_eig2_of_the_stacked_matrices():
-    # The entrywise form (the exact critical rates on a grid) is eig2 itself, to the bit,
-    # for real, complex and extreme matrices, with entries that broadcast.
+def test_eig2_entries_are_the_eigenvalues_ordered_by_continuity():
+    # Against LAPACK (an independent computation) for real and complex matrices, given
+    # entry by entry with broadcasting, as eig2 gives them for the stacked matrices.
     rng = np.random.default_rng(3)
     M = rng.normal(size=(50, 2, 2))
-    for case in (M, 1e-300 * M, 1e300 * M, M + 1j * rng.normal(size=M.shape)):
-        got = symmetry.eig2_entries(case[:, 0, 0], case[:, 0, 1], case[:, 1, 0], case[:, 1, 1])
-        for a, b in zip(got, symmetry.eig2(case), strict=True):
+    for case in (M, M + 1j * rng.normal(size=M.shape)):
+        first, second = symmetry.eig2_entries(case[:, 0, 0], case[:, 0, 1], case[:, 1, 0],
+                                              case[:, 1, 1])
+        ref = np.linalg.eigvals(case)
+        scale = np.abs(case).max(axis=(-2, -1))
+        for got in (first, second):
+            assert np.all(np.abs(ref - got[:, None]).min(axis=1) <= 1e-12 * scale)
+        assert np.all(np.abs(first - case[:, 0, 0]) <= np.abs(second - case[:, 0, 0]))
+        for a, b in zip((first, second), symmetry.eig2(case), strict=True):
             assert np.array_equal(a, b)
     first, second = symmetry.eig2_entries(2.0, 0.0, np.arange(3.0), -1.0)
-    assert first.shape == (3,) and np.array_equal(first, np.full(3, 2.0))
-    assert np.array_equal(second, np.full(3, -1.0))
+    assert np.array_equal(first, np.full(3, 2.0)) and np.array_equal(second, np.full(3, -1.0))
     with pytest.raises(ParameterError, match="entries a, b, c, d must be numeric"):
         symmetry.eig2_entries("a", 0.0, 0.0, 1.0)
+
+
+@pytest.mark.parametrize("bad", [np.nan, np.inf])
+@pytest.mark.parametrize("where", [0, 1, 3])
+def test_a_non_finite_matrix_leaves_the_extreme_ones_beside_it_exact(bad, where):
+    # A batch of a matrix with a NaN or infinite entry (anywhere in it) and one of
+    # magnitude 2^600: the second is still rescaled exactly, and nothing recurses.
+    entries = [np.array([1.0, 2.0**600]), np.array([0.0, 0.0]), np.array([0.0, 0.0]),
+               np.array([1.0, 2.0**599])]
+    entries[where] = entries[where].copy()
+    entries[where][0] = bad
+    with np.errstate(invalid="ignore"):  # inf - inf in the infinite matrix, as numpy warns
+        first, second = symmetry.eig2_entries(*entries)
+    assert (first[1], second[1]) == (2.0**600, 2.0**599)
 
 
 # --- valid input is unchanged ---------------------------------------------------------

@@ -59,6 +59,20 @@ def test_save_writes_three_formats_and_a_sidecar(fig, tmp_path):
     ET.parse(tmp_path / "rft-test-figure.svg")  # well-formed XML
 
 
+def test_save_leaves_the_figure_with_its_own_layout_engine(fig, tmp_path):
+    # The files are written with no engine at all; afterwards each figure has the one
+    # it had: constrained layout (the style's), or none when it was made without.
+    engine = fig.get_layout_engine()
+    save(fig, tmp_path)
+    assert fig.get_layout_engine() is engine
+    with figures.style():
+        bare, _ = plt.subplots(layout="none")
+        assert bare.get_layout_engine() is None
+        save(bare, tmp_path)
+        assert bare.get_layout_engine() is None
+    plt.close(bare)
+
+
 def test_sidecar_describes_the_files(fig, tmp_path):
     import hashlib
 

@@ -188,12 +188,14 @@ def test_the_browser_checks_can_fail(tmp_path):
     (tmp_path / "bad.html").write_text(
         "<html><body><main><p>Raw $x^2$ here.</p><span class='math'>\\(y\\)</span>"
         "<img src='http://offsite.invalid/pixel.png'><img src='missing.png'>"
+        "<script>new WebSocket('ws://offsite.invalid/feed');</script>"
         "<script>notAFunction();</script></main></body></html>"
     )
     with serve(tmp_path) as server:
         report = open_pages(server, ["bad.html"])
     r = report["pages"]["bad.html"]
-    assert report["offsite"] == ["http://offsite.invalid/pixel.png"]
+    assert sorted(report["offsite"]) == ["http://offsite.invalid/pixel.png",
+                                         "ws://offsite.invalid/feed"]
     assert any("notAFunction" in e for e in r["errors"])
     assert (r["math"], r["typeset"]) == (1, 0)
     assert [i["ok"] for i in r["images"]] == [False, False]

@@ -116,7 +116,9 @@ def test_every_page_typesets_its_math_within_5_s(seen, site_dir, record_property
             over = sorted(n for n, ms in timed.items() if ms > TYPESET_BUDGET_MS)
             if not over:
                 break
-            again = open_pages(server, over)["pages"]
+            # Each page twice in one browser, the second visit kept: the first pass
+            # timed most pages with MathJax and the theme's scripts already cached.
+            again = open_pages(server, [n for n in over for _ in range(2)], workers=1)["pages"]
             timed.update({n: min(timed[n], again[n]["typeset_ms"]) for n in over})
     for name, ms in sorted(timed.items()):
         record_property(f"typeset_ms {name}", round(ms))
@@ -188,6 +190,7 @@ def test_execution_report_and_figure_index_are_not_searched(site_dir):
 
 def test_search_finds_the_chapter_first_and_shows_no_tex(seen):
     search = seen["__search__"]
+    assert search and "error" not in search, f"the search page failed: {search}"
     assert search["hooked"], "the search page's snippets are not passed through nflag-search.js"
     assert search["plain"] == "kD, ω0T", search["plain"]
     results = search["results"]

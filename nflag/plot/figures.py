@@ -370,16 +370,17 @@ def _write_files(fig: Any, out: Path, label: str, metadata: Mapping[str, Any],
     # savefig re-applies the figure's engine when it is done (unset would else turn
     # back into constrained layout, which the next format's save would run again).
     no_layout = {"figure.autolayout": False, "figure.constrained_layout.use": False}
-    try:
-        # The hash salt fixes the ids matplotlib writes into SVGs (otherwise random).
-        with mpl.rc_context({**no_layout, "svg.hashsalt": f"nflag:{label}"}):
-            fig.set_layout_engine(None)
+    # The hash salt fixes the ids matplotlib writes into SVGs (otherwise random).
+    with mpl.rc_context({**no_layout, "svg.hashsalt": f"nflag:{label}"}):
+        fig.set_layout_engine(None)
+        try:
             for fmt in FORMATS:
                 path = out / f"{label}.{fmt}"
                 fig.savefig(path, format=fmt, metadata=metadata[fmt])
                 files[fmt] = path
-    finally:
-        fig.set_layout_engine(engine)
+        finally:
+            # Still without the automatic layouts: a figure that had no engine keeps none.
+            fig.set_layout_engine(engine)
     return smallest, files
 
 

@@ -27,6 +27,7 @@ All functions broadcast over arrays of parameters.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -439,11 +440,17 @@ def eig2_entries(a: Any, b: Any, c: Any, d: Any) -> tuple[np.ndarray, np.ndarray
     if any(e.dtype.kind not in "iufc" for e in (a, b, c, d)):
         raise ParameterError("the entries a, b, c, d must be numeric arrays")
     mags = [np.abs(e) for e in (a, b, c, d)]
-    big = max((float(m.max(initial=0.0)) for m in mags), default=0.0) if a.size else 0.0
+    big = float(np.max([m.max(initial=0.0) for m in mags])) if a.size else 0.0
+    if not math.isfinite(big):
+        # A NaN or infinite entry decides nothing (its matrix's eigenvalues are NaN or
+        # infinite whatever is done), wherever it stands: the finite entries decide
+        # whether to rescale, and an infinite one cannot make the rescaling recurse.
+        mags = [np.where(np.isfinite(m), m, 0.0) for m in mags]
+        big = float(np.max([m.max(initial=0.0) for m in mags]))
     if big > _SCALE_ABOVE or 0.0 < big < _SCALE_BELOW:
         # Extreme magnitudes: the squares below would overflow (or underflow).  Scale each
         # matrix by a power of two (exact) and scale the eigenvalues back.
-        m = np.maximum.reduce(mags)
+        m = np.maximum(np.maximum(mags[0], mags[1]), np.maximum(mags[2], mags[3]))
         e = np.frexp(np.where(m > 0, m, 1.0))[1] - 1
         down = np.ldexp(1.0, -e)
         first, second = eig2_entries(a * down, b * down, c * down, d * down)

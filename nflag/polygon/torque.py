@@ -92,8 +92,8 @@ __all__ = [
     "torque_spectrum",
 ]
 
-#: The two motor models of Appendix B: (i) along the flagellum, (ii) along the normal.
 Model = Literal["axis", "normal"]
+#: The two motor models of Appendix B: (i) along the flagellum, (ii) along the normal.
 MODELS: tuple[Model, ...] = get_args(Model)
 Flagellum = FlagellumConstants | Mapping[str, Any]
 
