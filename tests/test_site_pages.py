@@ -34,8 +34,6 @@ AUTHORING = ("{cite", "{ref}", "{glue", "{paper}", "{numref}", "{doc}", "For cha
 NOT_SEARCHED = ("execution-report", "figure-index")
 
 
-
-
 @pytest.fixture(scope="module")
 def seen(browser_report):
     # Every page, and the search page, was opened once for all the browser checks

@@ -46,7 +46,6 @@ __all__ = ["SEGMENTS_PER_TURN", "constants_from_resistance", "helix_constants",
            "helix_resistance", "helix_segments"]
 
 
-
 def helix_segments(length: float, pitch: float, helix_radius: float,
                    per_turn: int = SEGMENTS_PER_TURN) -> int:
     r"""Segments for ``per_turn`` per helical turn of arc :math:`\sqrt{\lambda^2+(2\pi b)^2}`.

@@ -81,6 +81,7 @@ Units: :math:`R = \mu = 1`.
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 from dataclasses import dataclass
@@ -214,18 +215,14 @@ class StokesletCell:
                                spin_phases=np.array(spins), phases=self.phases).matrix
 
 
-_AVERAGES: dict = {}
-
-
+@functools.cache
 def _isolated_average(length, pitch, helix_radius, filament_radius, handedness, segments):
-    """The closed-form spin average of the isolated helix's 6x6 resistance (cached)."""
-    key = (length, pitch, helix_radius, filament_radius, handedness, segments)
-    if key not in _AVERAGES:
-        R = helix_resistance(length, pitch, helix_radius, filament_radius, handedness,
-                             segments=segments)
-        _AVERAGES[key] = np.block([[rotation_average(R[:3, :3]), rotation_average(R[:3, 3:])],
-                                   [rotation_average(R[3:, :3]), rotation_average(R[3:, 3:])]])
-    return _AVERAGES[key]
+    """The closed-form spin average of the isolated helix's 6x6 resistance (cached: every
+    configuration of a linearisation without interactions turns the same block)."""
+    R = helix_resistance(length, pitch, helix_radius, filament_radius, handedness,
+                         segments=segments)
+    return np.block([[rotation_average(R[:3, :3]), rotation_average(R[:3, 3:])],
+                     [rotation_average(R[3:, :3]), rotation_average(R[3:, 3:])]])
 
 
 def polygon_chart_frames(N: int, q: np.ndarray) -> np.ndarray:
@@ -347,9 +344,10 @@ def linearise(cell: StokesletCell, step: float = STEP, *,
     P0 = _projection(cell, rest)
     R0 = cell.resistance(rest)
     A0 = P0 @ R0 @ P0.T
-    r0 = P0 @ (R0 @ _spin_motion(cell, rest))
+    spin_forces = R0 @ _spin_motion(cell, rest)
+    r0 = P0 @ spin_forces
     # The spin torque of flagellum 1 about its base (torque rows 9:12), the scale of r0.
-    spin_torque = float(abs(rest[0][:, 2] @ (R0 @ _spin_motion(cell, rest))[9:12]))
+    spin_torque = float(abs(rest[0][:, 2] @ spin_forces[9:12]))
     D_omega = np.zeros((6 + 2 * N, 2 * N))
     D_kappa = np.zeros((6 + 2 * N, 2 * N))
     for col in tqdm(range(2 * N), desc=f"Stokeslet linearisation, N = {N}",
