@@ -822,13 +822,16 @@ def shipped_runs() -> list[ShippedRun]:
             for r in data["runs"]]
 
 
-def shipped_run(name: str, N: int) -> ShippedRun:
+def shipped_run(name: str, N: int, **resolution) -> ShippedRun:
     """The shipped run of purpose ``name`` for ``N`` flagella (:func:`shipped_runs`).
 
     Parameters
     ----------
     name : str
     N : int
+    **resolution
+        Keywords of :class:`StokesletCell` the run must have (``gap=0.05``): needed
+        where one purpose was run at several settings (the two base gaps).
 
     Returns
     -------
@@ -837,11 +840,18 @@ def shipped_run(name: str, N: int) -> ShippedRun:
     Raises
     ------
     ParameterError
-        If no such run was shipped (the message lists those that were).
+        If no such run was shipped, or several were and ``resolution`` does not tell
+        them apart (the message lists the candidates).
     """
     runs = shipped_runs()
-    for run in runs:
-        if run.name == name and run.N == N:
-            return run
+    found = [r for r in runs if r.name == name and r.N == N
+             and all(r.resolution.get(k) == v for k, v in resolution.items())]
+    if len(found) == 1:
+        return found[0]
+    if found:
+        settings = "; ".join(str(r.resolution) for r in found)
+        raise ParameterError(f"{len(found)} shipped Stokeslet runs {name!r} with N = {N}: "
+                             f"choose one by its resolution ({settings})")
     have = ", ".join(f"{r.name} N={r.N}" for r in runs)
-    raise ParameterError(f"no shipped Stokeslet run {name!r} with N = {N}; shipped: {have}")
+    raise ParameterError(f"no shipped Stokeslet run {name!r} with N = {N}"
+                         f"{f' and {resolution}' if resolution else ''}; shipped: {have}")

@@ -194,6 +194,11 @@ def test_shipped_runs():
         assert run.interacting.J_kappa.shape == (2 * run.N, 2 * run.N)
     with pytest.raises(ParameterError, match="no shipped Stokeslet run"):
         shipped_run("chapter", 99)
+    # Two base gaps were run for N = 2: the name alone is ambiguous, the gap decides.
+    with pytest.raises(ParameterError, match="2 shipped Stokeslet runs 'gap'"):
+        shipped_run("gap", 2)
+    gaps = sorted(r.resolution["gap"] for r in runs if r.name == "gap" and r.N == 2)
+    assert [shipped_run("gap", 2, gap=g).resolution["gap"] for g in gaps] == gaps
 
 
 def test_hook_sector_crossing_is_a_pencil_crossing():
