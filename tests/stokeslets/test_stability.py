@@ -222,7 +222,7 @@ def test_a_double_root_gets_one_mode_of_each_class():
     # in-plane rotational crossings pair up; in the shipped run with the base gap halved
     # they coincide to round-off.  The null space of the double root is split by symmetry
     # class (an orthonormal basis), not read off one arbitrary eigenvector.
-    run = next(r for r in shipped_runs() if r.name == "gap" and r.resolution["gap"] < 0.1)
+    run = shipped_run("gap", 2, gap=0.05)
     rates = critical_rates(run.interacting, 5.0)
     assert sorted(c.label for c in rates) == ["R", "R3", "T", "T3"]
     R, R3 = (next(c for c in rates if c.label == k) for k in ("R", "R3"))
