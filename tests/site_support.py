@@ -140,21 +140,27 @@ def _open_share(server: str, pages: list[str], search: str | None = None) -> dic
                 report["offsite"].append(request.url)
 
         context.on("request", offsite)
-        for name in pages:
-            page = context.new_page()
-            # WebSockets are not requests: a page's own are recorded as they open.
-            page.on("websocket", offsite)
+        # One tab for every page, navigated from page to page: a new tab for each page
+        # cost a renderer's start-up and about 2 core-seconds more a page.  Each page
+        # is still a fresh document (its own JavaScript realm); only the cache is shared,
+        # as a reader's browser shares it.
+        page = context.new_page()
+        page.on("websocket", offsite)  # WebSockets are not requests
+        seen: dict[str, list[str]] = {"errors": [], "requests": []}
+        page.on("console", lambda m: (seen["errors"].append(f"console.{m.type}: {m.text}")
+                                      if m.type == "error" else None))
+        page.on("pageerror", lambda exc: seen["errors"].append(f"uncaught: {exc}"))
+        page.on("requestfailed", lambda req: seen["errors"].append(f"request failed: {req.url}"))
+        page.on("request", lambda req: seen["requests"].append(req.url))
+        for i, name in enumerate(pages):
+            if i:
+                # What leaving the last page aborts is nobody's error: not recorded.
+                seen.update(errors=[], requests=[])
+                page.goto("about:blank")
+                page.set_viewport_size({"width": WIDTHS[0], "height": 900})
             errors: list[str] = []
             requests: list[str] = []
-            page.on(
-                "console",
-                lambda m, e=errors: (
-                    e.append(f"console.{m.type}: {m.text}") if m.type == "error" else None
-                ),
-            )
-            page.on("pageerror", lambda exc, e=errors: e.append(f"uncaught: {exc}"))
-            page.on("requestfailed", lambda req, e=errors: e.append(f"request failed: {req.url}"))
-            page.on("request", lambda req, r=requests: r.append(req.url))
+            seen.update(errors=errors, requests=requests)
             page.goto(server + name, wait_until="load", timeout=120_000)
             page.evaluate("() => window.MathJax && MathJax.startup && MathJax.startup.promise")
             has_mathjax = page.evaluate("() => !!document.querySelector('script[src*=mathjax]')")
@@ -179,7 +185,7 @@ def _open_share(server: str, pages: list[str], search: str | None = None) -> dic
                 page.set_viewport_size({"width": width, "height": 900})
                 record["layout"][width] = page.evaluate(_MEASURE)
             report["pages"][name] = record
-            page.close()
+        page.close()
         if search:
             page = context.new_page()
             try:
