@@ -167,8 +167,8 @@ _CHAPTER_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 def use_style() -> None:
     """Apply :data:`STYLE` to the current matplotlib session.
 
-    Call it after ``import matplotlib.pyplot`` in a notebook: IPython's inline backend
-    installs its own rcParams when pyplot is first imported and would otherwise win.
+    Before or after ``import matplotlib.pyplot``: IPython's inline backend has set no
+    rcParams of its own since matplotlib-inline 0.1.4 (its ``InlineBackend.rc`` is empty).
     """
     mpl.rcParams.update(STYLE)
 

@@ -58,12 +58,13 @@ class Chapter:
     Notes
     -----
     Constructing a :class:`Chapter` applies the book's matplotlib style
-    (:func:`nflag.plot.figures.use_style`) after pyplot's inline backend has set its own.
+    (:func:`nflag.plot.figures.use_style`).  It does not import pyplot: a chapter
+    without a figure would pay ~0.4 s for it, and the inline backend
+    (matplotlib-inline 0.1.4 and later) no longer sets rcParams when pyplot is imported
+    after the style.
     """
 
     def __init__(self, chapter_id: str, params: dict[str, Any]) -> None:
-        import matplotlib.pyplot  # noqa: F401  -- let the inline backend install its rc first
-
         if not isinstance(chapter_id, str) or not _KEY_RE.match(chapter_id):
             raise ValueError(
                 f"Chapter: chapter id {chapter_id!r} must be a notebook stem like '01_rft'"

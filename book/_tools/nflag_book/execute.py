@@ -155,7 +155,7 @@ def run(job: Job) -> Outcome:
             # Every output is in hand when the last cell returns (figures are written
             # by the cells themselves), so the kernel is killed rather than asked to
             # stop: a polite shutdown waits on matplotlib's and IPython's exit hooks,
-            # ~0.3 s for each of the 19 chapters.
+            # ~0.3 s a chapter.
             shutdown_kernel="immediate",
             # jupyter_client interrupts a kernel before stopping it, and ipykernel logs
             # that as "ERROR | KeyboardInterrupt caught in kernel" on every good build.

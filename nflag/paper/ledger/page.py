@@ -19,7 +19,7 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from nflag.paper.ledger.entries import APPROXIMATIONS, all_entries
+from nflag.paper.ledger.entries import APPROXIMATIONS
 from nflag.paper.ledger.render import Record, for_mathjax, table_cell
 from nflag.paper.numbering import cite
 from nflag.paper.numbering import name as numbering_name
@@ -307,7 +307,7 @@ def _block(r: Record, claims: set[str], width: int) -> str:
 def part_forms(section: str, records: Sequence[Record], width: int = 70) -> str:
     """Printed and derived forms of every entry of one ledger ``section`` (the page sets
     the heading: glued markdown cannot hold one)."""
-    claims = {e.key for e in all_entries() if e.kind == "claim"}
+    claims = {r.key for r in records if r.kind == "claim"}
     return "\n\n".join(_block(r, claims, width) for r in records if r.section == section)
 
 

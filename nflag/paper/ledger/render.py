@@ -155,6 +155,8 @@ class Record:
     """What the pages show of one decided entry (plain data: strings, floats)."""
 
     key: str
+    #: The entry's kind (:data:`nflag.paper.ledger.entries.Kind`): a "claim" shows obligations.
+    kind: str
     anchor: str
     label: str
     part: str
@@ -207,7 +209,7 @@ def record(result: Any) -> Record:
             exact_difference = _difference(result.printed, result.exact, exact_ctx, constraints)
     derived = _obligations(result.printed) if claim else latex(result.derived, simplify=True)
     return Record(
-        key=e.key, anchor=e.anchor, label=e.label, part=e.part, title=e.title,
+        key=e.key, kind=e.kind, anchor=e.anchor, label=e.label, part=e.part, title=e.title,
         section=e.section, model=e.model, approximation=e.approximation or "",
         approximation_statement=approx.statement if approx else "",
         approximation_stated=approx.stated if approx else "",
