@@ -42,6 +42,12 @@ PARAMETERS: dict[str, str] = {
     Hook stiffness :math:`\kappa > 0`.""",
     "omega0:scalar": r"""omega0 : float
     Signed rotation rate :math:`\omega_0`.""",
+    # The polygon near a wall (nflag.polygon.wall): the in-plane blocks couple.
+    "N:in-plane": r"""N : int
+    Number of flagella, :math:`N \ge 3` (for N = 2 the x combinations vanish).""",
+    "body:wall": r"""body : BodyDrag or None, optional
+    Body drag, with or without a coupling ``C_C`` in the flagellar plane (row and
+    column z zero); ``None`` is the unit Stokes sphere.""",
     # The Discussion's estimate works in the time unit 1 s (nflag.physical.estimate).
     "N:polygon": r"""N : int
     Number of flagella on the regular polygon, :math:`N \ge 2`.""",
@@ -103,6 +109,13 @@ Raises
 ParameterError
     If a length is not positive or the filament is not slender: the logarithm
     :math:`\ln(2\ell/a)` of twice the length over the radius must exceed 1/2.""",
+    # A sphere near a plane wall (nflag.physical.wall).
+    "gap": r"""gap : float or array_like
+    The gap between sphere and wall in sphere radii, :math:`\epsilon = h/R - 1 > 0`
+    (:math:`h`: the centre's distance from the wall).""",
+    # A followed steady branch (nflag.model.spread).
+    "branch": r"""branch : Branch
+    A followed branch (:func:`~nflag.model.spread.steady_branch`).""",
     # Physical quantities (nflag.physical).
     "quantity": r"""name : str
     A key of :data:`QUANTITIES` (``"C_D"``, ``"k_F"``, ``"kappa"``, ``"omega"``,

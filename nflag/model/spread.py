@@ -35,6 +35,7 @@ from pathlib import Path
 
 import numpy as np
 
+from nflag._docs import shared_parameters
 from nflag.constants import FlagellumConstants
 from nflag.model.cell import Cell
 from nflag.model.dynamics import steady_state
@@ -190,6 +191,7 @@ def steady_branch(cell_at: Callable[[float], Cell], omega_max: float, n_steps: i
     return Branch(*cols)
 
 
+@shared_parameters("branch")
 def crossover(branch: Branch) -> float:
     r"""The first :math:`\omega_0` at which the normal speed equals the in-plane speed.
 
@@ -198,8 +200,6 @@ def crossover(branch: Branch) -> float:
 
     Parameters
     ----------
-    branch : Branch
-        A followed branch (:func:`steady_branch`).
 
     Returns
     -------
@@ -211,14 +211,13 @@ def crossover(branch: Branch) -> float:
     return _first_rise(branch.omega0, d, (d[:-1] <= 0) & (d[1:] > 0))
 
 
+@shared_parameters("branch")
 def loss_of_stability(branch: Branch) -> float:
     r"""The first :math:`\omega_0` at which the branch's least stable eigenvalue crosses
     zero (linear interpolation between the bracketing states); ``nan`` if it stays stable.
 
     Parameters
     ----------
-    branch : Branch
-        A followed branch (:func:`steady_branch`).
 
     Returns
     -------

@@ -605,12 +605,12 @@ def load(path: str | Path) -> CellFile:
     Returns
     -------
     CellFile
-        The validated cell.
+        What :func:`loads` makes of the file's text, its messages naming ``path``.
 
     Raises
     ------
     ParameterError
-        If the file cannot be read or is not a valid cell file.
+        If the file cannot be read (UTF-8) or is not a valid cell file.
     """
     try:
         text = Path(path).read_text(encoding="utf-8")

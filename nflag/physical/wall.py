@@ -88,6 +88,7 @@ from typing import Any, Literal
 
 import numpy as np
 
+from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag
 from nflag.validation import ParameterError, require_positive
 
@@ -229,13 +230,12 @@ def _model(model: str, allowed: tuple[str, ...]) -> str:
     return model
 
 
+@shared_parameters("gap")
 def normal_translation(gap: Any, model: Model = "exact") -> np.ndarray:
     r"""The factor :math:`f_\perp` of the drag on a sphere moving towards the wall.
 
     Parameters
     ----------
-    gap : float or array_like
-        :math:`\epsilon = h/R - 1 > 0`.
     model : {"exact", "lubrication", "reflections"}
         Brenner's series (default), the near-wall form :math:`1/\epsilon +
         \tfrac15\ln(1/\epsilon)`, or the far-field reflection
@@ -256,13 +256,12 @@ def normal_translation(gap: Any, model: Model = "exact") -> np.ndarray:
     return 1.0 / (1.0 - 9.0 / 8.0 * x + 0.5 * x**3)
 
 
+@shared_parameters("gap")
 def normal_rotation(gap: Any, model: Model = "exact") -> np.ndarray:
     r"""The factor :math:`g_\perp` of the torque on a sphere spinning about the wall normal.
 
     Parameters
     ----------
-    gap : float or array_like
-        :math:`\epsilon = h/R - 1 > 0`.
     model : {"exact", "lubrication", "reflections"}
         Jeffery's series (default), its contact value :math:`\zeta(3)`, or the far
         field :math:`[1 - \tfrac18x^3]^{-1}` (module docstring).
@@ -339,14 +338,13 @@ def _parallel(name: str, gap: Any, model: str) -> np.ndarray:
     return np.where(e < matching_gap(name), _lubrication(name, e), _reflections(name, e))
 
 
+@shared_parameters("gap")
 def parallel_translation(gap: Any, model: Model = "matched") -> np.ndarray:
     r"""The factor :math:`f_\parallel` of the drag on a sphere translating parallel
     to the wall (without rotating).
 
     Parameters
     ----------
-    gap : float or array_like
-        :math:`\epsilon = h/R - 1 > 0`.
     model : {"matched", "lubrication", "reflections"}
         Goldman, Cox & Brenner's :math:`-\tfrac8{15}\ln\epsilon + 0.9588`, Faxén's
         series, or the two matched at :func:`matching_gap` (default).
@@ -359,14 +357,13 @@ def parallel_translation(gap: Any, model: Model = "matched") -> np.ndarray:
     return _parallel("parallel_translation", gap, model)
 
 
+@shared_parameters("gap")
 def parallel_rotation(gap: Any, model: Model = "matched") -> np.ndarray:
     r"""The factor :math:`g_\parallel` of the torque on a sphere rotating about an axis
     parallel to the wall (without translating).
 
     Parameters
     ----------
-    gap : float or array_like
-        :math:`\epsilon = h/R - 1 > 0`.
     model : {"matched", "lubrication", "reflections"}
         :math:`-\tfrac25\ln\epsilon + 0.3817`, :math:`[1 - \tfrac5{16}x^3]^{-1}`, or the
         two matched (default).
@@ -379,6 +376,7 @@ def parallel_rotation(gap: Any, model: Model = "matched") -> np.ndarray:
     return _parallel("parallel_rotation", gap, model)
 
 
+@shared_parameters("gap")
 def rotation_coupling(gap: Any, model: Model = "matched") -> np.ndarray:
     r"""The coupling :math:`c`: the torque :math:`8\pi\mu R^2 c\,U` on a sphere translating
     parallel to the wall at speed :math:`U` (about the in-plane axis normal to
@@ -387,8 +385,6 @@ def rotation_coupling(gap: Any, model: Model = "matched") -> np.ndarray:
 
     Parameters
     ----------
-    gap : float or array_like
-        :math:`\epsilon = h/R - 1 > 0`.
     model : {"matched", "lubrication", "reflections"}
         :math:`-\tfrac1{10}\ln\epsilon - 0.1895`, :math:`\tfrac3{32}x^4`, or the two
         matched (default).

@@ -51,18 +51,13 @@ from typing import Any
 
 import numpy as np
 
+from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.pencil import bialternate
 from nflag.polygon.closed_form import critical_rates as block_critical_rates
 from nflag.polygon.symmetry import block_systems, reduced_matrices
-from nflag.validation import (
-    ParameterError,
-    require_body,
-    require_flagellum,
-    require_integer,
-    require_positive_scalar,
-    require_real_scalar,
-)
+from nflag.polygon_cell import PolygonCell
+from nflag.validation import ParameterError, require_body, require_integer
 
 __all__ = [
     "critical_rates",
@@ -91,11 +86,16 @@ def _in_plane_coupling(body: BodyDrag) -> np.ndarray:
     return B
 
 
-def _check(N: Any, flagellum: Any, kappa: Any) -> tuple[int, FlagellumConstants, float]:
-    N = require_integer("N", N, 3)
-    return N, require_flagellum(flagellum), require_positive_scalar("kappa", kappa)
+def _cell(N: Any, flagellum: Any, kappa: Any, body: Any, omega0: Any = None) -> PolygonCell:
+    # PolygonCell holds the arguments' ranges; this module adds N >= 3 and a coupling
+    # in the flagellar plane only.
+    cell = PolygonCell(require_integer("N", N, 3), flagellum, kappa, omega0=omega0, body=body)
+    _in_plane_coupling(cell.body)
+    return cell
 
 
+@shared_parameters("N:in-plane", "flagellum:scalar", "kappa:scalar", "omega0:scalar",
+                   "body:wall")
 def in_plane_system(
     N: int, flagellum: FlagellumConstants, kappa: float, omega0: float,
     body: BodyDrag | None = None,
@@ -112,27 +112,15 @@ def in_plane_system(
 
     Parameters
     ----------
-    N : int
-        Number of flagella, :math:`N \ge 3` (for N = 2 the x combinations vanish).
-    flagellum : FlagellumConstants
-        The seven constants (nondimensional).
-    kappa : float
-        Hook stiffness :math:`\kappa > 0`.
-    omega0 : float
-        Signed rotation rate.
-    body : BodyDrag or None
-        Body drag, with or without a coupling ``C_C`` in the flagellar plane.
 
     Returns
     -------
     A : numpy.ndarray, shape (8, 8)
     G : numpy.ndarray, shape (8, 4)
     """
-    N, f, kappa = _check(N, flagellum, kappa)
-    omega0 = require_real_scalar("omega0", omega0)
-    body = require_body(body)
-    B = _in_plane_coupling(body)
-    blocks = block_systems(N, f, kappa, omega0, diagonal_part(body))
+    c = _cell(N, flagellum, kappa, body, omega0)
+    B = c.body.coupling
+    blocks = block_systems(c.N, c.flagellum, c.kappa, c.omega0, diagonal_part(c.body))
     A = np.zeros((8, 8))
     G = np.zeros((8, 4))
     for k, axis in enumerate(("x", "y")):
@@ -147,6 +135,8 @@ def in_plane_system(
     return A, G
 
 
+@shared_parameters("N:in-plane", "flagellum:scalar", "kappa:scalar", "omega0:scalar",
+                   "body:wall")
 def in_plane_matrix(
     N: int, flagellum: FlagellumConstants, kappa: float, omega0: float,
     body: BodyDrag | None = None,
@@ -157,8 +147,6 @@ def in_plane_matrix(
 
     Parameters
     ----------
-    N, flagellum, kappa, omega0, body
-        As for :func:`in_plane_system`.
 
     Returns
     -------
@@ -169,6 +157,8 @@ def in_plane_matrix(
     return np.linalg.solve(A, G)[[2, 3, 6, 7], :]
 
 
+@shared_parameters("N:in-plane", "flagellum:scalar", "kappa:scalar", "omega0:scalar",
+                   "body:wall")
 def spectrum(
     N: int, flagellum: FlagellumConstants, kappa: float, omega0: float,
     body: BodyDrag | None = None,
@@ -181,28 +171,26 @@ def spectrum(
 
     Parameters
     ----------
-    N, flagellum, kappa, omega0, body
-        As for :func:`in_plane_system`.
 
     Returns
     -------
     numpy.ndarray, shape (2N,)
         Complex eigenvalues sorted by decreasing real part, then imaginary part.
     """
-    N, f, kappa = _check(N, flagellum, kappa)
-    body = require_body(body)
-    _in_plane_coupling(body)
-    J = in_plane_matrix(N, f, kappa, omega0, body)
-    Jz = reduced_matrices(N, f, kappa, omega0, diagonal_part(body))["z"]
+    c = _cell(N, flagellum, kappa, body, omega0)
+    J = in_plane_matrix(c.N, c.flagellum, c.kappa, c.omega0, c.body)
+    Jz = reduced_matrices(c.N, c.flagellum, c.kappa, c.omega0, diagonal_part(c.body))["z"]
     values = np.concatenate([np.linalg.eigvals(J), np.linalg.eigvals(Jz),
-                             np.full(2 * N - 6, kappa / f.k_F)]).astype(complex)
+                             np.full(2 * c.N - 6, c.kappa / c.flagellum.k_F)]).astype(complex)
     return values[np.lexsort((-values.imag, -values.real))]
 
 
+@shared_parameters("N:in-plane", "flagellum:scalar", "kappa:scalar", "body:wall")
 def critical_rates(
     N: int, flagellum: FlagellumConstants, kappa: float, body: BodyDrag | None = None,
 ) -> dict[str, Any]:
-    r"""The critical rates of the four branches with a wall's body tensor.
+    r"""The critical rates of the four branches with a wall's body tensor (the drive is
+    what is found, so none is given).
 
     The normal branches (z block, untouched by an in-plane coupling) are the real zero
     crossings of :func:`nflag.polygon.closed_form.critical_rates` (``model="exact"``)
@@ -213,8 +201,6 @@ def critical_rates(
 
     Parameters
     ----------
-    N, flagellum, kappa, body
-        As for :func:`in_plane_system` (no drive: the drive is what is found).
 
     Returns
     -------
@@ -231,9 +217,8 @@ def critical_rates(
     ParameterError
         If an argument is out of range, or the in-plane system has not two onsets.
     """
-    N, f, kappa = _check(N, flagellum, kappa)
-    body = require_body(body)
-    _in_plane_coupling(body)
+    c = _cell(N, flagellum, kappa, body)
+    N, f, kappa, body = c.N, c.flagellum, c.kappa, c.body
     diag = diagonal_part(body)
     bulk = block_critical_rates(N, f, kappa, diag, model="exact")
     out: dict[str, Any] = {k: float(np.real(bulk[k])) for k in ("omega0T3", "omega0R")}
