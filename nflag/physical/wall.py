@@ -83,8 +83,10 @@ onto itself and the wall to the other side, so the side does not matter.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from fractions import Fraction
 from functools import cache
-from typing import Any, Literal
+from typing import Any, Literal, TypeVar
 
 import numpy as np
 
@@ -117,6 +119,8 @@ COEFFICIENTS = {
 #: Relative size of the last series term kept (the series are summed until their
 #: terms, which decay geometrically, fall below this fraction of the sum).
 _SERIES_TOL = 1e-15
+
+F = TypeVar("F", bound=Callable[..., Any])
 
 Model = Literal["exact", "lubrication", "reflections", "matched"]
 
@@ -338,62 +342,68 @@ def _parallel(name: str, gap: Any, model: str) -> np.ndarray:
     return np.where(e < matching_gap(name), _lubrication(name, e), _reflections(name, e))
 
 
+def _lubrication_tex(name: str) -> str:
+    """The near-wall form of a parallel factor in TeX, written from :data:`COEFFICIENTS`."""
+    slope, const = COEFFICIENTS[name]
+    q = Fraction(slope).limit_denominator(100)
+    sign = "-" if const < 0 else "+"
+    return rf"-\tfrac{{{q.numerator}}}{{{q.denominator}}}\ln\epsilon {sign} {abs(const)}"
+
+
+def _parallel_factor(name: str, summary: str, far: str, returns: str) -> Callable[[F], F]:
+    """Give the parallel factor ``name`` its docstring, the near-wall constants read from
+    :data:`COEFFICIENTS` (so that they are typed once)."""
+    def decorate(func: F) -> F:
+        func.__doc__ = f"""{summary}
+
+Parameters
+----------
+model : {{"matched", "lubrication", "reflections"}}
+    Near the wall Goldman, Cox & Brenner's :math:`{_lubrication_tex(name)}`, far from
+    it {far}, or the two matched at :func:`matching_gap` (default).
+
+Returns
+-------
+numpy.ndarray
+    {returns}
+"""
+        return func
+
+    return decorate
+
+
 @shared_parameters("gap")
+@_parallel_factor(
+    "parallel_translation",
+    r"The factor :math:`f_\parallel` of the drag on a sphere translating parallel to the "
+    "wall (without rotating).",
+    "Faxén's series",
+    r":math:`f_\parallel`, diverging logarithmically at contact.")
 def parallel_translation(gap: Any, model: Model = "matched") -> np.ndarray:
-    r"""The factor :math:`f_\parallel` of the drag on a sphere translating parallel
-    to the wall (without rotating).
-
-    Parameters
-    ----------
-    model : {"matched", "lubrication", "reflections"}
-        Goldman, Cox & Brenner's :math:`-\tfrac8{15}\ln\epsilon + 0.9588`, Faxén's
-        series, or the two matched at :func:`matching_gap` (default).
-
-    Returns
-    -------
-    numpy.ndarray
-        :math:`f_\parallel`, diverging logarithmically at contact.
-    """
     return _parallel("parallel_translation", gap, model)
 
 
 @shared_parameters("gap")
+@_parallel_factor(
+    "parallel_rotation",
+    r"The factor :math:`g_\parallel` of the torque on a sphere rotating about an axis "
+    "parallel to the wall (without translating).",
+    r":math:`[1 - \tfrac5{16}x^3]^{-1}`",
+    r":math:`g_\parallel`, diverging logarithmically at contact.")
 def parallel_rotation(gap: Any, model: Model = "matched") -> np.ndarray:
-    r"""The factor :math:`g_\parallel` of the torque on a sphere rotating about an axis
-    parallel to the wall (without translating).
-
-    Parameters
-    ----------
-    model : {"matched", "lubrication", "reflections"}
-        :math:`-\tfrac25\ln\epsilon + 0.3817`, :math:`[1 - \tfrac5{16}x^3]^{-1}`, or the
-        two matched (default).
-
-    Returns
-    -------
-    numpy.ndarray
-        :math:`g_\parallel`, diverging logarithmically at contact.
-    """
     return _parallel("parallel_rotation", gap, model)
 
 
 @shared_parameters("gap")
+@_parallel_factor(
+    "rotation_coupling",
+    r"The coupling :math:`c`: the torque :math:`8\pi\mu R^2 c\,U` on a sphere translating "
+    r"parallel to the wall at speed :math:`U` (about the in-plane axis normal to "
+    r":math:`U`, in the rolling sense), and by reciprocity the force "
+    r":math:`8\pi\mu R^2 c\,\Omega` on a sphere rotating in that sense.",
+    r":math:`\tfrac3{32}x^4`",
+    r":math:`c` (positive: the rolling sense), zero in the bulk.")
 def rotation_coupling(gap: Any, model: Model = "matched") -> np.ndarray:
-    r"""The coupling :math:`c`: the torque :math:`8\pi\mu R^2 c\,U` on a sphere translating
-    parallel to the wall at speed :math:`U` (about the in-plane axis normal to
-    :math:`U`, in the rolling sense), and by reciprocity the force
-    :math:`8\pi\mu R^2 c\,\Omega` on a sphere rotating in that sense.
-
-    Parameters
-    ----------
-    model : {"matched", "lubrication", "reflections"}
-        :math:`-\tfrac1{10}\ln\epsilon - 0.1895`, :math:`\tfrac3{32}x^4`, or the two
-        matched (default).
-
-    Returns
-    -------
-    numpy.ndarray
-        :math:`c` (positive: the rolling sense), zero in the bulk.
-    """
     return _parallel("rotation_coupling", gap, model)
 
 

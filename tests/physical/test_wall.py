@@ -123,3 +123,18 @@ def test_body_coupling_validation():
     with pytest.raises(ParameterError, match="3x3"):
         BodyDrag(C_C=((1.0, 2.0),))
     assert not BodyDrag().coupled and hash(wall.wall_body(0.1)) is not None
+
+
+@pytest.mark.parametrize("name", sorted(wall.COEFFICIENTS))
+def test_the_documented_near_wall_form_is_the_computed_one(name):
+    # The docstring's TeX is written from COEFFICIENTS: read it back and evaluate it.
+    import re
+
+    doc = getattr(wall, name).__doc__
+    m = re.search(r"-\\tfrac\{(\d+)\}\{(\d+)\}\\ln\\epsilon ([+-]) ([0-9.]+)", doc)
+    assert m, doc
+    slope = int(m[1]) / int(m[2])
+    const = float(m[4]) * (1 if m[3] == "+" else -1)
+    gaps = np.array([1e-4, 1e-3, 1e-2])
+    assert relative_error(-slope * np.log(gaps) + const,
+                          getattr(wall, name)(gaps, model="lubrication")) < 1e-15
