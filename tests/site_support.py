@@ -185,14 +185,14 @@ def _open_share(server: str, pages: list[str], search: str | None = None) -> dic
                 page.set_viewport_size({"width": width, "height": 900})
                 record["layout"][width] = page.evaluate(_MEASURE)
             report["pages"][name] = record
-        page.close()
+        # Neither the search nor closing the tab is any page's doing.
+        seen.update(errors=[], requests=[])
         if search:
-            page = context.new_page()
             try:
                 report["search"] = _search(page, server, search)
             except Exception as exc:  # the search test reports it; the others go on
                 report["search"] = {"error": f"{type(exc).__name__}: {exc}"}
-            page.close()
+        page.close()
         context.close()
         browser.close()
     return report

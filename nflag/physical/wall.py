@@ -40,9 +40,9 @@ Sources and models
     (as transcribed in ``mobilities/selfMobilityGoldman.py`` of RigidMultiblobsWall, and
     the translation one also in a public optical-tweezers script):
 
-    .. math:: f_\parallel \simeq -\tfrac{8}{15}\ln\epsilon + 0.9588,\quad
-              g_\parallel \simeq -\tfrac25\ln\epsilon + 0.3817,\quad
-              c \simeq -\tfrac1{10}\ln\epsilon - 0.1895;
+    .. math:: f_\parallel \simeq @parallel_translation@,\quad
+              g_\parallel \simeq @parallel_rotation@,\quad
+              c \simeq @rotation_coupling@;
 
     the force on a rotating sphere, :math:`6\pi\mu R^2\,(-\tfrac{2}{15}\ln\epsilon -
     0.2526)\,\Omega`, is :math:`\tfrac43 c` (reciprocity), the form used here.
@@ -350,6 +350,11 @@ def _lubrication_tex(name: str) -> str:
     return rf"-\tfrac{{{q.numerator}}}{{{q.denominator}}}\ln\epsilon {sign} {abs(const)}"
 
 
+if __doc__:  # the module docstring's near-wall forms, from the same table
+    for _name in COEFFICIENTS:
+        __doc__ = __doc__.replace(f"@{_name}@", _lubrication_tex(_name))
+
+
 def _parallel_factor(name: str, summary: str, far: str, returns: str) -> Callable[[F], F]:
     """Give the parallel factor ``name`` its docstring, the near-wall constants read from
     :data:`COEFFICIENTS` (so that they are typed once)."""
@@ -359,8 +364,10 @@ def _parallel_factor(name: str, summary: str, far: str, returns: str) -> Callabl
 Parameters
 ----------
 model : {{"matched", "lubrication", "reflections"}}
-    Near the wall Goldman, Cox & Brenner's :math:`{_lubrication_tex(name)}`, far from
-    it {far}, or the two matched at :func:`matching_gap` (default).
+    ``"lubrication"``: Goldman, Cox & Brenner's near-wall form
+    :math:`{_lubrication_tex(name)}`; ``"reflections"``: {far}, the far field in
+    :math:`x = R/h = 1/(1 + \\epsilon)`; ``"matched"`` (default): the first for
+    :math:`\\epsilon` below :func:`matching_gap`, the second above.
 
 Returns
 -------
@@ -376,7 +383,7 @@ numpy.ndarray
 @_parallel_factor(
     "parallel_translation",
     r"The factor :math:`f_\parallel` of the drag on a sphere translating parallel to the "
-    "wall (without rotating).",
+    "wall.\n\nThe sphere does not rotate.",
     "Faxén's series",
     r":math:`f_\parallel`, diverging logarithmically at contact.")
 def parallel_translation(gap: Any, model: Model = "matched") -> np.ndarray:
@@ -386,8 +393,8 @@ def parallel_translation(gap: Any, model: Model = "matched") -> np.ndarray:
 @shared_parameters("gap")
 @_parallel_factor(
     "parallel_rotation",
-    r"The factor :math:`g_\parallel` of the torque on a sphere rotating about an axis "
-    "parallel to the wall (without translating).",
+    r"The factor :math:`g_\parallel` of the torque on a sphere rotating parallel to the "
+    "wall.\n\nThe axis of rotation is parallel to the wall; the sphere does not translate.",
     r":math:`[1 - \tfrac5{16}x^3]^{-1}`",
     r":math:`g_\parallel`, diverging logarithmically at contact.")
 def parallel_rotation(gap: Any, model: Model = "matched") -> np.ndarray:
@@ -397,10 +404,12 @@ def parallel_rotation(gap: Any, model: Model = "matched") -> np.ndarray:
 @shared_parameters("gap")
 @_parallel_factor(
     "rotation_coupling",
-    r"The coupling :math:`c`: the torque :math:`8\pi\mu R^2 c\,U` on a sphere translating "
-    r"parallel to the wall at speed :math:`U` (about the in-plane axis normal to "
-    r":math:`U`, in the rolling sense), and by reciprocity the force "
-    r":math:`8\pi\mu R^2 c\,\Omega` on a sphere rotating in that sense.",
+    r"The coupling :math:`c` of translation parallel to the wall and rotation." "\n\n"
+    r"The torque :math:`8\pi\mu R^2 c\,U` on a sphere translating parallel to the wall at "
+    r"speed :math:`U` (about the in-plane axis normal to :math:`U`, in the rolling sense),"
+    "\n"
+    r"and by reciprocity the force :math:`8\pi\mu R^2 c\,\Omega` on a sphere rotating in "
+    "that sense.",
     r":math:`\tfrac3{32}x^4`",
     r":math:`c` (positive: the rolling sense), zero in the bulk.")
 def rotation_coupling(gap: Any, model: Model = "matched") -> np.ndarray:

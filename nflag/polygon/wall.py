@@ -189,13 +189,13 @@ def spectrum(
 def critical_rates(
     N: int, flagellum: FlagellumConstants, kappa: float, body: BodyDrag | None = None,
 ) -> dict[str, Any]:
-    r"""The critical rates of the four branches with a wall's body tensor (the drive is
-    what is found, so none is given).
+    r"""The critical rates of the four branches with a wall's body tensor.
 
-    The normal branches (z block, untouched by an in-plane coupling) are the real zero
-    crossings of :func:`nflag.polygon.closed_form.critical_rates` (``model="exact"``)
-    with the diagonal part of the body.  The in-plane branches are the rates at which
-    the coupled in-plane matrix (:func:`in_plane_matrix`) has an eigenvalue on the
+    No drive is given: the drive is what is found.  The normal branches (z block,
+    untouched by an in-plane coupling) are the real zero crossings of
+    :func:`nflag.polygon.closed_form.critical_rates` (``model="exact"``) with the
+    diagonal part of the body.  The in-plane branches are the rates at which the
+    coupled in-plane matrix (:func:`in_plane_matrix`) has an eigenvalue on the
     imaginary axis (module docstring): without coupling its real zero crossings, the
     exact :math:`\omega_{0T}, \omega_{0R3}`; with coupling the onsets of complex pairs.
 

@@ -125,16 +125,36 @@ def test_body_coupling_validation():
     assert not BodyDrag().coupled and hash(wall.wall_body(0.1)) is not None
 
 
-@pytest.mark.parametrize("name", sorted(wall.COEFFICIENTS))
-def test_the_documented_near_wall_form_is_the_computed_one(name):
-    # The docstring's TeX is written from COEFFICIENTS: read it back and evaluate it.
+
+# Goldman, Cox & Brenner (1967), eqs. (2.65) and (3.13), as transcribed in
+# mobilities/selfMobilityGoldman.py of RigidMultiblobsWall (module docstring): the slope
+# of -ln(eps) and the constant of each near-wall form.
+PUBLISHED = {"parallel_translation": (8 / 15, 0.9588), "parallel_rotation": (2 / 5, 0.3817),
+             "rotation_coupling": (1 / 10, -0.1895)}
+
+
+@pytest.mark.parametrize("name", sorted(PUBLISHED))
+def test_the_near_wall_forms_are_the_published_ones_in_code_and_docs(name):
     import re
 
-    doc = getattr(wall, name).__doc__
-    m = re.search(r"-\\tfrac\{(\d+)\}\{(\d+)\}\\ln\\epsilon ([+-]) ([0-9.]+)", doc)
-    assert m, doc
-    slope = int(m[1]) / int(m[2])
-    const = float(m[4]) * (1 if m[3] == "+" else -1)
+    slope, const = PUBLISHED[name]
     gaps = np.array([1e-4, 1e-3, 1e-2])
-    assert relative_error(-slope * np.log(gaps) + const,
-                          getattr(wall, name)(gaps, model="lubrication")) < 1e-15
+    expected = -slope * np.log(gaps) + const
+    assert relative_error(getattr(wall, name)(gaps, model="lubrication"), expected) < 1e-15
+    # The function's and the module's docstrings show the same form.
+    form = re.compile(r"-\\tfrac\{(\d+)\}\{(\d+)\}\\ln\\epsilon ([+-]) ([0-9.]+)")
+    for doc in (getattr(wall, name).__doc__, wall.__doc__):
+        shown = [(int(a) / int(b), float(c) * (1 if sign == "+" else -1))
+                 for a, b, sign, c in form.findall(doc)]
+        assert any(abs(sl - slope) < 1e-15 and abs(c - const) < 1e-15 for sl, c in shown), \
+            (name, shown)
+
+
+def test_the_published_coupling_constants_are_reciprocal():
+    # GCB give the coupling twice: the torque on a translating sphere (8 pi mu R^2 c U,
+    # c ~ -ln(eps)/10 - 0.1895) and the force on a rotating one, 6 pi mu R^2
+    # (-2/15 ln eps - 0.2526) Omega (their eq. 3.13, module docstring).  Reciprocity makes
+    # them one coefficient: equal to the four digits published.
+    slope, const = wall.COEFFICIENTS["rotation_coupling"]
+    assert 6 * (2 / 15) == pytest.approx(8 * slope, rel=1e-15)
+    assert 6 * 0.2526 == pytest.approx(-8 * const, rel=5e-4)

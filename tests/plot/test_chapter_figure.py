@@ -62,12 +62,3 @@ def test_image_is_shown_at_the_screen_density_and_linked_files_are_named_by_labe
     assert _file_links("rates") == ("Files: {download}`PNG <../figures/rates.png>` · "
                                     "{download}`PDF <../figures/rates.pdf>` · "
                                     "{download}`SVG <../figures/rates.svg>`.")
-
-
-def test_the_inline_backend_sets_no_rcparams_that_would_undo_the_style():
-    # Chapter applies the style without importing pyplot first; that is right only while
-    # the inline backend (which a kernel activates on its first pyplot import) installs
-    # no rcParams of its own.
-    from matplotlib_inline.config import InlineBackend
-
-    assert InlineBackend().rc == {}

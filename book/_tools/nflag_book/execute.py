@@ -134,6 +134,9 @@ def run(job: Job) -> Outcome:
     # /tmp), so that the runner can remove everything the kernel leaves behind if
     # this worker is killed.
     sockets = kernel_dir(int(job.env.get(OWNER_ENV) or os.getppid()))
+    # An empty IPython profile of the kernel's own: a reader's startup files or kernel
+    # config (an InlineBackend.rc, say) must not change what a chapter computes or draws.
+    os.environ["IPYTHONDIR"] = str(sockets / "ipython")
     config = Config()
     config.KernelManager.transport = "ipc"
     config.KernelManager.ip = str(sockets / "k")

@@ -275,7 +275,7 @@ def _display(latex: str, width: int) -> str:
     return f"$$\n{for_mathjax(cite(wrap(latex, width)))}\n$$" if latex else ""
 
 
-def _block(r: Record, claims: set[str], width: int) -> str:
+def _block(r: Record, width: int) -> str:
     lines = [f"**{name(r)}** — {for_mathjax(cite(r.title))}.  Verdict: "
              f"{_VERDICT[r.verdict]}, decided {_METHOD[r.method]}."]
     lines.append(f"Model: {for_mathjax(cite(r.model))}.")
@@ -288,11 +288,12 @@ def _block(r: Record, claims: set[str], width: int) -> str:
     if r.note:
         lines.append(f"Note: {for_mathjax(cite(r.note))}.")
     out = [f"({r.anchor})=", " ".join(lines), ""]
-    derived = "Obligations" if r.key in claims else "Derived"
+    claim = r.kind == "claim"
+    derived = "Obligations" if claim else "Derived"
     if r.verdict == "differs":
         out += ["Printed:", "", _display(r.printed, width), "", f"{derived}:", "",
                 _display(r.derived, width), "", "Corrected:", "", _display(r.corrected, width), ""]
-        if r.difference and r.key not in claims:
+        if r.difference and not claim:
             out += [":::{dropdown} Derived minus printed", _display(r.difference, width), ":::", ""]
     else:
         out += ["Printed:", "", _display(r.printed, width), ""]
@@ -307,8 +308,7 @@ def _block(r: Record, claims: set[str], width: int) -> str:
 def part_forms(section: str, records: Sequence[Record], width: int = 70) -> str:
     """Printed and derived forms of every entry of one ledger ``section`` (the page sets
     the heading: glued markdown cannot hold one)."""
-    claims = {r.key for r in records if r.kind == "claim"}
-    return "\n\n".join(_block(r, claims, width) for r in records if r.section == section)
+    return "\n\n".join(_block(r, width) for r in records if r.section == section)
 
 
 def approximations(records: Sequence[Record]) -> str:
