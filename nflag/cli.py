@@ -55,7 +55,7 @@ import numpy as np
 
 from nflag import __version__
 from nflag.compare import is_real
-from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.constants import TORQUE_MODELS, BodyDrag, FlagellumConstants
 from nflag.model import modes
 from nflag.model.balance import solve
 from nflag.physical import cellfile, presets
@@ -766,7 +766,7 @@ def _eigen_options(eigen: argparse.ArgumentParser) -> None:
     drive.add_argument("--M0", type=_finite_float, metavar="M",
                        help="motor torque of a torque drive, Appendix B (nondimensional; "
                             "N m with --preset); needs K_F < 0")
-    drive.add_argument("--torque-model", choices=("axis", "normal"), default=None,
+    drive.add_argument("--torque-model", choices=TORQUE_MODELS, default=None,
                        help="torque along the flagellum axis (model i, default) or the body "
                             "normal (model ii)")
     eigen.add_argument("--method", choices=("dense", "structured"), default="dense",

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, fields
+from typing import Literal, get_args
 
 import numpy as np
 
@@ -30,7 +31,21 @@ from nflag.validation import (
     require_nonpositive,
 )
 
-__all__ = ["BodyDrag", "FlagellumConstants"]
+__all__ = ["TORQUE_MODELS", "BodyDrag", "FlagellumConstants", "TorqueModel",
+           "require_torque_model"]
+
+#: The two motor models of Appendix B: (i) the torque along the flagellum axis,
+#: (ii) along the body normal at the attachment.
+TorqueModel = Literal["axis", "normal"]
+TORQUE_MODELS: tuple[TorqueModel, ...] = get_args(TorqueModel)
+
+
+def require_torque_model(model: object, name: str = "torque model") -> TorqueModel:
+    """``model`` if it is one of :data:`TORQUE_MODELS`, else a :class:`ParameterError`."""
+    if model not in TORQUE_MODELS:
+        allowed = " or ".join(repr(m) for m in TORQUE_MODELS)
+        raise ParameterError(f"{name} must be {allowed}, got {model!r}")
+    return model  # type: ignore[return-value]
 
 
 @dataclass(frozen=True)

@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 
-from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.constants import BodyDrag, FlagellumConstants, TorqueModel, require_torque_model
 from nflag.validation import (
     ParameterError,
     require_body,
@@ -91,7 +91,7 @@ class PolygonCell:
     omega0: float | None = None
     M0: float | None = None
     body: BodyDrag = field(default_factory=BodyDrag)
-    torque_model: Literal["axis", "normal"] = "axis"
+    torque_model: TorqueModel = "axis"
 
     def __post_init__(self) -> None:
         values: dict[str, Any] = {
@@ -106,9 +106,7 @@ class PolygonCell:
         for name in ("omega0", "M0"):
             if getattr(self, name) is not None:
                 values[name] = require_real_scalar(name, getattr(self, name))
-        if self.torque_model not in ("axis", "normal"):
-            raise ParameterError(f"torque model must be 'axis' or 'normal' (torque_model), "
-                                 f"got {self.torque_model!r}")
+        require_torque_model(self.torque_model, "torque model (torque_model)")
         for name, value in values.items():
             object.__setattr__(self, name, value)
 

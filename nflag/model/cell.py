@@ -8,11 +8,10 @@ Lengths are in cell radii and the viscosity is one (Section 2A).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
 
 import numpy as np
 
-from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.constants import BodyDrag, FlagellumConstants, TorqueModel, require_torque_model
 from nflag.model.frames import polygon_angles, polygon_frames
 from nflag.validation import (
     ParameterError,
@@ -59,15 +58,14 @@ class TorqueDrive:
     """
 
     torques: np.ndarray
-    model: Literal["axis", "normal"] = "axis"
+    model: TorqueModel = "axis"
 
     def __post_init__(self) -> None:
         torques = np.atleast_1d(np.asarray(require_finite("M0", self.torques), dtype=float))
         if torques.ndim != 1:
             raise ParameterError(
                 f"M0 must be a scalar or one torque per flagellum, got {torques.shape}")
-        if self.model not in ("axis", "normal"):
-            raise ParameterError(f"torque model must be 'axis' or 'normal', got {self.model!r}")
+        require_torque_model(self.model)
         object.__setattr__(self, "torques", torques)
 
 
@@ -187,7 +185,7 @@ class Cell:
         *,
         omega0: float | None = None,
         M0: float | None = None,
-        torque_model: Literal["axis", "normal"] = "axis",
+        torque_model: TorqueModel = "axis",
         body: BodyDrag | None = None,
     ) -> Cell:
         r"""The regular-polygon cell of Section 2C: identical flagella normal to a unit sphere.

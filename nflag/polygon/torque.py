@@ -50,11 +50,17 @@ Units: cell radius :math:`R = 1`, viscosity :math:`\\mu = 1`.
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from typing import Any, Literal, get_args
+from typing import Any, Literal
 
 import numpy as np
 
-from nflag.constants import BodyDrag, FlagellumConstants
+from nflag.constants import (
+    TORQUE_MODELS,
+    BodyDrag,
+    FlagellumConstants,
+    TorqueModel,
+    require_torque_model,
+)
 from nflag.model.cell import Cell
 from nflag.polygon.affine import affine_onset, scale_onset
 from nflag.polygon.closed_form import critical_rates
@@ -92,15 +98,14 @@ __all__ = [
     "torque_spectrum",
 ]
 
-Model = Literal["axis", "normal"]
-#: The two motor models of Appendix B: (i) along the flagellum, (ii) along the normal.
-MODELS: tuple[Model, ...] = get_args(Model)
+Model = TorqueModel
+#: The two motor models of Appendix B (:data:`nflag.constants.TORQUE_MODELS`).
+MODELS = TORQUE_MODELS
 Flagellum = FlagellumConstants | Mapping[str, Any]
 
 
 def _check_model(model: str) -> None:
-    if model not in MODELS:
-        raise ParameterError(f"torque model must be 'axis' or 'normal', got {model!r}")
+    require_torque_model(model)
 
 
 def torque_flagellum(flagellum: Flagellum) -> dict[str, np.ndarray]:
