@@ -121,6 +121,10 @@ _test-pipeline-on-book: test-quick-book
 test-package: env
 	@$(MAKE) -k -j2 --output-sync=target test-units test-pipeline
 
+# After a pytest command: its status, with status 5 ("no tests collected") named
+# rather than passing unnoticed; $(1) says what was expected.
+PYTEST_STATUS = || { rc=$$?; [ $$rc -eq 5 ] && echo "ERROR: pytest collected no $(1)"; exit $$rc; }
+
 # The package tests but the pipeline's (tests/test_pipeline.py, next target); `make test`
 # runs them as two halves of about equal length, UNITS_A and the rest.
 UNITS_A := tests/stokeslets tests/model tests/plot tests/physical
@@ -128,24 +132,20 @@ PYTEST_UNITS = $(PY) -m pytest -m "not site" --ignore=tests/test_pipeline.py
 
 test-units: env
 	@echo "== package tests"
-	@$(PYTEST_UNITS) || { rc=$$?; \
-	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
+	@$(PYTEST_UNITS) $(call PYTEST_STATUS,tests)
 
 # The halves run at the same time: each keeps its own pytest cache (its last failures).
 _test-units-a: env
 	@echo "== package tests, first half ($(UNITS_A))"
-	@$(PYTEST_UNITS) -o cache_dir=.pytest_cache/units-a $(UNITS_A) || { rc=$$?; \
-	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
+	@$(PYTEST_UNITS) -o cache_dir=.pytest_cache/units-a $(UNITS_A) $(call PYTEST_STATUS,tests)
 
 _test-units-b: env
 	@echo "== package tests, second half (all but $(UNITS_A))"
-	@$(PYTEST_UNITS) -o cache_dir=.pytest_cache/units-b $(addprefix --ignore=,$(UNITS_A)) || { rc=$$?; \
-	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
+	@$(PYTEST_UNITS) -o cache_dir=.pytest_cache/units-b $(addprefix --ignore=,$(UNITS_A)) $(call PYTEST_STATUS,tests)
 
 test-pipeline: env
 	@echo "== pipeline tests (the book's runner, cache, failures, determinism)"
-	@$(PY) -m pytest -m "not site" tests/test_pipeline.py || { rc=$$?; \
-	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no tests"; exit $$rc; }
+	@$(PY) -m pytest -m "not site" tests/test_pipeline.py $(call PYTEST_STATUS,tests)
 
 test-quick-book: env
 	@echo "== every chapter with its quick parameters, and the site from them"
@@ -153,8 +153,7 @@ test-quick-book: env
 
 test-site: env
 	@echo "== the built site, in headless chromium"
-	@$(PY) -m pytest -m site tests/test_site.py tests/test_site_pages.py tests/test_site_figures.py || { rc=$$?; \
-	  [ $$rc -eq 5 ] && echo "ERROR: pytest collected no site tests"; exit $$rc; }
+	@$(PY) -m pytest -m site tests/test_site.py tests/test_site_pages.py tests/test_site_figures.py $(call PYTEST_STATUS,site tests)
 
 lock:
 	$(UV) pip compile pyproject.toml --extra book --extra test --generate-hashes \
