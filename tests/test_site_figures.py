@@ -17,7 +17,15 @@ from urllib.parse import unquote, urljoin, urlsplit
 
 import pytest
 
-from tests.site_support import _FIGURES, CHROMIUM, CHROMIUM_ARGS, ROOT, WIDTHS, serve
+from tests.site_support import (
+    _FIGURES,
+    _LOAD_IMAGES,
+    CHROMIUM,
+    CHROMIUM_ARGS,
+    ROOT,
+    WIDTHS,
+    serve,
+)
 
 pytestmark = pytest.mark.site
 
@@ -36,8 +44,9 @@ def _figures_dir(site: Path) -> Path:
     return quick if quick.is_dir() else ROOT / "book" / "figures"
 
 
-def _open(site: Path, names: list[str], *, dark: bool = False, shots: bool = False) -> dict:
-    """Each chapter page at 1366 px: its figures (and, with ``shots``, their pictures)."""
+def _open_dark(site: Path, names: list[str]) -> dict:
+    """Each chapter page at 1366 px in the theme's dark mode: its figures, each with a
+    screenshot of the image as painted."""
     if not CHROMIUM.exists():
         pytest.fail(f"{CHROMIUM} not found: install Debian's chromium (apt-get install chromium)")
     from playwright.sync_api import sync_playwright
@@ -45,27 +54,22 @@ def _open(site: Path, names: list[str], *, dark: bool = False, shots: bool = Fal
     out: dict[str, list[dict]] = {}
     with serve(site) as server, sync_playwright() as pw:
         browser = pw.chromium.launch(executable_path=str(CHROMIUM), args=CHROMIUM_ARGS)
-        context = browser.new_context(viewport=SCREEN,
-                                      color_scheme="dark" if dark else "light")
+        context = browser.new_context(viewport=SCREEN, color_scheme="dark")
         # Nothing measured here depends on typeset math (images, their widths, caption
         # links and words), and typesetting a chapter costs a core for a second or two.
         context.route(re.compile("mathjax", re.IGNORECASE), lambda route: route.abort())
-        if dark:
-            # The theme's own switch: pydata-sphinx-theme reads the mode from here.
-            context.add_init_script("localStorage.setItem('mode', 'dark');"
-                                    "localStorage.setItem('theme', 'dark');")
+        # The theme's own switch: pydata-sphinx-theme reads the mode from here.
+        context.add_init_script("localStorage.setItem('mode', 'dark');"
+                                "localStorage.setItem('theme', 'dark');")
         for name in names:
             page = context.new_page()
             page.goto(server + name, wait_until="domcontentloaded", timeout=120_000)
-            page.evaluate("""async () => { await Promise.all(Array.from(document.images).map(
-              i => i.complete ? null : new Promise(r => { i.onload = r; i.onerror = r; })));}""")
+            page.evaluate(_LOAD_IMAGES)
             figs = page.evaluate(_FIGURES)
-            if dark:
-                assert page.evaluate("document.documentElement.dataset.theme") == "dark", name
-            if shots:
-                for fig, img in zip(figs, page.locator("main figure img").all(), strict=True):
-                    img.scroll_into_view_if_needed()
-                    fig["shot"] = img.screenshot()
+            assert page.evaluate("document.documentElement.dataset.theme") == "dark", name
+            for fig, img in zip(figs, page.locator("main figure img").all(), strict=True):
+                img.scroll_into_view_if_needed()
+                fig["shot"] = img.screenshot()
             out[name] = figs
             page.close()
         context.close()
@@ -203,7 +207,7 @@ def test_figures_are_readable_in_dark_mode(site_dir, chapter_pages):
 
     # The ground and ink come from the one style: two pages with several figures each
     # stand for all (each page costs a screenshot per figure).
-    shown = _open(site_dir, chapter_pages[:2], dark=True, shots=True)
+    shown = _open_dark(site_dir, chapter_pages[:2])
     checked = 0
     for page, fig in _each(shown):
         with Image.open(io.BytesIO(fig["shot"])) as shot:
