@@ -961,8 +961,26 @@ def test_interrupt_stops_everything_and_keeps_the_cache_consistent(
     assert not (tree.work / "t2").exists()
 
 
+@pytest.fixture
+def private_tmpdir(monkeypatch):
+    """``$TMPDIR`` of this test's own, for it and the builds it starts.
+
+    Any build started meanwhile elsewhere (`make test` runs the browser checks beside
+    these tests, and their fixture confirms the quick site with a build) rightly sweeps
+    a killed runner's kernel directories from the shared one.  Short, for the sockets'
+    107-byte path limit.
+    """
+    path = Path(tempfile.mkdtemp(prefix="nft-"))
+    monkeypatch.setenv("TMPDIR", str(path))
+    monkeypatch.setattr(tempfile, "tempdir", str(path))  # gettempdir() caches its answer
+    yield path
+    shutil.rmtree(path, ignore_errors=True)
+
+
 @pytest.mark.slow
-def test_sigkill_leaves_no_processes_and_the_next_build_sweeps_its_directories(tmp_path):
+def test_sigkill_leaves_no_processes_and_the_next_build_sweeps_its_directories(
+    tmp_path, private_tmpdir
+):
     import signal
 
     from nflag_book import cleanup
