@@ -70,6 +70,8 @@ from typing import Any
 
 import numpy as np
 
+from nflag._derived import computed_from
+from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.polygon.symmetry import (
     AXES,
@@ -81,6 +83,7 @@ from nflag.polygon.symmetry import (
     eig2,
     flagella_count,
     polygon_sums,
+    reduce_blocks,
     remove_axial_coupling,
 )
 from nflag.polygon_cell import PolygonCell
@@ -137,6 +140,7 @@ def _base(flagellum: Flagellum) -> dict[str, np.ndarray]:
     return f
 
 
+@shared_parameters("N", "flagellum", "kappa", "omega0", "body")
 def chiral_blocks(
     N: Any,
     flagellum: Flagellum,
@@ -147,12 +151,28 @@ def chiral_blocks(
     *,
     kt_couplings: bool = True,
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """The blocks with :math:`k_D = \\delta k_F` and every other constant fixed.
+    r"""The blocks with :math:`k_D = \delta k_F` and every other constant fixed.
 
-    ``delta`` broadcasts against the constants.  ``kt_couplings=False`` removes the
-    :math:`K_T` parts of :math:`C_{C1}, C_{C2}` (what eq:75 and the expansion after
-    eq:5.9, :math:`\\tilde A_{R3T} = \\delta A'_{R3T}`, presuppose) but keeps every
-    :math:`k_D` term.  The constants' own :math:`k_D` is ignored.
+    Parameters
+    ----------
+    %(N)s
+    %(flagellum)s
+    %(kappa)s
+    %(omega0)s
+    delta : float or array_like
+        The chirality :math:`\delta = k_D/k_F`; it broadcasts against the constants,
+        whose own :math:`k_D` is ignored.
+    %(body)s
+    kt_couplings : bool, optional
+        ``False`` removes the :math:`K_T` parts of :math:`C_{C1}, C_{C2}` (what eq:75
+        and the expansion after eq:5.9, :math:`\tilde A_{R3T} = \delta A'_{R3T}`,
+        presuppose) but keeps every :math:`k_D` term.  Default ``True``.
+
+    Returns
+    -------
+    dict of str to tuple of (numpy.ndarray, numpy.ndarray)
+        For each axis the pair ``(A, G)`` of
+        :func:`~nflag.polygon.symmetry.block_systems`.
     """
     f = _base(flagellum)
     delta = require_real("delta", delta)
@@ -169,24 +189,19 @@ def chiral_blocks(
     return out
 
 
-def chiral_spectrum(
-    N: Any,
-    flagellum: Flagellum,
-    kappa: Any,
-    omega0: Any,
-    delta: Any,
-    body: BodyDrag | None = None,
-    *,
-    kt_couplings: bool = True,
-) -> dict[str, np.ndarray]:
-    """Exact eigenvalues of the three reduced matrices (eq:5.9) at :math:`k_D = \\delta k_F`.
+@computed_from(chiral_blocks)
+def chiral_spectrum(blocks: Any, inputs: Mapping[str, Any]) -> dict[str, np.ndarray]:
+    r"""Exact eigenvalues of the three reduced matrices (eq:5.9) at :math:`k_D = \delta k_F`.
 
-    Returns per axis an array ``(..., 2)`` (complex), unordered; pair them with the
-    first-order predictions by :func:`track`.
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Per axis an array ``(..., 2)`` (complex), unordered; pair them with the
+        first-order predictions by :func:`track`.
     """
-    blocks = chiral_blocks(N, flagellum, kappa, omega0, delta, body, kt_couplings=kt_couplings)
-    return {a: np.linalg.eigvals(np.linalg.solve(A, G)[..., 2:, :].astype(complex))
-            for a, (A, G) in blocks.items()}
+    J = reduce_blocks(blocks, kappa=inputs["kappa"], omega0=inputs["omega0"],
+                      delta=inputs["delta"])
+    return {a: np.linalg.eigvals(m.astype(complex)) for a, m in J.items()}
 
 
 def track(exact: np.ndarray, predicted: np.ndarray) -> np.ndarray:

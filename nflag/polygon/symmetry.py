@@ -33,6 +33,7 @@ from typing import Any
 
 import numpy as np
 
+from nflag._derived import computed_from
 from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.frames import polygon_angles
@@ -313,29 +314,15 @@ def _blocks(N, f, kappa, omega0, body, couplings):
     return {"x": (A_x, G_x), "y": (A_y, G_y), "z": (A_z, G_z)}
 
 
-@shared_parameters("N", "flagellum", "kappa", "omega0", "body")
-def reduced_matrices(
-    N: Any,
-    flagellum: FlagellumConstants | Mapping[str, Any],
-    kappa: Any,
-    omega0: Any,
-    body: BodyDrag | None = None,
-    *,
-    couplings: bool = True,
-) -> dict[str, np.ndarray]:
+@computed_from(block_systems)
+def reduced_matrices(blocks: Any, inputs: Mapping[str, Any]) -> dict[str, np.ndarray]:
     r"""The :math:`2\times2` matrices
     :math:`d(\tilde\theta_j, \tilde\phi_j)/dt = J_j(\tilde\theta_j, \tilde\phi_j)`.
 
     :math:`J_j` is the last two rows of :math:`\mathsf{A}_j^{-1}\mathsf{G}_j`
-    (:func:`block_systems`).  For the x axis with :math:`C_{C1} = k_D = 0` this is the
-    matrix of eq. (58) (label eq:131a) and eq. (66)-(67) (eq:151a-eq:151b); with
-    :math:`k_D \ne 0` it is the matrix of eq:5.9.
-
-    Parameters
-    ----------
-    couplings : bool, optional
-        Keep the translation-rotation couplings :math:`C_{C1}, C_{C2}, C_{C3}` (default);
-        ``False`` drops them as eq. (31) (label eq:75) does (the paper's approximation).
+    (:func:`block_systems`, whose parameters these are).  For the x axis with
+    :math:`C_{C1} = k_D = 0` this is the matrix of eq. (58) (label eq:131a) and
+    eq. (66)-(67) (eq:151a-eq:151b); with :math:`k_D \ne 0` it is the matrix of eq:5.9.
 
     Returns
     -------
@@ -348,8 +335,7 @@ def reduced_matrices(
     ParameterError
         If an argument is out of range or a result is not finite.
     """
-    blocks = block_systems(N, flagellum, kappa, omega0, body, couplings=couplings)
-    return reduce_blocks(blocks, kappa=kappa, omega0=omega0)
+    return reduce_blocks(blocks, kappa=inputs["kappa"], omega0=inputs["omega0"])
 
 
 def reduce_blocks(

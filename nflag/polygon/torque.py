@@ -54,6 +54,8 @@ from typing import Any, Literal
 
 import numpy as np
 
+from nflag._derived import computed_from
+from nflag._docs import shared_parameters
 from nflag.constants import (
     TORQUE_MODELS,
     BodyDrag,
@@ -117,6 +119,7 @@ def torque_flagellum(flagellum: Flagellum) -> dict[str, np.ndarray]:
     return f
 
 
+@shared_parameters("N", "flagellum", "kappa", "body")
 def torque_blocks(
     N: Any,
     flagellum: Flagellum,
@@ -126,11 +129,29 @@ def torque_blocks(
     *,
     model: Model = "axis",
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """The three :math:`4\\times4` systems of the torque-driven polygon (module docstring).
+    r"""The three :math:`4\times4` systems of the torque-driven polygon (module docstring).
 
     Same unknowns and angles as :func:`nflag.polygon.symmetry.block_systems` (which they equal
-    at :math:`\\omega_0 = M_0/|K_F|` up to the spin and motor terms).  Broadcasts over
-    array arguments.
+    at :math:`\omega_0 = M_0/|K_F|` up to the spin and motor terms).
+
+    Parameters
+    ----------
+    %(N)s
+    %(flagellum)s
+    %(kappa)s
+    M0 : float or array_like
+        Signed motor torque :math:`M_0` (nondimensional); the spin it sets is
+        :math:`\omega_0 = -M_0/K_F` (eq:T09), so :math:`K_F < 0` is required.
+    %(body)s
+    model : {"axis", "normal"}, optional
+        The motor of Appendix B: (i) ``"axis"``, the torque along the flagellum
+        (default), or (ii) ``"normal"``, along the body normal.
+
+    Returns
+    -------
+    dict of str to tuple of (numpy.ndarray, numpy.ndarray)
+        For each axis ``"x"``, ``"y"``, ``"z"`` the pair ``(A, G)`` of shapes
+        ``(..., 4, 4)`` and ``(..., 4, 2)``, ``...`` the broadcast shape of the arguments.
     """
     _check_model(model)
     f = torque_flagellum(flagellum)
@@ -159,39 +180,41 @@ def torque_blocks(
     return out
 
 
-def torque_reduced_matrices(
-    N: Any,
-    flagellum: Flagellum,
-    kappa: Any,
-    M0: Any,
-    body: BodyDrag | None = None,
-    *,
-    model: Model = "axis",
-) -> dict[str, np.ndarray]:
-    """:math:`d(\\tilde\\theta_j, \\tilde\\phi_j)/dt = J_j(\\tilde\\theta_j, \\tilde\\phi_j)`,
-    shape ``(..., 2, 2)``."""
-    blocks = torque_blocks(N, flagellum, kappa, M0, body, model=model)
-    return reduce_blocks(blocks, kappa=kappa, M0=M0)
+@computed_from(torque_blocks)
+def torque_reduced_matrices(blocks: Any, inputs: Mapping[str, Any]) -> dict[str, np.ndarray]:
+    r""":math:`d(\tilde\theta_j, \tilde\phi_j)/dt = J_j(\tilde\theta_j, \tilde\phi_j)`.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        For each axis the matrix :math:`J_j`, shape ``(..., 2, 2)``.
+    """
+    return reduce_blocks(blocks, kappa=inputs["kappa"], M0=inputs["M0"])
 
 
-def torque_spectrum(
-    N: int,
-    flagellum: FlagellumConstants,
-    kappa: float,
-    M0: float,
-    body: BodyDrag | None = None,
-    *,
-    model: Model = "axis",
-) -> np.ndarray:
-    """All :math:`2N` eigenvalues of the torque-driven polygon in O(N), by decreasing real part.
+@computed_from(torque_reduced_matrices)
+@shared_parameters("N:scalar", "flagellum:scalar", "kappa:scalar")
+def torque_spectrum(J: Mapping[str, np.ndarray], inputs: Mapping[str, Any]) -> np.ndarray:
+    r"""All :math:`2N` eigenvalues of the torque-driven polygon in O(N), by decreasing real part.
 
     Four (``N = 2``) or six come from the blocks; the other :math:`2N-6` are
-    :math:`\\kappa/k_F` (model (i)) or the pairs :math:`(\\kappa \\pm iM_0)/k_F` (model (ii)).
+    :math:`\kappa/k_F` (model (i)) or the pairs :math:`(\kappa \pm iM_0)/k_F` (model (ii)).
+    One cell: every argument a scalar.
+
+    Parameters
+    ----------
+    M0 : float
+        Signed motor torque :math:`M_0`.
+
+    Returns
+    -------
+    numpy.ndarray
+        The :math:`2N` eigenvalues, real if all are, by decreasing real part.
     """
-    _check_model(model)
-    p = PolygonCell(N, flagellum, kappa, M0=M0, body=body, torque_model=model)
+    model = inputs["model"]
+    p = PolygonCell(inputs["N"], inputs["flagellum"], inputs["kappa"], M0=inputs["M0"],
+                    body=inputs["body"], torque_model=model)
     N, flagellum, kappa, M0 = p.N, p.flagellum, p.kappa, p.M0
-    J = torque_reduced_matrices(N, flagellum, kappa, M0, body, model=model)
     values = [np.linalg.eigvals(J[a].astype(complex)) for a in (("y", "z") if N == 2 else AXES)]
     out = list(np.concatenate(values))
     k_F = float(as_arrays(flagellum)["k_F"])
