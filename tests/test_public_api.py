@@ -86,3 +86,47 @@ def test_shared_parameter_descriptions_are_inserted():
         for name in ("N", "flagellum", "kappa", "omega0", "body"):
             first_line = PARAMETERS[name].splitlines()[0]
             assert func.__doc__.count(first_line) == 1, (func.__name__, name)
+
+
+def _chapter_imports() -> dict[str, set[str]]:
+    """The nflag functions each chapter imports, ``{"module.name": {chapters}}``."""
+    import ast
+
+    import jupytext
+
+    found: dict[str, set[str]] = {}
+    for path in sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.md")):
+        notebook = jupytext.read(path, fmt="md:myst")
+        for cell in notebook.cells:
+            if cell.cell_type != "code":
+                continue
+            # IPython magics and shell lines are not Python.
+            lines = cell.source.splitlines()
+            source = "\n".join(x for x in lines if not x.lstrip().startswith(("%", "!")))
+            for node in ast.walk(ast.parse(source)):
+                if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("nflag."):
+                    for alias in node.names:
+                        found.setdefault(f"{node.module}.{alias.name}", set()).add(path.stem)
+    return found
+
+
+def test_every_function_a_chapter_calls_has_numpydoc_parameters_and_returns():
+    """The reader of a chapter can look up each call: what it takes and what it gives."""
+    import inspect
+
+    lacking = []
+    for qualified, chapters in sorted(_chapter_imports().items()):
+        module_name, attr = qualified.rsplit(".", 1)
+        try:
+            obj = getattr(importlib.import_module(module_name), attr)
+        except AttributeError:  # a submodule, not yet imported by its package
+            obj = importlib.import_module(qualified)
+        if not inspect.isfunction(obj):  # classes document their attributes; data, modules
+            continue
+        doc = inspect.getdoc(obj) or ""
+        takes = bool(inspect.signature(obj).parameters)
+        gaps = [section for section, needed in (("Parameters", takes), ("Returns", True))
+                if needed and f"\n{section}\n---" not in f"\n{doc}"]
+        if gaps:
+            lacking.append(f"{qualified} ({', '.join(gaps)}; called in {min(chapters)})")
+    assert not lacking, "\n".join(lacking)

@@ -33,6 +33,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.balance import assemble, contributions, solve
 from nflag.model.cell import Cell, RotationDrive
@@ -73,9 +74,30 @@ _STENCIL = (
 
 
 def angle_frames(cell: Cell, q: np.ndarray) -> np.ndarray:
-    """Flagellum frames at angles ``q`` of shape (N, 2): ``q[:, 0] = theta``, ``q[:, 1] = phi``.
+    r"""Flagellum frames at angles ``q`` of shape (N, 2): ``q[:, 0] = theta``, ``q[:, 1] = phi``.
 
     Complex ``q`` gives the analytic continuation (used for complex-step derivatives).
+
+    Parameters
+    ----------
+    cell : Cell
+        The cell; only its rest frames :math:`R_i^0` (and so its N) enter.
+    q : array_like, shape (N, 2)
+        The angles :math:`(\theta_i, \phi_i)` of each flagellum relative to its rest frame
+        (radians; finite, real or complex; zero is the rest configuration).
+
+    Returns
+    -------
+    numpy.ndarray, shape (N, 3, 3)
+        The frames :math:`R_i(q) = R(\theta_i; e_x^{0,(i)})\cdot R_i^0\cdot R(\phi_i; e_y)`
+        of the module docstring, in the body frame; column 2 is the flagellum axis
+        :math:`e^{(i)}`.  Complex if ``q`` is.
+
+    Raises
+    ------
+    ParameterError
+        If ``cell`` is not a :class:`~nflag.model.cell.Cell` or ``q`` is not finite of
+        shape (N, 2).
     """
     cell = require_cell(cell)
     q = require_shape("q", q, (cell.N, 2), complex_ok=True)
@@ -162,12 +184,33 @@ def _residual_derivatives(cell: Cell):
     return system, dF, dM, dT
 
 
+@shared_parameters("cell")
 def linearise(cell: Cell) -> tuple[np.ndarray, np.ndarray]:
-    """The Jacobian and the rigid-body response at the rest configuration.
+    r"""The Jacobian and the rigid-body response at the rest configuration.
 
     Returns ``(J, response)``: ``J`` as :func:`jacobian`, and ``response`` (6, 2N), the
-    first-order body velocity :math:`(U, \\Omega)` driven by each angle (rotation or
+    first-order body velocity :math:`(U, \Omega)` driven by each angle (rotation or
     torque drive alike).
+
+    Parameters
+    ----------
+
+    Returns
+    -------
+    J : numpy.ndarray, shape (2N, 2N)
+        The Jacobian :math:`\partial(\dot\theta, \dot\phi)/\partial(\theta, \phi)` at
+        :math:`q = 0`, as :func:`jacobian`.
+    response : numpy.ndarray, shape (6, 2N)
+        The body's velocity and angular velocity per unit angle, :math:`(U, \Omega) =`
+        ``response @ q`` to first order (body frame, nondimensional), columns ordered as
+        :math:`q = (\theta_1..\theta_N, \phi_1..\phi_N)`.
+
+    Raises
+    ------
+    ParameterError
+        If ``cell`` is not a :class:`~nflag.model.cell.Cell`, or its rest configuration is
+        not an equilibrium (:math:`U`, :math:`\Omega` or a bending rate there exceeds
+        1e-9 times the largest drive value, or 1e-9 if that is below one).
     """
     system, dF, dM, dT = _residual_derivatives(cell)
     N, m = cell.N, system.m
@@ -181,12 +224,32 @@ def linearise(cell: Cell) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate([y_f[:, 0, :], y_f[:, 1, :]], axis=0), y_g
 
 
+@shared_parameters("cell")
 def jacobian(cell: Cell) -> np.ndarray:
-    """Jacobian :math:`J` of :math:`(\\dot\\theta, \\dot\\phi)` at the rest configuration.
+    r"""Jacobian :math:`J` of :math:`(\dot\theta, \dot\phi)` at the rest configuration.
 
     Uses the implicit-function theorem on the residual of the nonlinear balance
     (rotation or torque drive alike); see the module docstring.  Raises if the rest
     configuration is not an equilibrium.
+
+    Parameters
+    ----------
+
+    Returns
+    -------
+    numpy.ndarray, shape (2N, 2N)
+        :math:`J = \partial(\dot\theta, \dot\phi)/\partial(\theta, \phi)` at :math:`q = 0`,
+        so that :math:`\dot q = Jq` to first order; rows
+        :math:`(\dot\theta_1..\dot\theta_N, \dot\phi_1..\dot\phi_N)`, columns
+        :math:`(\theta_1..\theta_N, \phi_1..\phi_N)` as in eq:90c.  Its eigenvalues are
+        the growth rates (nondimensional, inverse time in the unit of the drive).
+
+    Raises
+    ------
+    ParameterError
+        If ``cell`` is not a :class:`~nflag.model.cell.Cell`, or its rest configuration is
+        not an equilibrium (:math:`U`, :math:`\Omega` or a bending rate there exceeds
+        1e-9 times the largest drive value, or 1e-9 if that is below one).
     """
     return linearise(cell)[0]
 
@@ -225,7 +288,31 @@ def jacobian_from_system(A: np.ndarray, B: np.ndarray) -> np.ndarray:
 
 
 def linear_system(cell: Cell) -> LinearSystem:
-    """The first-principles linearised system in the paper's ordering (rotation drive)."""
+    r"""The first-principles linearised system in the paper's ordering (rotation drive).
+
+    Parameters
+    ----------
+    cell : Cell
+        The cell, with a :class:`~nflag.model.cell.RotationDrive`, whose rest
+        configuration is an equilibrium (nondimensional, :math:`R = \mu = 1`).
+
+    Returns
+    -------
+    LinearSystem
+        :math:`\mathcal{A}\Phi = \mathsf{B}\,q` (eq:90c at first order): ``A`` of shape
+        (2N+6, 2N+6) on :math:`\Phi = (U, \Omega, \dot\theta_1..\dot\theta_N,
+        \dot\phi_1..\dot\phi_N)` and ``B`` of shape (2N+6, 2N) on
+        :math:`q = (\theta_1..\theta_N, \phi_1..\phi_N)`; rows the body force and torque
+        (body frame) and the hook balances in :math:`\theta` and in :math:`\phi` (the
+        :math:`e_x^{(i)}`, :math:`e_y^{(i)}` components of the torque about each base).
+        :meth:`LinearSystem.jacobian` is :func:`jacobian` ``(cell)``.
+
+    Raises
+    ------
+    ParameterError
+        If ``cell`` is not a :class:`~nflag.model.cell.Cell`, has a torque drive (use
+        :func:`jacobian`), or its rest configuration is not an equilibrium.
+    """
     cell = require_cell(cell)
     if not isinstance(cell.drive, RotationDrive):
         raise ParameterError(
@@ -247,6 +334,7 @@ def linear_system(cell: Cell) -> LinearSystem:
     return LinearSystem(A=A, B=B)
 
 
+@shared_parameters("N:scalar", "flagellum:scalar")
 def printed_matrix(
     N: int,
     flagellum: FlagellumConstants,
@@ -254,14 +342,41 @@ def printed_matrix(
     *,
     chirality: bool = False,
 ) -> np.ndarray:
-    """The matrix :math:`\\mathcal{A}` as typed from the paper.
+    r"""The matrix :math:`\mathcal{A}` as typed from the paper.
 
     ``chirality=False`` is eq:75 with eq:76a-eq:76d; ``chirality=True`` is Eq:ch02 with
     Eq:ch03a-Eq:ch03b.  Two readings are needed to type them: the first entry list of
-    :math:`C_{TF1}` is printed as :math:`-k_T(\\sin\\Theta_1, \\dots, -\\sin\\Theta_N)` and is
-    read as :math:`-k_T(\\sin\\Theta_1, \\dots, \\sin\\Theta_N)`; the vectors
+    :math:`C_{TF1}` is printed as :math:`-k_T(\sin\Theta_1, \dots, -\sin\Theta_N)` and is
+    read as :math:`-k_T(\sin\Theta_1, \dots, \sin\Theta_N)`; the vectors
     :math:`D_{TR}` of Eq:ch02 are the :math:`D_{RF}` of Eq:ch03b, and :math:`C_{TR}`
     the :math:`C_{RF}` of eq:75.
+
+    Parameters
+    ----------
+    %(N:scalar)s
+    %(flagellum:scalar)s
+    body : BodyDrag or None, optional
+        Body drag :math:`C_D, C_R` (one value, or one per body axis: the rigid parts of
+        :math:`C_{D1}..C_{D3}`, :math:`C_{R1}..C_{R3}`), without a coupling ``C_C``;
+        ``None`` (default) is the unit Stokes sphere, :math:`C_D = -6\pi`,
+        :math:`C_R = -8\pi`.
+    chirality : bool, optional
+        ``False`` (default): eq:75, which has no :math:`k_D` (the flagellum's ``k_D`` is
+        not used); ``True``: Eq:ch02, with the :math:`k_D` couplings :math:`C_{Cj}` and
+        :math:`D_{TFj}`, :math:`D_{RFj}`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (2N+6, 2N+6)
+        :math:`\mathcal{A}` at :math:`\Theta_i = 2\pi(i-1)/N`, rows and columns in the
+        ordering of eq:90c, :math:`(U, \Omega, \dot\theta_1..\dot\theta_N,
+        \dot\phi_1..\dot\phi_N)` (nondimensional, :math:`R = \mu = 1`).
+
+    Raises
+    ------
+    ParameterError
+        If ``N`` is not an integer :math:`\ge 2`, ``flagellum`` is not one valid set of
+        constants, or ``body`` is not a BodyDrag (or None) or has a coupling ``C_C``.
     """
     N = require_integer("N", N, 2)
     body = require_body(body)
@@ -282,9 +397,29 @@ def printed_matrix(
     return printed.place(A, N, diagonal, e, f.k_F, chirality=chirality)
 
 
+@shared_parameters("N:scalar", "flagellum:scalar", "kappa:scalar", "omega0:scalar")
 def printed_rhs(N: int, flagellum: FlagellumConstants, kappa: float, omega0: float) -> np.ndarray:
-    """The map :math:`q \\mapsto b` of eq:90c2 with :math:`F_{prop}`, :math:`M_{prop}` of
-    eq:90a, eq:90b1."""
+    r"""The map :math:`q \mapsto b` of eq:90c2 with :math:`F_{prop}`, :math:`M_{prop}` of
+    eq:90a, eq:90b1.
+
+    Parameters
+    ----------
+
+    Returns
+    -------
+    numpy.ndarray, shape (2N+6, 2N)
+        The matrix :math:`\mathsf{B}` with :math:`b = \mathsf{B}q`,
+        :math:`q = (\theta_1..\theta_N, \phi_1..\phi_N)`: rows :math:`-F_{prop}`,
+        :math:`-M_{prop}` (body frame), then :math:`\kappa\theta_i` and
+        :math:`\kappa\phi_i` (nondimensional, :math:`R = \mu = 1`).  Of the flagellum
+        only :math:`K_T` and :math:`K_F` enter.
+
+    Raises
+    ------
+    ParameterError
+        If a parameter is out of range (:class:`~nflag.polygon_cell.PolygonCell`), or an
+        entry is not finite (an overflow).
+    """
     p = PolygonCell(N, flagellum, kappa, omega0=omega0)
     N, flagellum, kappa, omega0 = p.N, p.flagellum, p.kappa, p.omega0
     from nflag.paper.ledger import printed  # eq:90c2 as typed (see printed_matrix)

@@ -32,6 +32,20 @@ def unknown_labels(N: int) -> list[str]:
     (the rows follow the same order: force, torque, the hook balances in
     :math:`\theta` and in :math:`\phi`).
 
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 2` (an ``int`` or NumPy integer, not a bool).
+
+    Returns
+    -------
+    list of str
+        The :math:`2N + 6` names, without ``$`` delimiters: ``"U_x"``, ..., ``r"\Omega_z"``,
+        then ``r"\theta_{1}"``, ..., ``r"\theta_{N}"``, ``r"\phi_{1}"``, ...,
+        ``r"\phi_{N}"``.  Entry ``k`` names row and column ``k`` of :math:`\mathcal A`
+        (an angle's name standing for its rate :math:`\dot\theta_i`, :math:`\dot\phi_i`
+        among the unknowns) and, from entry 6 on, column ``k - 6`` of :math:`\mathsf B`.
+
     Raises
     ------
     ParameterError

@@ -27,6 +27,7 @@ from functools import cache
 
 import numpy as np
 
+from nflag._docs import shared_parameters
 from nflag.compare import symmetric_relative_error
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.cell import Cell
@@ -118,6 +119,7 @@ class PairCheck:
     outside_coupling: float
 
 
+@shared_parameters("kappa:scalar", "omega0:scalar")
 def check_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
                 body: BodyDrag | None, system: LinearSystem) -> dict[str, PairCheck]:
     r"""Every printed pair of Section IV (:data:`~nflag.paper.polygon_blocks.PAIRS`) against
@@ -125,6 +127,46 @@ def check_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
 
     For N = 3 the printed pairs are eq:130a-eq:132b, else eq:151a-eq:152b
     (:func:`nflag.paper.polygon_blocks.printed_pairs`).
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 3`: 3 compares the pairs of Section IV A, any
+        other N those of eq:151a-eq:152b; the N of ``system``.
+    f : FlagellumConstants
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`), as a
+        :class:`~nflag.constants.FlagellumConstants` (a mapping is not accepted).  The
+        printed pairs neglect chirality, as Sections III-IV do; the book passes
+        :math:`k_D = 0`.
+    %(kappa:scalar)s
+    %(omega0:scalar)s
+    body : BodyDrag or None
+        Body drag :math:`C_D, C_R` (no default); ``None`` is the unit Stokes sphere,
+        :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+    system : LinearSystem
+        The first-principles system of the same cell in the same variables,
+        :func:`adapted_system` ``(N, f, kappa, omega0, body)``; that it is the same cell
+        is not checked.
+
+    Returns
+    -------
+    dict of str to PairCheck
+        For each pair ``"Tx"``, ``"Rx"``, ``"Tz"``, ``"Rz"`` (the order of
+        :data:`~nflag.paper.polygon_blocks.PAIRS`) its :class:`PairCheck`: the label of
+        the printed equation; the differences (:func:`pair_difference`: 0 for equal
+        pairs, at most 2) from the first-principles pair with :math:`\phi` as in eq:75
+        and reversed; the growth rates, the diagonal entry of
+        :func:`~nflag.paper.polygon_blocks.pair_rates` (:math:`A_T`, :math:`A_{R3}`,
+        :math:`A_{T3}`, :math:`A_R` for ``Tx``, ``Rx``, ``Tz``, ``Rz``) of the printed
+        and of the first-principles pair, in the inverse time unit of :math:`\kappa` and
+        :math:`\omega_0`; and the first-principles pair's ``outside_coupling``.
+
+    Raises
+    ------
+    ParameterError
+        If ``system`` is not a :class:`~nflag.model.linear.LinearSystem`, N is not an
+        integer :math:`\ge 3`, or ``kappa`` or ``omega0`` is not one finite number
+        (``kappa > 0``).
     """
     if not isinstance(system, LinearSystem):
         raise ParameterError(f"system must be a LinearSystem, got {type(system).__name__}")
@@ -163,6 +205,7 @@ def phi_sign(difference: float, difference_reversed: float,
     return "-z" if minus else "neither"
 
 
+@shared_parameters("kappa:scalar", "omega0:scalar", "body")
 def reduced_differences(N: int, f: FlagellumConstants, kappa: float, omega0: float,
                         body: BodyDrag | None = None) -> dict[str, tuple[float, float]]:
     r"""The reduced matrices eq:131a (``"x"``) and eq:133 (``"z"``) as printed against the
@@ -174,6 +217,36 @@ def reduced_differences(N: int, f: FlagellumConstants, kappa: float, omega0: flo
     block with :math:`\phi` measured towards :math:`-z`.  eq:133's order
     :math:`(\tilde\phi_3, \tilde\theta_3)` is brought to the block's
     :math:`(\tilde\theta_3, \tilde\phi_3)` first.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 3`; both matrices are taken for this N
+        (:func:`~nflag.paper.polygon_blocks.printed_reduced`).
+    f : FlagellumConstants or mapping of str to float
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; scalars).
+        The printed matrices have no chirality: with :math:`k_D \ne 0` the
+        first-principles blocks keep it and the differences include it; the book
+        passes :math:`k_D = 0`, as Sections III-IV assume.
+    %(kappa:scalar)s
+    %(omega0:scalar)s
+    %(body)s
+
+    Returns
+    -------
+    dict of str to tuple of (float, float)
+        For ``"x"`` (eq:131a) and ``"z"`` (eq:133) the pair
+        ``(difference, difference_reversed)``, each :math:`\max|P - J|/\max|J|` with
+        :math:`P` the printed matrix and :math:`J = J_0` or :math:`EJ_0E` the reference
+        (0 when they are equal); a round-off ``difference_reversed`` with a large
+        ``difference`` means the print is written for :math:`\phi` towards :math:`-z`
+        (:func:`phi_sign`).
+
+    Raises
+    ------
+    ParameterError
+        If an argument is out of range (:math:`N \ge 3` integer, :math:`\kappa > 0`,
+        ``kappa`` and ``omega0`` single finite numbers) or a result is not finite.
     """
     from nflag.compare import relative_error
 

@@ -42,6 +42,7 @@ from typing import Literal
 
 import numpy as np
 
+from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.frames import polygon_angles
 from nflag.model.linear import LinearSystem
@@ -309,20 +310,55 @@ def verified_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
     return {n: Pair(np.array(M), np.array(R), 0.0) for n, (M, R) in out.items()}
 
 
+@shared_parameters("kappa:scalar", "omega0:scalar", "body")
 def printed_reduced(N: int, f: FlagellumConstants, kappa: float, omega0: float,
                     body: BodyDrag | None = None, *,
                     literal: bool = False) -> dict[str, np.ndarray]:
-    """The reduced matrices eq:131a (``"x"``, order :math:`(\\tilde\\theta_1, \\tilde\\phi_1)`) and
-    eq:133 (``"z"``, order :math:`(\\tilde\\phi_3, \\tilde\\theta_3)`) with the coefficients typed
+    r"""The reduced matrices eq:131a (``"x"``, order :math:`(\tilde\theta_1, \tilde\phi_1)`) and
+    eq:133 (``"z"``, order :math:`(\tilde\phi_3, \tilde\theta_3)`) with the coefficients typed
     after them (Section 4A for N = 3, Section 4B for N = 4; other N by the same pattern).
 
     :math:`[[A_T, 0], [A_{TR3}, A_{R3}]]` with
-    :math:`A_{TR3} = +S\\Delta_{R3}^{-1}|K_F(k_T+k_F)|\\omega_0` as printed (:math:`S = N/2`), and
+    :math:`A_{TR3} = +S\Delta_{R3}^{-1}|K_F(k_T+k_F)|\omega_0` as printed (:math:`S = N/2`), and
     :math:`[[A_{T3}, 0], [-A_{RT3}, A_R]]` with the coefficient typed as
-    ":math:`A_{TR3} = N\\Delta_R^{-1}|K_F(k_T+k_F)|\\omega_0`".  The diagonal is the paper's
+    ":math:`A_{TR3} = N\Delta_R^{-1}|K_F(k_T+k_F)|\omega_0`".  The diagonal is the paper's
     closed forms; with ``literal=True`` the z block's :math:`A_R` is the expression typed
     after eq:133 (and in Section 4B) under the name :math:`A_{R3}`,
-    :math:`\\Delta_R^{-1}(N|K_T(k_T+k_F)|\\omega_0 - |C_{R1}|\\kappa)`.
+    :math:`\Delta_R^{-1}(N|K_T(k_T+k_F)|\omega_0 - |C_{R1}|\kappa)`.
+
+    Parameters
+    ----------
+    N : int
+        Number of flagella, :math:`N \ge 3` (:math:`S = N/2` in the in-plane block,
+        :math:`N` in the normal one).
+    f : FlagellumConstants or mapping of str to float
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; one set of
+        scalars, a mapping converted).  The printed forms have no :math:`k_D`; it enters
+        only the drag sums' couplings, which they do not use.
+    %(kappa:scalar)s
+    %(omega0:scalar)s
+    %(body)s
+    literal : bool, optional
+        Take the z block's :math:`A_R` as typed after eq:133 (with :math:`|C_{R1}|`)
+        instead of the closed form eq:152d (with :math:`|C_{R3}|`); default ``False``.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``"x"``: eq:131a, the float array ``[[A_T, 0], [A_TR3, A_R3]]`` of shape (2, 2)
+        on :math:`(\tilde\theta_1, \tilde\phi_1)`; ``"z"``: eq:133,
+        ``[[A_T3, 0], [-A_RT3, A_R]]`` of shape (2, 2) on
+        :math:`(\tilde\phi_3, \tilde\theta_3)` (the reverse of the order of
+        :func:`nflag.polygon.symmetry.reduced_matrices`).  The diagonal entries are the
+        closed forms eq:151c, eq:151d, eq:152c and eq:152d (``literal=True``: the
+        :math:`A_R` typed after eq:133), with the drag sums of eq:96b-eq:96d; rates in
+        the inverse time unit of :math:`\kappa` and :math:`\omega_0`.
+
+    Raises
+    ------
+    ParameterError
+        If N is not an integer :math:`\ge 3`, ``f`` is not one set of constants, or
+        ``kappa`` (:math:`> 0`) or ``omega0`` is not one finite number.
     """
     N = require_integer("N", N, 3)
     f = require_flagellum(f, "f")

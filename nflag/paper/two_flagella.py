@@ -54,6 +54,7 @@ from typing import Any, Literal
 
 import numpy as np
 
+from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.cell import Cell
 from nflag.model.linear import LinearSystem, linear_system
@@ -124,15 +125,53 @@ class _Blocks:
 
 
 def first_principles_blocks(cell: Cell) -> _Blocks:
-    """The blocks of eq:81d01-eq:81d04 read off the first-principles system.
+    r"""The blocks of eq:81d01-eq:81d04 read off the first-principles system.
 
     Returns an object with ``blocks[name] = (M, G)`` -- ``M`` the 2x2 matrix acting on
     (rigid-body velocity, angle rate) and ``G`` the 2 x k right-hand side acting on the
     angles of :data:`BLOCKS` -- the :math:`x` pair ``x_matrix`` (2x2, acting on
-    :math:`(U_x, \\Omega_x)`) with its right-hand side ``x_rhs`` (2 x 4), and ``leakage``:
-    the largest entry of :math:`\\mathcal{A}'` (of :math:`\\mathsf{B}'`) outside these
-    blocks relative to the largest entry of :math:`\\mathcal{A}'` (of :math:`\\mathsf{B}'`),
+    :math:`(U_x, \Omega_x)`) with its right-hand side ``x_rhs`` (2 x 4), and ``leakage``:
+    the largest entry of :math:`\mathcal{A}'` (of :math:`\mathsf{B}'`) outside these
+    blocks relative to the largest entry of :math:`\mathcal{A}'` (of :math:`\mathsf{B}'`),
     the larger of the two: zero up to round-off when the decomposition is exact.
+
+    Parameters
+    ----------
+    cell : Cell
+        A rotation-driven cell with :math:`N = 2` flagella, linearised about its rest
+        configuration (nondimensional, :math:`R = \mu = 1`); normally
+        ``Cell.polygon(2, flagellum, kappa, omega0=omega0)``, flagella at
+        :math:`\Theta = 0, \pi`.  The decomposition is exact for an achiral flagellum
+        (:math:`k_D = 0`); otherwise ``leakage`` measures what it leaves out.
+
+    Returns
+    -------
+    _Blocks
+        A frozen record with the attributes
+
+        * ``blocks``: dict mapping each key of :data:`BLOCKS` (``"eq:81d01"`` to
+          ``"eq:81d04"``) to ``(M, G)``, two numpy arrays.  ``M``, shape ``(2, 2)``:
+          rows the force or torque component and the combined hook balance, columns
+          the unknowns :math:`(U_y, \dot\theta_-)`, :math:`(U_z, \dot\phi_+)`,
+          :math:`(\Omega_y, \dot\phi_-)`, :math:`(\Omega_z, \dot\theta_+)` of the four
+          blocks.  ``G``, shape ``(2, 1)`` or ``(2, 2)``: columns the driving angles
+          :math:`\theta_-`; :math:`\phi_+`; :math:`(\phi_-, \theta_-)`;
+          :math:`(\theta_+, \phi_+)`.
+        * ``x_matrix``: numpy.ndarray, shape ``(2, 2)``: the :math:`x` force and torque
+          rows of :math:`\mathcal{A}'` on :math:`(U_x, \Omega_x)`.
+        * ``x_rhs``: numpy.ndarray, shape ``(2, 4)``: the same rows of
+          :math:`\mathsf{B}'`, columns :math:`q'` in the order of :data:`PM_NAMES`
+          (zero up to round-off: nothing drives :math:`U_x, \Omega_x`).
+        * ``leakage``: float :math:`\ge 0`, the relative size of the entries outside
+          the blocks, as above.
+
+        Entries are nondimensional (:math:`R = \mu = 1`); angles in radians.
+
+    Raises
+    ------
+    ParameterError
+        If ``cell`` is not a :class:`~nflag.model.cell.Cell` with :math:`N = 2`, is
+        torque-driven, or its rest configuration is not an equilibrium.
     """
     _check_two(cell)
     A, B = _transformed(linear_system(cell))
@@ -172,12 +211,42 @@ def _primes(f: FlagellumConstants, body: BodyDrag | None) -> tuple[float, float]
     return float(d[printed.Cp_D]), float(d[printed.Cp_R])
 
 
+@shared_parameters("kappa:scalar", "omega0:scalar")
 def printed_blocks(
     flagellum: FlagellumConstants, kappa: float, omega0: float, body: BodyDrag | None = None
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """eq:81d01-eq:81d04 as printed: ``{name: (M, G)}`` in the layout of
+    r"""eq:81d01-eq:81d04 as printed: ``{name: (M, G)}`` in the layout of
     :func:`first_principles_blocks` (right-hand-side columns in the order of
-    :data:`BLOCKS`)."""
+    :data:`BLOCKS`).
+
+    Parameters
+    ----------
+    flagellum : FlagellumConstants or mapping of str to float
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).  The
+        printed blocks involve :math:`k_C, k_T, k_F, K_T, K_F` only: the chirality
+        :math:`k_D` (neglected in Section 3) and :math:`K_C` are ignored.
+    %(kappa:scalar)s
+    %(omega0:scalar)s
+    body : BodyDrag or None, optional
+        Body drag with :math:`C_D` and :math:`C_R` equal along y and z; those values
+        enter :math:`C_D' = C_D + 2k_C` and :math:`C_R' = C_R + 2k_C + 4k_T + 2k_F`
+        (the x values and a coupling ``C_C`` do not).  ``None`` (default) is the unit
+        Stokes sphere, :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+
+    Returns
+    -------
+    dict of str to tuple of (numpy.ndarray, numpy.ndarray)
+        For each key of :data:`BLOCKS` the pair ``(M, G)``: ``M`` of shape ``(2, 2)``,
+        ``G`` of shape ``(2, 1)`` (eq:81d01, eq:81d02) or ``(2, 2)`` (eq:81d03,
+        eq:81d04), nondimensional.
+
+    Raises
+    ------
+    ParameterError
+        If ``flagellum`` is not one valid set of constants, ``kappa`` is not one
+        positive number, ``omega0`` not one finite number, or the body's drag differs
+        between y and z.
+    """
     f = require_flagellum(flagellum)
     kappa = require_positive_scalar("kappa", kappa)
     omega0 = require_real_scalar("omega0", omega0)
@@ -187,6 +256,7 @@ def printed_blocks(
     return {name: printed.numeric(name.replace(":", ""))(**values) for name in BLOCKS}
 
 
+@shared_parameters("kappa", "omega0")
 def growth_rates_printed(
     flagellum: FlagellumConstants,
     kappa: Any,
@@ -195,17 +265,50 @@ def growth_rates_printed(
     *,
     determinant: Literal["printed", "corrected"] = "corrected",
 ) -> dict[str, np.ndarray]:
-    """eq:81d2a-eq:81d2c literally, with the printed absolute values.
+    r"""eq:81d2a-eq:81d2c literally, with the printed absolute values.
 
-    :math:`A_T = \\Delta_D^{-1}(2\\omega_0|K_Tk_T| - \\kappa|C_D'|)`,
-    :math:`A_R = \\Delta_R^{-1}(2\\omega_0|K_T(k_T+k_F)| - \\kappa|C_R'|)`,
-    :math:`A_{RT} = \\Delta_R^{-1}\\,2\\omega_0|K_F(k_T+k_F)|`, with
-    :math:`\\Delta_R = C_R'k_F - 2(k_T+k_F)^2` and :math:`\\Delta_D = C_D'k_F - 2k_F^2` as
+    :math:`A_T = \Delta_D^{-1}(2\omega_0|K_Tk_T| - \kappa|C_D'|)`,
+    :math:`A_R = \Delta_R^{-1}(2\omega_0|K_T(k_T+k_F)| - \kappa|C_R'|)`,
+    :math:`A_{RT} = \Delta_R^{-1}\,2\omega_0|K_F(k_T+k_F)|`, with
+    :math:`\Delta_R = C_R'k_F - 2(k_T+k_F)^2` and :math:`\Delta_D = C_D'k_F - 2k_F^2` as
     printed (``determinant="printed"``) or :math:`C_D'k_F - 2k_T^2`, the determinant of
     the block eq:81d01 (``"corrected"``).  The absolute values are right for the
-    paper's sign convention :math:`K_Tk_T > 0` (pushers at :math:`\\omega_0 > 0`); for the
+    paper's sign convention :math:`K_Tk_T > 0` (pushers at :math:`\omega_0 > 0`); for the
     other sign use :func:`nflag.polygon.closed_form.growth_rates`.  Broadcasts over ``kappa`` and
     ``omega0``.
+
+    Parameters
+    ----------
+    flagellum : FlagellumConstants or mapping of str to float
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).  The
+        printed forms involve :math:`k_C, k_T, k_F, K_T, K_F` only: the chirality
+        :math:`k_D` (neglected in Section 3) and :math:`K_C` are ignored.
+    %(kappa)s
+    %(omega0)s
+    body : BodyDrag or None, optional
+        Body drag with :math:`C_D` and :math:`C_R` equal along y and z; those values
+        enter :math:`C_D' = C_D + 2k_C` and :math:`C_R' = C_R + 2k_C + 4k_T + 2k_F`
+        (the x values and a coupling ``C_C`` do not).  ``None`` (default) is the unit
+        Stokes sphere, :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+    determinant : {"printed", "corrected"}, optional
+        Which :math:`\Delta_D` divides :math:`A_T`: the printed
+        :math:`C_D'k_F - 2k_F^2` or the block's :math:`C_D'k_F - 2k_T^2` (default).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``A_T``, ``A_R`` (the broadcast shape of ``kappa`` and ``omega0``) and ``A_RT``
+        (the shape of ``omega0``: it does not involve :math:`\kappa`), the entries of
+        eq:81d, in the inverse time unit of :math:`\kappa` and :math:`\omega_0`; and the
+        determinants ``Delta_D`` (as chosen by ``determinant``) and ``Delta_R``,
+        nondimensional, shape ``()``.
+
+    Raises
+    ------
+    ParameterError
+        If ``kappa`` is not positive, ``omega0`` not finite, ``determinant`` not one of
+        the two names, the body's drag differs between y and z, or a result is not
+        finite (e.g. a vanishing determinant).
     """
     f = require_flagellum(flagellum)
     CDp, CRp = _primes(f, body)
@@ -230,8 +333,31 @@ def growth_rates_printed(
 
 
 def pm_jacobian(cell: Cell) -> np.ndarray:
-    """The first-principles Jacobian in the variables of eq:81d,
-    :math:`J' = P J P^{-1}`, rows and columns :data:`PM_NAMES`."""
+    r"""The first-principles Jacobian in the variables of eq:81d,
+    :math:`J' = P J P^{-1}`, rows and columns :data:`PM_NAMES`.
+
+    Parameters
+    ----------
+    cell : Cell
+        A rotation-driven cell with :math:`N = 2` flagella, linearised about its rest
+        configuration (nondimensional, :math:`R = \mu = 1`); normally
+        ``Cell.polygon(2, flagellum, kappa, omega0=omega0)``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        :math:`J'` with :math:`dq'/dt = J'q'`,
+        :math:`q' = (\theta_+, \phi_+, \phi_-, \theta_-)`, in the inverse time unit of
+        :math:`\kappa` and :math:`\omega_0`.  For an achiral flagellum
+        (:math:`k_D = 0`) on the polygon it has the block-triangular form of eq:81d
+        (entries :math:`A_R, A_{RT}, A_T`).
+
+    Raises
+    ------
+    ParameterError
+        If ``cell`` is not a :class:`~nflag.model.cell.Cell` with :math:`N = 2`, is
+        torque-driven, or its rest configuration is not an equilibrium.
+    """
     _check_two(cell)
     J = linear_system(cell).jacobian()
     return PM_TRANSFORM @ J @ np.linalg.inv(PM_TRANSFORM)
@@ -258,15 +384,42 @@ class BlockMode:
 
 
 def block_modes(cell: Cell) -> list[BlockMode]:
-    """The four modes of eq:81d from the first-principles Jacobian.
+    r"""The four modes of eq:81d from the first-principles Jacobian.
 
-    In :math:`(\\theta_+, \\phi_+)` (the :math:`z` block) and :math:`(\\phi_-, \\theta_-)`
+    In :math:`(\theta_+, \phi_+)` (the :math:`z` block) and :math:`(\phi_-, \theta_-)`
     (the :math:`y` block) :math:`J'` is upper triangular (eq:81d): the first variable is a
     pure rotation mode (:math:`A_R`, eigenvector :math:`(1, 0)`), and the translation mode
     (:math:`A_T`) is :math:`(J'_{01}/(J'_{11} - J'_{00}), 1)`.  The triangular structure is
     *checked* (the lower-left entries must vanish), not assumed; each mode's eigen-residual
     for the full 4x4 Jacobian is returned.  Order: :math:`A_T` (y), :math:`A_T` (z),
     :math:`A_R` (z), :math:`A_R` (y).
+
+    Parameters
+    ----------
+    cell : Cell
+        A rotation-driven cell with :math:`N = 2` flagella of zero chirality
+        (:math:`k_D = 0`), linearised about its rest configuration (nondimensional,
+        :math:`R = \mu = 1`); normally ``Cell.polygon(2, flagellum, kappa, omega0=omega0)``.
+
+    Returns
+    -------
+    list of BlockMode
+        The four modes in the order above.  ``eigenvalue``: the growth rate
+        (:math:`A_T` or :math:`A_R`, in the inverse time unit of :math:`\kappa` and
+        :math:`\omega_0`); ``vector``: shape ``(4,)``, over
+        :math:`(\theta_1, \theta_2, \phi_1, \phi_2)`, unit norm; ``U`` and ``Omega``:
+        shape ``(3,)`` each, the first-order body velocity (cell radii per time unit)
+        and angular velocity driven by the angles ``vector`` (radians), body frame;
+        ``residual`` as in :class:`BlockMode`.  Where :math:`J'_{11} = J'_{00}` exactly
+        (:math:`A_T = A_R`) the translation mode is taken as :math:`(0, 1)`.
+
+    Raises
+    ------
+    ParameterError
+        If ``cell`` is not a rotation-driven :class:`~nflag.model.cell.Cell` with
+        :math:`N = 2` at an equilibrium, or if :math:`J'` is not of the form of eq:81d
+        (an entry that should vanish exceeds :math:`10^{-8}` of the largest, as for
+        :math:`k_D \ne 0`).
     """
     _check_two(cell)
     ls = linear_system(cell)
@@ -305,14 +458,38 @@ def block_modes(cell: Cell) -> list[BlockMode]:
 
 
 def jacobian_critical_rates(make_cell: Callable[[float], Cell]) -> np.ndarray:
-    """The rotation rates at which an eigenvalue of the full Jacobian vanishes.
+    r"""The rotation rates at which an eigenvalue of the full Jacobian vanishes.
 
-    For a rotation drive the Jacobian is affine in :math:`\\omega_0`,
-    :math:`J(\\omega_0) = J_0 + \\omega_0 J_1` (only the right-hand side of eq:90c depends on
-    it), so :math:`\\det J = 0` is the generalised eigenproblem
-    :math:`J_0 v = -\\omega_0 J_1 v`.  ``make_cell(omega0)`` builds the cell; the real,
+    For a rotation drive the Jacobian is affine in :math:`\omega_0`,
+    :math:`J(\omega_0) = J_0 + \omega_0 J_1` (only the right-hand side of eq:90c depends on
+    it), so :math:`\det J = 0` is the generalised eigenproblem
+    :math:`J_0 v = -\omega_0 J_1 v`.  ``make_cell(omega0)`` builds the cell; the real,
     finite roots are returned sorted, with multiplicity.  This uses no closed form: it
     is the check of eq:81e1, eq:81e2 (and of eq:153a, eq:153b for any N).
+
+    Parameters
+    ----------
+    make_cell : callable
+        ``make_cell(omega0) -> Cell``: the rotation-driven cell spinning at the float
+        ``omega0``, everything else fixed, e.g.
+        ``lambda w: Cell.polygon(2, flagellum, kappa, omega0=w)`` (any :math:`N \ge 2`).
+        It is called at :math:`\omega_0 = 0` and 1 only: the affine form above is
+        assumed, so nothing else may depend on ``omega0``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (m,)
+        The real critical :math:`\omega_0` (signed, in the unit of ``make_cell``'s
+        argument), ascending, each repeated by its multiplicity (for :math:`N = 2` each
+        twice: the y and z blocks); :math:`m \le 2N`.  A root is taken as real when its
+        imaginary part is at most :math:`10^{-6}` of its real part.  Only zero
+        eigenvalues are found, not a complex pair crossing the imaginary axis.
+
+    Raises
+    ------
+    ParameterError
+        If ``make_cell`` is not callable, or a cell it builds is not a rotation-driven
+        :class:`~nflag.model.cell.Cell` at an equilibrium.
     """
     if not callable(make_cell):
         raise ParameterError(f"make_cell must be a callable omega0 -> Cell, got {make_cell!r}")

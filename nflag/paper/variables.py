@@ -46,8 +46,29 @@ def _ordering(ordering: str) -> tuple[tuple[str, str], ...]:
 
 
 def pm_transform(ordering: Ordering = "eq81d") -> np.ndarray:
-    """:math:`P` with :math:`q' = Pq`, :math:`q = (\\theta_1, \\theta_2, \\phi_1, \\phi_2)`:
-    rows in the given ordering (module docstring).  A new array each call."""
+    r""":math:`P` with :math:`q' = Pq`, :math:`q = (\theta_1, \theta_2, \phi_1, \phi_2)`:
+    rows in the given ordering (module docstring).  A new array each call.
+
+    Parameters
+    ----------
+    ordering : {"eq81d", "pairs"}, optional
+        The order of the rows of :math:`q'`: ``"eq81d"`` (default),
+        :math:`(\theta_+, \phi_+, \phi_-, \theta_-)` as in the matrix eq:81d;
+        ``"pairs"``, :math:`(\theta_+, \phi_+, \theta_-, \phi_-)`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        The float matrix :math:`P` of entries 0 and :math:`\pm 1` (rows :data:`PLUS_MINUS`
+        placed on the :math:`\theta` or :math:`\phi` columns); its inverse is
+        :math:`P^T/2`.  A matrix :math:`J` on :math:`q` becomes :math:`PJP^{-1}` on
+        :math:`q'`.
+
+    Raises
+    ------
+    ParameterError
+        If ``ordering`` is not a key of :data:`ORDERINGS`.
+    """
     P = np.zeros((4, 4))
     for row, (family, sign) in enumerate(_ordering(ordering)):
         offset = 0 if family == "theta" else 2

@@ -24,6 +24,21 @@ __all__ = ["draw_blocks", "round_off_zeroed"]
 def round_off_zeroed(M: Any, rtol: float = 1e-10) -> np.ndarray:
     r"""``M`` with every entry below ``rtol`` times its largest magnitude set to zero.
 
+    Parameters
+    ----------
+    M : array_like
+        The matrix, real or complex (any shape).
+    rtol : float, optional
+        The threshold relative to :math:`\max|M_{ij}|`, in (0, 1) (default
+        :math:`10^{-10}`).
+
+    Returns
+    -------
+    numpy.ndarray
+        The shape of ``M``: each entry with :math:`|M_{ij}| \le` ``rtol`` times
+        :math:`\max|M_{ij}|` replaced by 0, the others unchanged (a float array, complex
+        for complex ``M``; an all-zero ``M`` stays zero).
+
     Raises
     ------
     ParameterError
@@ -48,9 +63,15 @@ def draw_blocks(ax: Any, edges: Sequence[int], columns: Sequence[str], rows: Seq
     columns, rows : sequence of str
         One name per block (``k`` each); columns are labelled on top.
     title : str
-    italic_columns : int
+        The axes title, set 14 points above the axes (clear of the column names).
+    italic_columns : int, optional
         How many of the first column names to set in italics (plain-text symbols such
-        as "U" that stand for a vector).
+        as "U" that stand for a vector); default 0.
+
+    Returns
+    -------
+    None
+        ``ax`` is changed in place: lines, ticks, tick labels, title and spines.
 
     Raises
     ------

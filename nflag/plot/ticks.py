@@ -35,6 +35,11 @@ def plain_ticks(*axes: Any) -> None:
     ----------
     *axes : matplotlib.axes.Axes
         Including colorbar axes.
+
+    Returns
+    -------
+    None
+        The formatters of each axis are replaced in place.
     """
     for ax in axes:
         for axis in (ax.xaxis, ax.yaxis):

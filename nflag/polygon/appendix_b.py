@@ -42,6 +42,7 @@ from typing import Any
 
 import numpy as np
 
+from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag
 from nflag.polygon.affine import affine_onset, scale_onset
 from nflag.polygon.closed_form import critical_rates
@@ -82,6 +83,7 @@ def _primes(f: Mapping[str, np.ndarray], body: BodyDrag | None) -> dict[str, np.
     return {"CDp": CDp, "CRp": CRp, "Delta_D": det[..., 0, 0], "Delta_R": det[..., 1, 0]}
 
 
+@shared_parameters("kappa")
 def appendix_b_systems(
     flagellum: Flagellum,
     kappa: Any,
@@ -90,16 +92,50 @@ def appendix_b_systems(
     *,
     printed: bool = False,
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
-    """The four 2x2 systems eq:T10a1-eq:T10b2 (N = 2, model (ii), k_D = 0).
+    r"""The four 2x2 systems eq:T10a1-eq:T10b2 (N = 2, model (ii), k_D = 0).
 
     Each entry is ``(matrix, rhs)`` with ``rhs`` the 2x2 map from the angle pair to the
-    right-hand side: ``"T10a1"`` :math:`(U_z, \\dot\\phi_+)` and ``"T10a2"``
-    :math:`(\\Omega_z, \\dot\\theta_+)` from :math:`(\\theta_+, \\phi_+)`; ``"T10b1"``
-    :math:`(U_y, \\dot\\theta_-)` and ``"T10b2"`` :math:`(\\Omega_y, \\dot\\phi_-)` from
-    :math:`(\\theta_-, \\phi_-)`.  ``printed=True`` types them as printed; the default
+    right-hand side: ``"T10a1"`` :math:`(U_z, \dot\phi_+)` and ``"T10a2"``
+    :math:`(\Omega_z, \dot\theta_+)` from :math:`(\theta_+, \phi_+)`; ``"T10b1"``
+    :math:`(U_y, \dot\theta_-)` and ``"T10b2"`` :math:`(\Omega_y, \dot\phi_-)` from
+    :math:`(\theta_-, \phi_-)`.  ``printed=True`` types them as printed; the default
     is the form the balance gives (module docstring): the motor terms with the opposite
-    sign, and in eq:T10a2 the torque row :math:`-\\omega_0K_T\\theta_+ - \\omega_0K_F\\phi_+`
-    of eq:81d04 (printed with :math:`\\theta_+, \\phi_+` exchanged).
+    sign, and in eq:T10a2 the torque row :math:`-\omega_0K_T\theta_+ - \omega_0K_F\phi_+`
+    of eq:81d04 (printed with :math:`\theta_+, \phi_+` exchanged).
+
+    Parameters
+    ----------
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; a mapping
+        of arrays broadcasts over a grid); :math:`K_F < 0` is required (the spin
+        :math:`\omega_0 = M_0/|K_F|`, eq:T09).  Its :math:`k_D` is not used (the
+        systems are those of :math:`k_D = 0`).
+    %(kappa)s
+    M0 : float or array_like
+        Signed motor torque :math:`M_0` (nondimensional, in the units of
+        :math:`\kappa`); it enters the motor terms and, through
+        :math:`\omega_0 = M_0/|K_F|` (eq:T09), the propulsion.  Broadcasts.
+    body : BodyDrag or None, optional
+        Body drag; ``None`` is the Stokes sphere of unit radius, :math:`C_D = -6\pi`,
+        :math:`C_R = -8\pi`.  All four systems take :math:`C'_D = C_D + 2k_C` and
+        :math:`C'_R = C_R + 2k_C + 4k_T + 2k_F` from the body's z entries.
+    printed : bool, optional
+        ``True``: eq:T10a1-eq:T10b2 as printed; ``False`` (default): as the balance
+        gives them.
+
+    Returns
+    -------
+    dict of str to tuple of (numpy.ndarray, numpy.ndarray)
+        For each of ``"T10a1"``, ``"T10a2"``, ``"T10b1"``, ``"T10b2"`` the pair
+        ``(matrix, rhs)``, both of shape ``(..., 2, 2)`` (``...`` the broadcast shape of
+        ``kappa``, ``M0`` and the constants): ``matrix`` times the unknowns listed above
+        equals ``rhs`` times the angles :math:`(\theta_\pm, \phi_\pm)`, in that order.
+
+    Raises
+    ------
+    ParameterError
+        If :math:`K_F = 0`, ``kappa`` is not positive, ``M0`` not real, or the arguments
+        do not broadcast.
     """
     f = torque_flagellum(flagellum)
     p = _primes(f, body)
@@ -124,6 +160,7 @@ def appendix_b_systems(
             for key, (form, opts, order) in forms.items()}
 
 
+@shared_parameters("kappa", "body")
 def appendix_b_matrix(
     flagellum: Flagellum,
     kappa: Any,
@@ -132,13 +169,43 @@ def appendix_b_matrix(
     *,
     printed: bool = False,
 ) -> dict[str, np.ndarray]:
-    """The entries of eq:T11b, :math:`d(\\theta_+, \\phi_+)/dt = [[A_R, A_{RT}], [A_{TR}, A_T]]`.
+    r"""The entries of eq:T11b, :math:`d(\theta_+, \phi_+)/dt = [[A_R, A_{RT}], [A_{TR}, A_T]]`.
 
     ``printed=False``: the signed forms of the module docstring (what the balance
     gives).  ``printed=True``: eq:T12a-eq:T13b as printed, with absolute values,
-    :math:`A_{RT} = \\Delta_R^{-1}(2\\omega_0|K_T(k_T+k_F)| + M_0|C'_D|)` and
-    :math:`A_{TR} = -\\Delta_D^{-1}M_0|C'_D|` (and the correct
-    :math:`\\Delta_D = C'_Dk_F - 2k_T^2`).  Also returns ``matrix`` (..., 2, 2).
+    :math:`A_{RT} = \Delta_R^{-1}(2\omega_0|K_T(k_T+k_F)| + M_0|C'_D|)` and
+    :math:`A_{TR} = -\Delta_D^{-1}M_0|C'_D|` (and the correct
+    :math:`\Delta_D = C'_Dk_F - 2k_T^2`).  Also returns ``matrix`` (..., 2, 2).
+
+    Parameters
+    ----------
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; a mapping
+        of arrays broadcasts over a grid); :math:`K_F < 0` is required (the spin
+        :math:`\omega_0 = M_0/|K_F|`, eq:T09).  Its :math:`k_D` is not used (the
+        entries are those of :math:`k_D = 0`).
+    %(kappa)s
+    M0 : float or array_like
+        Signed motor torque :math:`M_0` (nondimensional, in the units of
+        :math:`\kappa`); :math:`\omega_0 = M_0/|K_F|` (eq:T09).  Broadcasts.
+    %(body)s
+    printed : bool, optional
+        ``True``: the entries as printed; ``False`` (default): the signed forms.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``A_R``, ``A_RT``, ``A_TR``, ``A_T``: the entries (rates, nondimensional: the
+        inverse time unit of :math:`\kappa`), each broadcast over the arguments it
+        depends on (``A_RT`` and ``A_TR`` do not depend on ``kappa``); ``matrix``:
+        :math:`[[A_R, A_{RT}], [A_{TR}, A_T]]`, shape ``(..., 2, 2)`` with ``...`` the
+        broadcast shape of all the arguments.
+
+    Raises
+    ------
+    ParameterError
+        If :math:`K_F = 0`, ``kappa`` is not positive, ``M0`` not real, the arguments
+        do not broadcast, or an entry is not finite.
     """
     f = torque_flagellum(flagellum)
     p = _primes(f, body)
@@ -160,20 +227,57 @@ def _appendix_b_matrix(f, p, kappa, M0, printed):
     return {"A_R": A_R, "A_RT": A_RT, "A_TR": A_TR, "A_T": A_T, "matrix": matrix}
 
 
+@shared_parameters("body")
 def torque_onset_bracket(
     flagellum: Flagellum, kappa: Any = 1.0, body: BodyDrag | None = None
 ) -> dict[str, np.ndarray]:
-    """eq:T14 for motor model (ii), N = 2, vectorised over the constants.
+    r"""eq:T14 for motor model (ii), N = 2, vectorised over the constants.
 
     Returns the onset ``omega_star`` :math:`= |M_0^*|/|K_F|` (pushing direction, from
     :func:`onset_torques`, so with the flagellum's own :math:`k_D`) and whether it is
     ``oscillatory``; the paper's bounds ``lower``, ``upper``
-    :math:`= \\min, \\max\\{\\omega_{0T}, \\omega_{0R}\\}` of eq:81e1, eq:81e2 (which ignore
+    :math:`= \min, \max\{\omega_{0T}, \omega_{0R}\}` of eq:81e1, eq:81e2 (which ignore
     :math:`k_D`) and ``holds``; the same with the first-principles rotation-given
     rates of the same constants (``lower_exact``, ``upper_exact``, ``holds_exact``;
     :func:`nflag.polygon.closed_form.critical_rates` with ``model="exact"``); ``theorem``:
     whether the hypotheses of the module docstring hold (then ``holds`` is
     guaranteed); and ``pullers_stable``.  Rates are magnitudes (the pushing sign).
+
+    Parameters
+    ----------
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The seven constants of one flagellum (nondimensional, :math:`R = \mu = 1`); a
+        mapping of arrays broadcasts over a grid.  :math:`K_F < 0` and :math:`K_T \ne 0`
+        are required, and the rates of eq:81e1, eq:81e2 need :math:`k_T \ne 0`,
+        :math:`k_T + k_F \ne 0` (:func:`~nflag.polygon.closed_form.critical_rates`).
+    kappa : float or array_like, optional
+        Hook stiffness :math:`\kappa > 0` (nondimensional; default 1).
+    %(body)s
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Broadcast over ``kappa`` and the constants:
+
+        - ``omega_star``: the onset spin rate :math:`|M_0^*|/|K_F|` (nondimensional;
+          ``inf`` if the pushing cell never goes unstable);
+        - ``oscillatory`` (bool): the onset is a complex pair crossing the imaginary
+          axis;
+        - ``lower``, ``upper``: :math:`\min` and :math:`\max` of
+          :math:`|\omega_{0T}|, |\omega_{0R}|` of eq:81e1, eq:81e2;
+        - ``holds`` (bool): ``lower <= omega_star <= upper`` (to a relative 1e-10);
+        - ``lower_exact``, ``upper_exact``, ``holds_exact``: the same with
+          :math:`|\operatorname{Re}\,\omega_{0T}|, |\operatorname{Re}\,\omega_{0R}|` of
+          the first-principles rates;
+        - ``theorem`` (bool): :math:`k_D = 0` and the hypotheses of the module
+          docstring hold;
+        - ``pullers_stable`` (bool): the pulling direction has no onset at all.
+
+    Raises
+    ------
+    ParameterError
+        If a constant or ``kappa`` is out of range, :math:`K_F = 0` or :math:`K_T = 0`,
+        a divisor of the rates vanishes, or a result is not finite.
     """
     f = torque_flagellum(flagellum)
     on = onset_torques(2, f, kappa, body, model="normal")
@@ -202,14 +306,44 @@ def torque_onset_bracket(
     }
 
 
+@shared_parameters("kappa", "body")
 def appendix_b_onset(
     flagellum: Flagellum, kappa: Any, body: BodyDrag | None = None, *, printed: bool = False
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Onset torque of the 2x2 matrix eq:T11b (pushing direction) and whether it is oscillatory.
+    r"""Onset torque of the 2x2 matrix eq:T11b (pushing direction) and whether it is oscillatory.
 
     With ``printed=False`` this is the (theta+, phi+) block of the first-principles
     problem (k_D = 0); ``printed=True`` uses eq:T12a-eq:T13b as printed, to measure what
     the printed entries change.  The matrix is affine in :math:`M_0` (module docstring).
+
+    Parameters
+    ----------
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; a mapping
+        of arrays broadcasts over a grid); :math:`K_F < 0` and :math:`K_T \ne 0` are
+        required.  Its :math:`k_D` is not used (eq:T11b is the :math:`k_D = 0` matrix).
+    %(kappa)s
+    %(body)s
+    printed : bool, optional
+        ``True``: the entries eq:T12a-eq:T13b as printed; ``False`` (default): the
+        signed forms (:func:`appendix_b_matrix`).
+
+    Returns
+    -------
+    drive : numpy.ndarray
+        The signed onset torque :math:`M_0^*` (nondimensional, in the units of
+        :math:`\kappa`; the pushing sign :math:`-\operatorname{sign}K_T`), broadcast
+        over ``kappa`` and the constants; ``inf`` of that sign if the matrix never loses
+        stability, 0 if it is unstable without a torque.
+    oscillatory : numpy.ndarray of bool
+        Of the shape of ``drive``: True where the onset is a complex pair crossing the
+        imaginary axis.
+
+    Raises
+    ------
+    ParameterError
+        If :math:`K_F = 0` or :math:`K_T = 0`, ``kappa`` is not positive, or a result
+        is not finite.
     """
     f = torque_flagellum(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)

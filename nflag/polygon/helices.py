@@ -40,12 +40,39 @@ def _halton(n: int, dims: int, skip: int = 1) -> np.ndarray:
 def sample_helices(
     n: int, skip: int = 1, per_panel: int = 16
 ) -> tuple[dict[str, np.ndarray], dict[str, np.ndarray]]:
-    """RFT constants of ``n`` left-handed helices spread over :data:`SAMPLE_BOX`.
+    r"""RFT constants of ``n`` left-handed helices spread over :data:`SAMPLE_BOX`.
 
     Points ``skip .. skip + n - 1`` of the Halton sequence, mapped onto the box, then
     :func:`nflag.model.rft.flagellum_constants` of each helix (chirality included:
     :math:`k_D = -K_T/2`).  Deterministic.  Returns ``(constants, geometry)``: the
     seven constants and the five parameters of the box, as arrays of length ``n``.
+
+    Parameters
+    ----------
+    n : int
+        Number of helices, :math:`n \ge 1`.
+    skip : int, optional
+        Index of the first Halton point, a non-negative integer (default 1: point 0,
+        the lower corner of the box, is left out).
+    per_panel : int, optional
+        Gauss-Legendre nodes per panel of each centreline in
+        :func:`~nflag.model.rft.flagellum_constants` (:math:`\ge 2`; default 16).
+
+    Returns
+    -------
+    constants : dict of str to numpy.ndarray
+        The constants ``k_C, K_C, k_T, K_T, k_D, k_F, K_F`` of each helix, shape
+        ``(n,)`` each (nondimensional, :math:`R = \mu = 1`).
+    geometry : dict of str to numpy.ndarray
+        The keys of :data:`SAMPLE_BOX`, shape ``(n,)`` each: arc length ``L``,
+        ``pitch`` and helix ``radius`` in cell radii, drag prefactor ``c``
+        (:math:`C_n = -4\pi c`) and ``gamma`` :math:`= C_t/C_n`.
+
+    Raises
+    ------
+    ParameterError
+        If ``n`` is not an integer :math:`\ge 1` or ``per_panel`` not an integer
+        :math:`\ge 2`.
     """
     from nflag.model.rft import DragCoefficients, flagellum_constants, helix
 

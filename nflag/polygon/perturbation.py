@@ -208,6 +208,28 @@ def track(exact: np.ndarray, predicted: np.ndarray) -> np.ndarray:
     """Order each pair of ``exact`` eigenvalues (..., 2) like ``predicted`` (..., 2).
 
     Of the two pairings, the one with the smaller total distance is taken.
+
+    Parameters
+    ----------
+    exact : array_like, shape (..., 2)
+        Pairs of eigenvalues in any order (real or complex), e.g. one axis of
+        :func:`chiral_spectrum`.
+    predicted : array_like, shape (..., 2)
+        The pairs to follow, in the order wanted (e.g. :meth:`FirstOrder.predicted`);
+        broadcastable against ``exact``.
+
+    Returns
+    -------
+    numpy.ndarray, shape (..., 2)
+        ``exact`` with each pair swapped where the swap lies closer to ``predicted``
+        (sum of the two distances; ties keep the order), broadcast against
+        ``predicted``.
+
+    Raises
+    ------
+    ParameterError
+        If an argument is not numeric of shape ``(..., 2)``, or the two do not
+        broadcast.
     """
     exact = np.asarray(exact)
     predicted = np.asarray(predicted)
@@ -260,6 +282,7 @@ class FirstOrder:
         return np.abs(m[..., 0, :]) / np.abs(m[..., 1, :])
 
 
+@shared_parameters("N:scalar", "kappa:scalar", "omega0:scalar", "body")
 def first_order(
     N: int,
     flagellum: Flagellum,
@@ -269,11 +292,40 @@ def first_order(
     *,
     kt_couplings: bool = True,
 ) -> dict[str, FirstOrder]:
-    """Eigenvalues, eigenvectors and their first :math:`\\delta`-derivatives, per axis.
+    r"""Eigenvalues, eigenvectors and their first :math:`\delta`-derivatives, per axis.
 
     The base point is the flagellum with :math:`k_D = 0` (its own :math:`k_D` is
     ignored); the formulas are those of the module docstring.  For ``N = 2`` the
     :math:`x` block is absent (its combinations vanish, Section 3).
+
+    Parameters
+    ----------
+    %(N:scalar)s
+    flagellum : FlagellumConstants or mapping of str to float
+        The constants of one flagellum (scalars; nondimensional, :math:`R = \mu = 1`);
+        :math:`k_D` is set to 0 and :math:`\delta = k_D/k_F` varied about it.
+    %(kappa:scalar)s
+    %(omega0:scalar)s
+    %(body)s
+    kt_couplings : bool, optional
+        ``False`` removes the :math:`K_T` parts of :math:`C_{C1}, C_{C2}` (what eq:75
+        and the expansion after eq:5.9 presuppose) but keeps every :math:`k_D` term
+        (:func:`chiral_blocks`).  Default ``True``.
+
+    Returns
+    -------
+    dict of str to FirstOrder
+        For each axis ``"x"``, ``"y"``, ``"z"`` (only ``"y"``, ``"z"`` for ``N = 2``)
+        the :class:`FirstOrder` data at :math:`\delta = 0`: eigenvalues and their
+        :math:`\delta`-derivatives (rates in the inverse time unit of :math:`\kappa`,
+        :math:`\omega_0`), unit eigenvectors and the motion they drive; real arrays
+        where the eigenpairs are real, complex otherwise.
+
+    Raises
+    ------
+    ParameterError
+        If the constants are arrays, an argument is out of range, or a block has a
+        double eigenvalue at :math:`\delta = 0` (first-order theory fails).
     """
     f = _base(flagellum)
     if any(np.ndim(v) for v in f.values()):
@@ -333,16 +385,46 @@ def _right_vector(J: np.ndarray, lam: complex) -> np.ndarray:
     return v
 
 
+@shared_parameters("N", "kappa", "omega0", "body")
 def normal_block_first_order(
     N: Any, flagellum: Flagellum, kappa: Any, omega0: Any, body: BodyDrag | None = None
 ) -> dict[str, np.ndarray]:
-    """Closed-form first order of the normal block (module docstring), vectorised.
+    r"""Closed-form first order of the normal block (module docstring), vectorised.
 
-    Returns ``A_R``, ``A_T3``, ``A_RT3`` at :math:`\\delta = 0`, the slopes
-    ``dA_R`` and ``dA_T3`` (:math:`d/d\\delta`), and ``translation_slope``: the
-    :math:`\\delta`-derivative of :math:`U_z/\\Omega_z` of the former pure-rotation
+    Returns ``A_R``, ``A_T3``, ``A_RT3`` at :math:`\delta = 0`, the slopes
+    ``dA_R`` and ``dA_T3`` (:math:`d/d\delta`), and ``translation_slope``: the
+    :math:`\delta`-derivative of :math:`U_z/\Omega_z` of the former pure-rotation
     (:math:`A_R`) mode, so that its translation per unit rotation is
-    :math:`|\\delta\\cdot` ``translation_slope`` :math:`|` at first order.
+    :math:`|\delta\cdot` ``translation_slope`` :math:`|` at first order.
+
+    Parameters
+    ----------
+    %(N)s
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; a mapping
+        of arrays broadcasts over a grid); :math:`k_D` is set to 0 (the base point of
+        the expansion in :math:`\delta = k_D/k_F`).
+    %(kappa)s
+    %(omega0)s
+    %(body)s
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``A_R``, ``A_T3``: the diagonal entries, and so the eigenvalues, of the
+        (triangular) achiral normal block; ``A_RT3``: its entry coupling
+        :math:`\tilde\phi_3` into :math:`\dot{\tilde\theta}_3`; ``dA_R``, ``dA_T3``:
+        the :math:`\delta`-derivatives of ``A_R``, ``A_T3`` at :math:`\delta = 0`.  All
+        rates in the inverse time unit of :math:`\kappa`, :math:`\omega_0`.
+        ``translation_slope``: :math:`d(U_z/\Omega_z)/d\delta` of the :math:`A_R` mode
+        (cell radii).  Each is broadcast over the arguments it depends on (``A_RT3``
+        does not depend on ``kappa``).
+
+    Raises
+    ------
+    ParameterError
+        If an argument is out of range or does not broadcast, or a result is not finite
+        (e.g. :math:`A_R = A_{T3}`, where the expansion fails).
     """
     f = _base(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)

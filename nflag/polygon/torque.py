@@ -228,6 +228,7 @@ def torque_spectrum(J: Mapping[str, np.ndarray], inputs: Mapping[str, Any]) -> n
     return arr.real if np.all(arr.imag == 0) else arr
 
 
+@shared_parameters("N", "kappa", "body")
 def onset_torques(
     N: Any,
     flagellum: Flagellum,
@@ -237,16 +238,50 @@ def onset_torques(
     model: Model = "axis",
     direction: Literal["push", "pull"] = "push",
 ) -> dict[str, np.ndarray]:
-    """The motor torque at which each block first loses stability, vectorised.
+    r"""The motor torque at which each block first loses stability, vectorised.
 
     ``direction="push"`` scans :math:`M_0` with the sign that pushes
-    (:math:`\\omega_0K_T < 0`, i.e. :math:`\\operatorname{sign}M_0 = -\\operatorname{sign}K_T`),
+    (:math:`\omega_0K_T < 0`, i.e. :math:`\operatorname{sign}M_0 = -\operatorname{sign}K_T`),
     ``"pull"`` the other sign.  Returns signed torques ``in_plane`` (the :math:`y` block;
-    the :math:`x` block is equivalent for :math:`N \\ge 3` and absent for ``N = 2``) and
+    the :math:`x` block is equivalent for :math:`N \ge 3` and absent for ``N = 2``) and
     ``normal`` (``inf`` with the sign of the direction if the block never goes
     unstable), booleans ``in_plane_oscillatory`` and ``normal_oscillatory``, and the
     overall ``onset``, ``oscillatory`` and ``block`` (``"in_plane"`` or ``"normal"``).
-    The hook modes never go unstable (real part :math:`\\kappa/k_F`).
+    The hook modes never go unstable (real part :math:`\kappa/k_F`).
+
+    Parameters
+    ----------
+    %(N)s
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The seven constants :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` of one flagellum
+        (nondimensional, :math:`R = \mu = 1`); a mapping of arrays broadcasts over a
+        grid, and a missing ``k_D`` means zero chirality.  :math:`K_F < 0` (the spin
+        :math:`\omega_0 = M_0/|K_F|`, eq:T09) and :math:`K_T \ne 0` are required.
+    %(kappa)s
+    %(body)s
+    model : {"axis", "normal"}, optional
+        The motor of Appendix B: (i) ``"axis"``, the torque along the flagellum
+        (default), or (ii) ``"normal"``, along the body normal.
+    direction : {"push", "pull"}, optional
+        The sign of :math:`M_0` scanned (default ``"push"``).
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Broadcast over ``N``, ``kappa`` and the constants: ``in_plane``, ``normal`` and
+        ``onset`` (the first of the two), signed motor torques :math:`M_0`
+        (nondimensional, in the units of :math:`\kappa`; :math:`\pm\infty` if never
+        unstable, 0 if unstable without a torque); booleans ``in_plane_oscillatory``,
+        ``normal_oscillatory`` and ``oscillatory`` (the onset is a complex pair crossing
+        the imaginary axis); ``block``, an array of str naming the block of ``onset``
+        (``"in_plane"`` on a tie).  Divide by :math:`|K_F|` for the spin rate
+        :math:`\omega_0` (eq:T09).
+
+    Raises
+    ------
+    ParameterError
+        If ``model`` or ``direction`` is unknown, :math:`K_F = 0` or :math:`K_T = 0`, an
+        argument is out of range, or a result is not finite.
     """
     if direction not in ("push", "pull"):
         raise ParameterError(f"direction must be 'push' or 'pull', got {direction!r}")
@@ -332,18 +367,46 @@ def critical_torque(
     return float(sign * m_star), top(sign * m_star)
 
 
+@shared_parameters("N", "kappa", "body")
 def model_i_critical_rates(
     N: Any, flagellum: Flagellum, kappa: Any, body: BodyDrag | None = None
 ) -> dict[str, np.ndarray]:
-    """Closed-form critical spin rates of motor model (i) for :math:`k_D = 0`, any N.
+    r"""Closed-form critical spin rates of motor model (i) for :math:`k_D = 0`, any N.
 
     The paper's eq:153a, eq:153b with the torque-drive drag sums of the module
-    docstring: in plane :math:`C_{D1} \\to C_{D1} - S K_T^2/K_F` and
-    :math:`C_{R1} \\to C_{R1} - S K_F`, :math:`S = N/2`; since the spin elimination also
+    docstring: in plane :math:`C_{D1} \to C_{D1} - S K_T^2/K_F` and
+    :math:`C_{R1} \to C_{R1} - S K_F`, :math:`S = N/2`; since the spin elimination also
     cancels the :math:`K_T` coupling :math:`C_{C1}`, these are *exact* for model (i),
     unlike eq:153a for the rotation drive.  The normal rates are unchanged.  For
     ``N = 2`` they are eq:81e1, eq:81e2 (model (i) coincides with the rotation drive).
     Multiply by :math:`|K_F|` for the critical torques (eq:T09).
+
+    Parameters
+    ----------
+    %(N)s
+    flagellum : FlagellumConstants or mapping of str to array_like
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; a mapping
+        of arrays broadcasts over a grid), with :math:`k_D = 0` (or missing) and
+        :math:`K_F < 0`; :math:`K_T`, :math:`k_T` and :math:`k_T + k_F` must be nonzero.
+    %(kappa)s
+    %(body)s
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        Keys ``omega0T``, ``omega0T3``, ``omega0R``, ``omega0R3`` (as
+        :func:`~nflag.polygon.closed_form.critical_rates`): the signed critical spin
+        rates :math:`\omega_0` of each branch (nondimensional, the time unit of
+        :math:`\kappa`), broadcast over the arguments.  ``omega0T`` and ``omega0R3``
+        carry the torque-drive in-plane sums; ``omega0T3`` and ``omega0R`` are those of
+        the rotation drive.
+
+    Raises
+    ------
+    ParameterError
+        If :math:`k_D \ne 0`, :math:`K_F = 0`, one of :math:`K_T`, :math:`k_T`,
+        :math:`k_T + k_F` vanishes, another argument is out of range, or a
+        rotation-drive rate is not finite.
     """
     f = dict(torque_flagellum(flagellum))
     if np.any(f["k_D"] != 0):

@@ -135,11 +135,36 @@ def helix_constants(length: float, pitch: float, helix_radius: float,
     :func:`nflag.model.rft.helix` (same frame, base, signs; nondimensional with
     :math:`R = \mu = 1`).  Arguments as :func:`helix_resistance`.
 
+    Parameters
+    ----------
+    length, pitch, helix_radius : float
+        Arc length :math:`L`, pitch :math:`\lambda` and helix radius (amplitude)
+        :math:`b` of the helix of :func:`nflag.model.rft.helix`, all positive (units of
+        the body radius, :math:`R = 1`).
+    filament_radius : float
+        Filament radius :math:`a > 0` (same unit); the regularisation is
+        :math:`\varepsilon = \sqrt e\,a`.
+    handedness : {-1, 1}, optional
+        -1 left-handed (default, normal *E. coli*), +1 right-handed.
+    segments : int or None, optional
+        Number of Stokeslet segments, at least 2; ``None`` (default) is
+        :func:`helix_segments` (:data:`SEGMENTS_PER_TURN` per helical turn, at least 8).
+    method : {"lu", "gmres"}, optional
+        Solver of :func:`nflag.stokeslets.resistance.resistance_matrix` (default
+        ``"lu"``, dense).
+
     Returns
     -------
     FlagellumConstants
         The constants from one Stokeslet solve, averaged in closed form (module
-        docstring).
+        docstring): :math:`k_C, K_C, k_T, K_T, k_D, k_F, K_F` in the sign convention of
+        :mod:`nflag.constants` (nondimensional, :math:`R = \mu = 1`).
+
+    Raises
+    ------
+    ParameterError
+        If a length is not positive, ``handedness`` is not +1 or -1, ``segments`` is not
+        an integer of at least 2, ``method`` is unknown or GMRES does not converge.
     """
     return constants_from_resistance(helix_resistance(
         length, pitch, helix_radius, filament_radius, handedness,

@@ -130,7 +130,23 @@ class Erratum:
 
 
 def registry() -> list[Erratum]:
-    """All findings of every topic module, sorted by key (keys are unique)."""
+    """All findings of every topic module, sorted by key (keys are unique).
+
+    The topic modules are the submodules of this package, each imported on the first
+    call; a module contributes its ``ERRATA`` (a sequence of :class:`Erratum`), a module
+    without one nothing.
+
+    Returns
+    -------
+    list of Erratum
+        Every finding of every topic module, sorted by :attr:`Erratum.key`; a new list
+        each call (the :class:`Erratum` objects themselves are shared and frozen).
+
+    Raises
+    ------
+    ValueError
+        If two findings have the same key.
+    """
     found: dict[str, Erratum] = {}
     for info in pkgutil.iter_modules(__path__, __name__ + "."):
         module = importlib.import_module(info.name)
@@ -167,7 +183,36 @@ def link_text(where: str) -> str:
 def reader_text(text: str, *, links: bool = True) -> str:
     """Registry prose for the reader (MyST): equation labels as the paper prints them
     (:func:`nflag.paper.numbering.cite`) and ``erratum:KEY`` as a link to that finding,
-    named by where it is in the paper (``links=False``: the name without the link)."""
+    named by where it is in the paper (``links=False``: the name without the link).
+
+    Parameters
+    ----------
+    text : str
+        Registry text (an erratum's ``where``, ``summary`` or ``consequence``, an
+        evidence label): prose with inline math ``$...$``, the paper's LaTeX equation
+        labels (``eq:75``, ``Eq:ch02``, the range ``eq:153a-b``) and references
+        ``erratum:KEY`` to other findings.
+    links : bool, optional
+        Write each ``erratum:KEY`` as a MyST ``{ref}`` link to the anchor
+        ``erratum-KEY`` of that finding on the Errata page (default ``True``); ``False``
+        writes the link's text only, for text that cannot hold a link.
+
+    Returns
+    -------
+    str
+        ``text`` with every equation label replaced by the number the paper prints
+        (``eq:75`` -> ``(31)``), an equation number right after an opening parenthesis
+        written as ``(eq. (31)`` (``(eqs. ...`` for several), and each ``erratum:KEY``
+        replaced by ``the finding on`` and that finding's ``where`` as plain text
+        (:func:`link_text`), linked or not as ``links`` says.  Math is left as it is
+        (the Errata page applies :func:`nflag.paper.ledger.render.for_mathjax`).
+
+    Raises
+    ------
+    ValueError
+        If ``text`` refers to a key that is not in the :func:`registry`, or the registry
+        has a duplicate key.
+    """
     from nflag.paper.numbering import cite
 
     where = {e.key: e.where for e in registry()}

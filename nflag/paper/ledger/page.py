@@ -125,8 +125,25 @@ def name(r: Record) -> str:
 
 
 def ref(r: Record) -> str:
-    """A link to the entry: the printed number as the link text (a link's text cannot
-    hold math), the part in the paper's notation after it."""
+    r"""A link to the entry: the printed number as the link text (a link's text cannot
+    hold math), the part in the paper's notation after it.
+
+    Parameters
+    ----------
+    r : Record
+        A ledger entry as the pages show it (:class:`~nflag.paper.ledger.render.Record`,
+        fresh from :func:`~nflag.paper.ledger.render.record` or stored in the snapshot).
+
+    Returns
+    -------
+    str
+        MyST markdown: a ``{ref}`` link to the entry's anchor ``r.anchor``
+        (``ledger-KEY``) on its Verification page, its text the label as the paper
+        prints it (:func:`label_name`: ``"(31)"``, ``"Section III A"``,
+        ``"Theorem IV.1"``), followed by the entry's part, if it has one, with its
+        symbols as inline math (``Delta_R3`` -> ``$\Delta_{R3}$``), e.g.
+        ``{ref}`Theorem IV.1 <ledger-t2-n-4>` $N = 4$``.
+    """
     return f"{{ref}}`{label_name(r.label)} <{r.anchor}>` {_part_math(r.part)}".strip()
 
 

@@ -129,15 +129,40 @@ def _component_names(obj: Any) -> list[str]:
 
 
 def for_mathjax(text: str) -> str:
-    """LaTeX as MathJax reads it: the paper's ``\\bm`` is MathJax's ``\\boldsymbol``."""
+    r"""LaTeX as MathJax reads it: the paper's ``\bm`` is MathJax's ``\boldsymbol``.
+
+    Parameters
+    ----------
+    text : str
+        LaTeX, or markdown with inline math (``$...$``).
+
+    Returns
+    -------
+    str
+        ``text`` with every ``\bm{`` replaced by ``\boldsymbol{``; nothing else changes
+        (a ``\bm`` without a brace is left as it is).
+    """
     return text.replace(r"\bm{", r"\boldsymbol{")
 
 
 def table_cell(text: str) -> str:
-    """Markdown with ``$...$`` math made safe for a table cell.
+    r"""Markdown with ``$...$`` math made safe for a table cell.
 
     Outside math, markdown's specials are escaped; inside, a bar ``|`` (which would end
-    the cell) becomes ``\\vert``.
+    the cell) becomes ``\vert``.
+
+    Parameters
+    ----------
+    text : str
+        Markdown with inline math between single dollars (``$...$``); every ``$`` is
+        taken as a delimiter (there is no escaped dollar).
+
+    Returns
+    -------
+    str
+        The text for one cell of a markdown table: :func:`for_mathjax` applied, then
+        outside math each of ``\ * _ < ` |`` escaped with a backslash, and inside math
+        each ``|`` written ``\vert`` followed by a space; the dollars are kept.
     """
     parts = for_mathjax(text).split("$")
     for k, part in enumerate(parts):
@@ -191,7 +216,27 @@ class Record:
 
 
 def record(result: Any) -> Record:
-    """The record of one :class:`nflag.paper.ledger.Result`."""
+    """The record of one :class:`nflag.paper.ledger.Result`.
+
+    Parameters
+    ----------
+    result : Result
+        One decided ledger entry (:func:`nflag.paper.ledger.verify`, or an item of
+        :func:`nflag.paper.ledger.ledger`).
+
+    Returns
+    -------
+    Record
+        The entry's identity (key, anchor, label, part, title, section, model), its
+        approximation (key, statement and where it is stated; empty strings if none),
+        verdict, method and residual (``None`` when the decision gave none), and its
+        printed, derived and corrected forms in LaTeX (:func:`latex`; the derived form
+        simplified; for a claim, the proof obligations in place of the derivation).
+        ``difference`` (derived minus printed, component by component, where they
+        differ) is set only for an identity that differs; ``exact_difference`` (exact
+        model minus printed) only for one verified under an approximation whose exact
+        form is a matrix or block.  Unset forms are empty strings.
+    """
     e = result.entry
     approx = APPROXIMATIONS.get(e.approximation) if e.approximation else None
     constraints = dict(e.constraints)
