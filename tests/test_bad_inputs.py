@@ -175,6 +175,12 @@ CASES = [
     case("N-torque", torque.torque_spectrum, dict(N=0, flagellum=F, kappa=1.0, M0=1.0),
          "N", "integer >= 2"),
     # --- shapes: the parameter, the shape expected and the one received ---
+    case("rod-bound-c-array", rods.rotation_bound, dict(c=np.array([1.0, 2.0])), "c",
+         "got shape (2,)"),
+    case("rod-bound-d-array", rods.rotation_bound_fixed_radius, dict(d=[0.1, 0.2]), "d",
+         "got shape (2,)"),
+    case("rod-closing-bound-array", rods.window_closing_N, dict(bound=np.ones(2)), "bound",
+         "got shape (2,)"),
     case("blocks-broadcast", symmetry.block_systems,
          {**POLY, "kappa": np.ones(3), "omega0": np.ones(4)}, "kappa has shape (3,)",
          "omega0 has shape (4,)"),

@@ -42,7 +42,12 @@ from nflag.model.dynamics import steady_state
 from nflag.model.linear import linear_system
 from nflag.model.modes import Mode, modes
 from nflag.model.unequal import thresholds, unequal_polygon
-from nflag.validation import ParameterError, require_positive, require_real_scalar
+from nflag.validation import (
+    ParameterError,
+    require_integer,
+    require_positive,
+    require_real_scalar,
+)
 
 __all__ = ["BRANCH_DATA", "KINDS", "Branch", "crossing_modes", "crossover", "hook_crossings",
            "load_branches", "loss_of_stability", "save_branches", "spread_cell", "spread_onset",
@@ -71,9 +76,7 @@ def spread_pattern(N: int) -> np.ndarray:
     -------
     numpy.ndarray, shape (N,)
     """
-    if N < 2:
-        raise ParameterError(f"N must be at least 2, got {N}")
-    return np.linspace(-1.0, 1.0, N)
+    return np.linspace(-1.0, 1.0, require_integer("N", N, 2))
 
 
 def spread_cell(kind: str, s: float, N: int, flagellum_of: Callable[[float], FlagellumConstants],
@@ -328,6 +331,7 @@ def spread_onset(kind: str, spreads: Sequence[float], N: int,
     return np.array(out)
 
 
+@shared_parameters("N:scalar")
 def hook_crossings(s: float, N: int, flagellum: FlagellumConstants,
                    kappa: float = 1.0) -> np.ndarray:
     r"""All real crossings :math:`\omega_0 > 0` of the polygon with hooks :math:`\kappa(1 + s p_i)`.
@@ -337,10 +341,34 @@ def hook_crossings(s: float, N: int, flagellum: FlagellumConstants,
     cell's :math:`\omega_{0T3}, \omega_{0T}` (twice), :math:`\omega_{0R}` and
     :math:`\omega_{0R3}` (twice): the four critical rates of Section IV.
 
+    Parameters
+    ----------
+    s : float
+        The spread of the hook stiffnesses, :math:`0 \le s < 1`: hook :math:`i` has
+        :math:`\kappa(1 + s p_i)`, :math:`p_i` of :func:`spread_pattern`.
+    %(N:scalar)s
+    flagellum : FlagellumConstants
+        The constants shared by every flagellum (nondimensional, :math:`R = \mu = 1`).
+    kappa : float, optional
+        The mean hook stiffness :math:`\kappa > 0` (nondimensional; default 1).
+
     Returns
     -------
     numpy.ndarray
-        The crossings, ascending.
+        The crossings, ascending: the spin rates :math:`\omega_0 > 0` at which a real
+        eigenvalue of the rest state's Jacobian is zero, a degenerate one repeated
+        (nondimensional, proportional to ``kappa``).  At :math:`s = 0` these are the exact
+        rates of the 4x4 axis blocks (:func:`nflag.polygon.closed_form.critical_rates`
+        with ``model="exact"``), six for :math:`N \ge 3` and four for :math:`N = 2`
+        (where :math:`\omega_{0T3} = \omega_{0T}` and :math:`\omega_{0R} = \omega_{0R3}`,
+        each twice).
+
+    Raises
+    ------
+    ParameterError
+        If ``s`` is outside :math:`[0, 1)`, ``N < 2``, ``kappa`` is not positive, or
+        :func:`~nflag.model.unequal.thresholds` finds no real crossing, a cell unstable
+        without spin, or an oscillatory onset before the first real crossing.
     """
     return thresholds(spread_cell("hook", s, N, lambda L: flagellum, 1.0, kappa)).crossings
 

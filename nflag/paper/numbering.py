@@ -233,8 +233,23 @@ def equation_name(label: str) -> str:
 
 
 def name(label: str) -> str:
-    """What the paper prints for ``label``: an equation's ``"(31)"`` (or ``"the equation
+    r"""What the paper prints for ``label``: an equation's ``"(31)"`` (or ``"the equation
     after (99)"``), ``"Fig. 4"``, ``"Section IV"``, ``"Appendix B"``, ``"Theorem IV.1"``.
+
+    Parameters
+    ----------
+    label : str
+        A ``\label`` of the paper's source, exactly as written there: an equation's
+        (``"eq:75"``, ``"Eq:ch02"``, ``"5.9"``), a figure's (``"fig_model"``), a
+        section's or appendix heading's (``"sec:generalN"``, ``"Sec:appA"``) or a
+        theorem's (``"T2"``).
+
+    Returns
+    -------
+    str
+        The name the reader sees in the PDF, looked up in the stored table
+        (:func:`paper_numbering`): equations as :func:`equation_name` gives them, then
+        figures, unnumbered headings that print their own name, sections and theorems.
 
     Raises
     ------
@@ -259,9 +274,11 @@ def name(label: str) -> str:
 def _label_pattern() -> re.Pattern[str]:
     table = paper_numbering()
     labels = sorted((*table.equations, *table.unnumbered), key=len, reverse=True)
-    # Code writes a bare label such as "5.9" as "eq:5.9"; a label ends where no longer
-    # label could go on ("eq:15" is not "eq:153a"; a full stop after it ends a sentence).
-    alternatives = [re.escape(x) if x.lower().startswith("eq:") else f"(?:eq:)?{re.escape(x)}"
+    # Code writes a bare label such as "5.9" as "eq:5.9" (in prose a bare 5.9 is a
+    # number; cite takes it for the label only when it is the whole text); a label ends
+    # where no longer label could go on ("eq:15" is not "eq:153a"; a full stop after it
+    # ends a sentence).
+    alternatives = [re.escape(x) if x.lower().startswith("eq:") else f"eq:{re.escape(x)}"
                     for x in labels]
     return re.compile(r"(?<![A-Za-z0-9:])(?:" + "|".join(alternatives) + r")(?![A-Za-z0-9]|\.\d)")
 
@@ -275,11 +292,32 @@ def cite(text: str) -> str:
     ``eq:153a-b``) replaced by the paper's name for it (:func:`equation_name`), for
     prose generated from code.
 
+    Parameters
+    ----------
+    text : str
+        Prose, markdown or LaTeX naming equations by their labels in the paper's
+        source.  The label ``5.9`` is written ``eq:5.9`` (a bare 5.9 in prose is a
+        number), or stands alone as the whole text.  Only equation labels are
+        replaced (sections, figures and theorems: :func:`name`).
+
+    Returns
+    -------
+    str
+        ``text`` with each label the paper has replaced by its printed number,
+        ``"(31)"``, or ``"the equation after (99)"`` for unnumbered math; the range
+        ``eq:153a-b`` becomes ``eq:153a-eq:153b``, and two numbers joined by a hyphen,
+        ``(74)-(75)``, are joined by an en dash.  A label the paper does not have is
+        left as it is (no error).
+
+    Examples
+    --------
     >>> cite("the matrix eq:75, eq:153a-b")
     'the matrix (31), (74)–(75)'
     """
-    text = _SUFFIX_RANGE.sub(r"\1\2-\1\3", text)
     table = paper_numbering()
+    if text in table.equations or text in table.unnumbered:  # a label alone, bare or not
+        return equation_name(text)
+    text = _SUFFIX_RANGE.sub(r"\1\2-\1\3", text)
 
     def named(m: re.Match[str]) -> str:
         label = m.group(0)

@@ -27,11 +27,15 @@ _UNITS = {"um": "µm", "1/s": "s⁻¹", "rad/s": "rad s⁻¹", "Hz": "Hz", "N m"
           "N m s": "N·m·s", "deg": "°", "percent": "%", "%": "%"}
 
 
+def _check_digits(digits: object) -> None:
+    if not (isinstance(digits, int) and not isinstance(digits, bool) and digits >= 1):
+        raise ValueError(f"digits must be a positive integer, got {digits!r}")
+
+
 def _check(x: object, digits: object) -> float:
     if isinstance(x, bool) or not isinstance(x, numbers.Real):
         raise TypeError(f"a number to print must be real, got {x!r}")
-    if not (isinstance(digits, int) and not isinstance(digits, bool) and digits >= 1):
-        raise ValueError(f"digits must be a positive integer, got {digits!r}")
+    _check_digits(digits)
     value = float(x)
     if not math.isfinite(value):
         raise ValueError(f"refusing to print {value} in the book")
@@ -54,29 +58,55 @@ def _parts(x: float, digits: int) -> tuple[str, int | None]:
 
 
 def unit_text(unit: str) -> str:
-    """A unit as SI symbols: ``"1/s"`` -> ``"s⁻¹"``, ``"m^2"`` -> ``"m²"``."""
+    """A unit as SI symbols: ``"1/s"`` -> ``"s⁻¹"``, ``"m^2"`` -> ``"m²"``.
+
+    Parameters
+    ----------
+    unit : str
+        The code spelling: a spelling of the module's table (``"um"``, ``"1/s"``,
+        ``"rad/s"``, ``"N m"``, ``"pN nm"``, ``"Pa s"``, ``"deg"``, ``"percent"``, ...),
+        or any other text, in which each ``^n`` (an integer, possibly negative) becomes
+        a superscript.
+
+    Returns
+    -------
+    str
+        The unit in SI symbols (``"µm"``, ``"s⁻¹"``, ``"N·m"``, ``"°"``, ``"%"``); other
+        text is returned with its powers as superscripts and otherwise unchanged.
+    """
     if unit in _UNITS:
         return _UNITS[unit]
     return re.sub(r"\^(-?\d+)", lambda m: m.group(1).translate(_SUPERSCRIPT), unit)
 
 
 def number_text(x: object, digits: int = 3, unit: str = "") -> str:
-    """``x`` as text by the book's rule, e.g. ``"1.20 × 10⁻³ s⁻¹"``, ``"−0.52"``, ``"37"``.
+    r"""``x`` as text by the book's rule, e.g. ``"1.20 × 10⁻⁴ s⁻¹"``, ``"−0.52"``, ``"37"``.
 
     Parameters
     ----------
     x : real number
         Finite; integers (``int``, numpy integers) print exactly, all digits.
-    digits : int
-        Significant digits of a non-integer.
-    unit : str
-        Code spelling of the unit (``"1/s"``, ``"um"``, ``"N m"``), or empty.
+    digits : int, optional
+        Significant digits of a non-integer, trailing zeros kept (:math:`\ge 1`;
+        default 3).
+    unit : str, optional
+        Code spelling of the unit (``"1/s"``, ``"um"``, ``"N m"``), or empty (default).
+
+    Returns
+    -------
+    str
+        The number with a true minus sign (U+2212), in fixed notation for
+        :math:`10^{-3} \le |x| < 10^{4}` (after rounding) and as ``m × 10ⁿ`` with a
+        superscript exponent outside; then, for a non-empty ``unit``, a thin no-break
+        space (U+202F) and the unit in SI symbols (:func:`unit_text`).  Zero is ``"0"``.
 
     Raises
     ------
     TypeError, ValueError
-        For a non-real ``x``, NaN or infinity, or ``digits < 1``.
+        For a non-real ``x``, NaN or infinity, or ``digits`` not an integer
+        :math:`\ge 1`.
     """
+    _check_digits(digits)  # also when x is an integer, which prints all its digits
     if isinstance(x, numbers.Integral) and not isinstance(x, bool):
         text = f"{int(x):d}"
     else:
@@ -90,7 +120,30 @@ def number_text(x: object, digits: int = 3, unit: str = "") -> str:
 
 
 def number_latex(x: object, digits: int = 3) -> str:
-    r"""``x`` by the same rule as LaTeX for math: ``1.20\times10^{-3}``, ``-0.52``."""
+    r"""``x`` by the same rule as LaTeX for math: ``1.20\times10^{-4}``, ``-0.52``.
+
+    Parameters
+    ----------
+    x : real number
+        Finite; integers (``int``, numpy integers) print exactly, all digits.
+    digits : int, optional
+        Significant digits of a non-integer, trailing zeros kept (:math:`\ge 1`;
+        default 3).
+
+    Returns
+    -------
+    str
+        LaTeX for math mode, without the ``$`` delimiters: fixed notation for
+        :math:`10^{-3} \le |x| < 10^{4}` (after rounding), else ``m\times10^{n}``; the
+        sign is an ASCII ``-``, which math mode sets as a minus.  Zero is ``"0"``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For a non-real ``x`` (a ``bool`` included), NaN or infinity, or ``digits`` not
+        an integer :math:`\ge 1`.
+    """
+    _check_digits(digits)
     if isinstance(x, numbers.Integral) and not isinstance(x, bool):
         return f"{int(x):d}"
     body, exponent = _parts(_check(x, digits), digits)

@@ -229,13 +229,32 @@ def unity_contour_radius(L: Any, N: Any = 2) -> np.ndarray:
     r"""The :math:`r = 1` contour of Fig. 4(b) in closed form, :math:`d^*(L)`.
 
     With :math:`c = [\ln(2L/d) + 1/2]^{-1}` the condition :math:`c < c^*(L)` of
-    :func:`nflag.polygon.closed_form.unity_contour` (rotation first) reads
+    :func:`unity_contour` (rotation first) reads
     :math:`\ln(2L/d) > 1/c^* - 1/2`, i.e.
 
     .. math:: d < d^*(L) = 2L\,\exp\!\left(\tfrac12 - \frac{1}{c^*(L)}\right)
               \quad (L > 1/2),
 
     and :math:`d^* = 0` for :math:`L \le 1/2` (translation always first).
+
+    Parameters
+    ----------
+    L : float or array_like
+        Flagellum length :math:`L > 0` in units of the body radius.
+    N : int or array_like of int, optional
+        Number of flagella, :math:`N \ge 2` (default 2; :math:`c^*` carries the factor
+        :math:`2/N`).
+
+    Returns
+    -------
+    numpy.ndarray
+        The filament radius :math:`d^*(L)` in units of the body radius (0 for
+        :math:`L \le 1/2`), broadcast over ``L`` and ``N``.
+
+    Raises
+    ------
+    ParameterError
+        If ``L`` is not positive or ``N`` not an integer :math:`\ge 2`.
     """
     L = np.asarray(require_positive("L", L), dtype=float)
     cstar = unity_contour(L, N)
@@ -246,9 +265,30 @@ def unity_contour_radius(L: Any, N: Any = 2) -> np.ndarray:
 
 
 def radius_window(d: float, N: int = 2) -> tuple[float, float] | None:
-    """The interval of :math:`L` in which rotation goes unstable first at flagellar
+    r"""The interval of :math:`L` in which rotation goes unstable first at flagellar
     radius ``d`` (the roots of :math:`d^*(L) = d`, bracketing the maximum of
-    :math:`d^*`), or ``None`` if ``d`` exceeds that maximum."""
+    :math:`d^*`), or ``None`` if ``d`` exceeds that maximum.
+
+    Parameters
+    ----------
+    d : float
+        Filament radius :math:`d > 0` in units of the body radius (a real scalar).
+    N : int, optional
+        Number of flagella, :math:`N \ge 2` (default 2).
+
+    Returns
+    -------
+    tuple of (float, float) or None
+        The two lengths :math:`L` (body radii, both above 1/2) between which
+        :math:`d < d^*(L)` (:func:`unity_contour_radius`), found by Brent's method to
+        round-off; ``None`` when ``d`` is at least the maximum of :math:`d^*` (no window:
+        translation always goes first).
+
+    Raises
+    ------
+    ParameterError
+        If ``d`` is not a positive real scalar or ``N`` not an integer :math:`\ge 2`.
+    """
     from scipy.optimize import brentq, minimize_scalar  # on first use: see nflag.model.rft.helix
 
     d = require_positive_scalar("d", d)
@@ -278,22 +318,63 @@ def radius_window(d: float, N: int = 2) -> tuple[float, float] | None:
 
 
 def rotation_bound(c: float) -> float:
-    """:math:`2c_2^*(L^*)/c`: rotation can go unstable first, for some L, iff N is below it."""
-    require_positive("c", c)
-    return 2.0 * UNITY_CONTOUR_PEAK["c"] / float(c)
+    r""":math:`2c_2^*(L^*)/c`: rotation can go unstable first, for some L, iff N is below it.
+
+    Parameters
+    ----------
+    c : float
+        Normal drag prefactor :math:`c > 0` (:math:`C_n = -4\pi c`, nondimensional),
+        fixed as :math:`L` varies (Fig. 4a).
+
+    Returns
+    -------
+    float
+        The bound :math:`2c_2^*(L^*)/c`, with :math:`c_2^*(L^*)` the peak of the
+        :math:`N = 2` contour (:data:`UNITY_CONTOUR_PEAK`); :func:`window_closing_N`
+        turns it into a number of flagella.
+
+    Raises
+    ------
+    ParameterError
+        If ``c`` is not positive.
+    """
+    return 2.0 * UNITY_CONTOUR_PEAK["c"] / require_positive_scalar("c", c)
 
 
 def rotation_bound_fixed_radius(d: float) -> tuple[float, float]:
-    """:math:`\\sup_L 2c_2^*(L)/c(L)` at a fixed filament radius, and the L where it is reached.
+    r""":math:`\sup_L 2c_2^*(L)/c(L)` at a fixed filament radius, and the L where it is reached.
 
     Rotation goes unstable first for some flagellar length iff N is below the bound.
     The supremum is a single smooth maximum (c* vanishes at L = 1/2 and decays as
     :math:`L^{-2}`, while :math:`1/c` grows only logarithmically); it is found by a
-    bounded scalar search in :math:`\\ln L`.
+    bounded scalar search in :math:`\ln L`.
+
+    Parameters
+    ----------
+    d : float
+        Filament radius :math:`d > 0` in units of the body radius, fixed as :math:`L`
+        varies (Fig. 4b); :math:`c(L) = [\ln(2L/d) + 1/2]^{-1}`
+        (:func:`slender_rod_prefactor`).
+
+    Returns
+    -------
+    bound : float
+        :math:`\sup_L 2c_2^*(L)/c(L)`; :func:`window_closing_N` turns it into a number
+        of flagella.
+    L : float
+        The length at which it is reached, in body radii (searched in
+        :math:`1/2 < L < 50`).
+
+    Raises
+    ------
+    ParameterError
+        If ``d`` is not positive, or (possible only for
+        :math:`d \ge e^{1/2} \approx 1.65`, a filament thicker than the body) the search
+        meets a length at which the rod is not slender (:func:`slender_rod_prefactor`).
     """
     from scipy.optimize import minimize_scalar  # on first use: see nflag.model.rft.helix
 
-    require_positive("d", d)
+    d = require_positive_scalar("d", d)
 
     def minus_bound(logL: float) -> float:
         L = math.exp(logL)
@@ -305,10 +386,25 @@ def rotation_bound_fixed_radius(d: float) -> tuple[float, float]:
 
 
 def window_closing_N(bound: float) -> int:
-    """The smallest N >= 2 for which translation always goes unstable first.
+    r"""The smallest N >= 2 for which translation always goes unstable first.
 
     ``bound`` is :func:`rotation_bound` or the first value of
     :func:`rotation_bound_fixed_radius`; :math:`r > 1` somewhere iff ``N < bound``.
+
+    Parameters
+    ----------
+    bound : float
+        The bound on the number of flagella, :math:`> 0`.
+
+    Returns
+    -------
+    int
+        ``max(2, ceil(bound))``: the smallest :math:`N \ge 2` with
+        :math:`N \ge` ``bound``.
+
+    Raises
+    ------
+    ParameterError
+        If ``bound`` is not positive.
     """
-    require_positive("bound", bound)
-    return max(2, math.ceil(bound))
+    return max(2, math.ceil(require_positive_scalar("bound", bound)))

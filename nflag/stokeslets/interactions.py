@@ -250,8 +250,25 @@ def rigid_cell_resistance(R: np.ndarray, references: np.ndarray) -> np.ndarray:
 
 
 def block_diagonal(R: np.ndarray) -> np.ndarray:
-    """``R`` with every interaction (off-diagonal 6x6) block set to zero."""
+    r"""``R`` with every interaction (off-diagonal 6x6) block set to zero.
+
+    Parameters
+    ----------
+    R : array_like, shape (6B, 6B)
+        A grand resistance matrix of :math:`B` bodies (e.g. the ``matrix`` of
+        :func:`polygon_resistance`), 6x6 blocks :math:`\mathcal R_{ab}` of force and
+        torque against velocity and angular velocity.
+
+    Returns
+    -------
+    numpy.ndarray, shape (6B, 6B)
+        A new float array: the self blocks :math:`\mathcal R_{aa}` on the diagonal,
+        zeros elsewhere (the structure resistive-force theory assumes).
+    """
     R = np.asarray(R, dtype=float)
+    if R.ndim != 2 or R.shape[0] != R.shape[1] or R.shape[0] % 6 or not R.size:
+        raise ParameterError(f"R must be a square matrix of 6x6 blocks (6B x 6B, B >= 1), "
+                             f"got shape {R.shape}")
     out = np.zeros_like(R)
     for b in range(R.shape[0] // 6):
         s = slice(6 * b, 6 * b + 6)

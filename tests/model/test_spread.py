@@ -30,8 +30,10 @@ def model_helix(L: float):
 
 def test_pattern_runs_evenly_between_the_two_ends():
     assert spread_pattern(4) == pytest.approx([-1, -1 / 3, 1 / 3, 1], abs=1e-15)
-    with pytest.raises(ParameterError, match="N"):
-        spread_pattern(1)
+    assert np.array_equal(spread_pattern(4.0), spread_pattern(4))  # an integral float is N
+    for bad in (1, 2.5, True):
+        with pytest.raises(ParameterError, match="N must be an integer >= 2"):
+            spread_pattern(bad)
 
 
 @pytest.mark.parametrize("N", [4, 6])

@@ -130,3 +130,6 @@ def test_cite_replaces_labels_and_ranges_only():
     # A longer label is never cut short, and words that only look like labels stay.
     assert cite("eq:153a") == "(74)" and cite("frequency eq:1530") == "frequency eq:1530"
     assert cite("eq:T07") == "the equation after (99)"
+    # The one label without "eq:" is a number in prose; alone it is the label.
+    assert cite("a ratio of 5.9, then 5.9.") == "a ratio of 5.9, then 5.9."
+    assert cite("5.9") == "(85)" == cite("eq:5.9")

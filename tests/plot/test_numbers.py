@@ -41,3 +41,21 @@ def test_latex_matches_text():
 def test_bad_numbers_refused(bad):
     with pytest.raises((TypeError, ValueError)):
         number_text(bad)
+
+
+@pytest.mark.parametrize("x", [3, 0.5])
+@pytest.mark.parametrize("digits", [0, -1, 2.0, True])
+def test_bad_digits_refused_for_integers_too(x, digits):
+    """An integer prints all its digits, but a wrong ``digits`` is still a caller's error."""
+    for show in (number_text, number_latex):
+        with pytest.raises(ValueError, match="digits must be a positive integer"):
+            show(x, digits)
+
+
+def test_the_docstring_examples_are_what_it_prints():
+    assert "``\"1.20 × 10⁻⁴ s⁻¹\"``" in number_text.__doc__
+    # The docstring spells the thin no-break space before the unit as a space.
+    assert number_text(1.2e-4, 3, "1/s") == "1.20 × 10⁻⁴\u202fs⁻¹"
+    assert number_text(-0.52, 2) == "−0.52" and number_text(37) == "37"
+    assert "``1.20\\times10^{-4}``" in number_latex.__doc__
+    assert number_latex(1.2e-4) == "1.20\\times10^{-4}" and number_latex(-0.52, 2) == "-0.52"

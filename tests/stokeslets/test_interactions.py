@@ -94,3 +94,9 @@ def test_bad_input(small_cell):
         couplings(R[:12, :12])
     with pytest.raises(ParameterError, match="N"):
         polygon_geometry(1)
+
+
+@pytest.mark.parametrize("shape", [(12, 6), (7, 7), (0, 0), (12,)])
+def test_block_diagonal_refuses_what_is_not_6x6_blocks(shape):
+    with pytest.raises(ParameterError, match=r"R must be a square matrix of 6x6 blocks"):
+        block_diagonal(np.ones(shape))
