@@ -58,7 +58,7 @@ from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.cell import Cell
 from nflag.model.linear import LinearSystem, linear_system
-from nflag.paper.variables import pm_names, pm_transform
+from nflag.paper.variables import pm_inverse, pm_names, pm_similar, pm_transform
 from nflag.validation import (
     ParameterError,
     require_body,
@@ -88,6 +88,7 @@ __all__ = [
 #: of :math:`q = (\theta_1, \theta_2, \phi_1, \phi_2)` (the order of eq:90c).
 #: (:func:`nflag.paper.variables.pm_transform`, ordering ``"eq81d"``.)
 PM_TRANSFORM = pm_transform("eq81d")
+PM_INVERSE = pm_inverse("eq81d")
 PM_NAMES = pm_names("eq81d")
 
 #: The four blocks of eq:81d01-eq:81d04: (rigid-body unknown index in (U, Omega),
@@ -112,8 +113,9 @@ def _transformed(ls: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
     the same way (hook row of :math:`\\theta_+` = row :math:`\\theta_1` + row :math:`\\theta_2`)."""
     T = np.eye(10)
     T[6:, 6:] = PM_TRANSFORM
-    Tinv = np.linalg.inv(T)
-    return T @ ls.A @ Tinv, T @ ls.B @ np.linalg.inv(PM_TRANSFORM)
+    Tinv = np.eye(10)
+    Tinv[6:, 6:] = PM_INVERSE
+    return T @ ls.A @ Tinv, T @ ls.B @ PM_INVERSE
 
 
 @dataclass(frozen=True, eq=False)
@@ -360,7 +362,7 @@ def pm_jacobian(cell: Cell) -> np.ndarray:
     """
     _check_two(cell)
     J = linear_system(cell).jacobian()
-    return PM_TRANSFORM @ J @ np.linalg.inv(PM_TRANSFORM)
+    return pm_similar(J)
 
 
 @dataclass(frozen=True, eq=False)
@@ -424,7 +426,7 @@ def block_modes(cell: Cell) -> list[BlockMode]:
     _check_two(cell)
     ls = linear_system(cell)
     J = ls.jacobian()
-    Jp = PM_TRANSFORM @ J @ np.linalg.inv(PM_TRANSFORM)
+    Jp = pm_similar(J)
     scale = float(np.abs(Jp).max())
     # Zero blocks of eq:81d: z and y pairs do not couple, and each pair is triangular.
     zeros = [(1, 0), (3, 2), (0, 2), (0, 3), (1, 2), (1, 3), (2, 0), (2, 1), (3, 0), (3, 1)]
@@ -435,7 +437,6 @@ def block_modes(cell: Cell) -> list[BlockMode]:
             "is the chirality k_D zero?"
         )
     response = ls.rigid_body_response()
-    Pinv = np.linalg.inv(PM_TRANSFORM)
     out = []
     for name, axis, pair in (("A_T", "y", (2, 3)), ("A_T", "z", (0, 1)),
                              ("A_R", "z", (0, 1)), ("A_R", "y", (2, 3))):
@@ -449,7 +450,7 @@ def block_modes(cell: Cell) -> list[BlockMode]:
             gap = Jp[b, b] - Jp[a, a]
             vp[a] = Jp[a, b] / gap if gap != 0 else 0.0
             vp[b] = 1.0
-        v = Pinv @ vp
+        v = PM_INVERSE @ vp
         v /= np.linalg.norm(v)
         motion = response @ v
         res = float(np.linalg.norm(J @ v - lam * v)) / float(np.abs(J).max())

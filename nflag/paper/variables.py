@@ -23,7 +23,7 @@ from typing import Literal
 
 import numpy as np
 
-__all__ = ["ORDERINGS", "PLUS_MINUS", "pm_names", "pm_transform"]
+__all__ = ["ORDERINGS", "PLUS_MINUS", "pm_inverse", "pm_names", "pm_similar", "pm_transform"]
 
 #: :math:`(x_+, x_-) = (x_1 + x_2, x_1 - x_2)`: rows ``+``, ``-``; columns flagella 1, 2.
 PLUS_MINUS: tuple[tuple[int, int], tuple[int, int]] = ((1, 1), (1, -1))
@@ -74,6 +74,42 @@ def pm_transform(ordering: Ordering = "eq81d") -> np.ndarray:
         offset = 0 if family == "theta" else 2
         P[row, offset:offset + 2] = PLUS_MINUS[0 if sign == "+" else 1]
     return P
+
+
+def pm_inverse(ordering: Ordering = "eq81d") -> np.ndarray:
+    r""":math:`P^{-1} = P^T/2`, exactly: the rows of :math:`P` are orthogonal, each of
+    squared norm 2 (:data:`PLUS_MINUS` is :math:`\sqrt2` times an orthogonal matrix).
+
+    Parameters
+    ----------
+    ordering : {"eq81d", "pairs"}, optional
+        As for :func:`pm_transform`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        The inverse, entries 0 and :math:`\pm 1/2`, without a numerical inversion.
+    """
+    return pm_transform(ordering).T / 2.0
+
+
+def pm_similar(J: np.ndarray, ordering: Ordering = "eq81d") -> np.ndarray:
+    r"""A matrix :math:`J` on :math:`q` as it acts on :math:`q' = Pq`: :math:`PJP^{-1}`.
+
+    Parameters
+    ----------
+    J : numpy.ndarray, shape (4, 4)
+        A matrix on the angles :math:`q = (\theta_1, \theta_2, \phi_1, \phi_2)`, e.g. a
+        Jacobian :math:`dq/dt = Jq`.
+    ordering : {"eq81d", "pairs"}, optional
+        As for :func:`pm_transform`.
+
+    Returns
+    -------
+    numpy.ndarray, shape (4, 4)
+        :math:`PJP^{-1}`, with :math:`P^{-1}` of :func:`pm_inverse`.
+    """
+    return pm_transform(ordering) @ np.asarray(J) @ pm_inverse(ordering)
 
 
 def pm_names(ordering: Ordering = "eq81d") -> tuple[str, ...]:

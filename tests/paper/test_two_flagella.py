@@ -239,3 +239,20 @@ def test_the_plus_minus_transform_has_one_home():
     np.testing.assert_array_equal(PM_TRANSFORM, pm_transform("eq81d"))
     with pytest.raises(ParameterError):
         pm_transform("other")
+
+
+def test_the_plus_minus_inverse_is_exact_and_changes_variables():
+    """P^-1 = P^T/2 with no inversion (P P^-1 is the identity bit for bit), and PJP^-1
+    maps the dynamics dq/dt = Jq to dq'/dt = J'q'."""
+    from nflag.paper.variables import pm_inverse, pm_similar, pm_transform
+
+    rng = np.random.default_rng(7)
+    J = rng.standard_normal((4, 4))
+    q = rng.standard_normal(4)
+    for ordering in ("eq81d", "pairs"):
+        P, Pinv = pm_transform(ordering), pm_inverse(ordering)
+        assert np.array_equal(P @ Pinv, np.eye(4)) and np.array_equal(Pinv @ P, np.eye(4))
+        np.testing.assert_allclose(pm_similar(J, ordering) @ (P @ q), P @ (J @ q),
+                                   rtol=0, atol=1e-14 * np.abs(J).max() * np.abs(q).max())
+    with pytest.raises(ParameterError, match="ordering"):
+        pm_inverse("other")

@@ -17,7 +17,7 @@ from nflag.model.linear import angle_frames, jacobian
 from nflag.paper.errata import Erratum, Evidence
 from nflag.paper.errata.frames_and_matrices import ecoli_helix, short_thick_helix
 from nflag.paper.ledger import printed as P
-from nflag.paper.variables import pm_transform
+from nflag.paper.variables import pm_similar
 from nflag.polygon.appendix_b import (
     appendix_b_matrix,
     appendix_b_onset,
@@ -30,10 +30,6 @@ from nflag.polygon.perturbation import chiral_blocks, first_order
 from nflag.polygon.torque import model_i_critical_rates, onset_torques
 
 __all__ = ["ERRATA"]
-
-
-#: (theta1, theta2, phi1, phi2) -> (theta+, phi+, theta-, phi-) of Appendix B.
-_PM = pm_transform("pairs")
 
 
 def _ecoli():
@@ -158,7 +154,8 @@ def _appendix_b_cell() -> tuple:
     f = f0.replace(k_D=0.0)
     M0 = 1.0
     J = jacobian(Cell.polygon(2, f, kappa, M0=M0, torque_model="normal"))
-    return f, kappa, M0, _PM @ J @ np.linalg.inv(_PM)
+    # (theta1, theta2, phi1, phi2) -> (theta+, phi+, theta-, phi-), Appendix B's order.
+    return f, kappa, M0, pm_similar(J, "pairs")
 
 
 def _t10_evidence() -> Evidence:
