@@ -133,11 +133,10 @@ def check_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
     N : int
         Number of flagella, :math:`N \ge 3`: 3 compares the pairs of Section IV A, any
         other N those of eq:151a-eq:152b; the N of ``system``.
-    f : FlagellumConstants
-        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`), as a
-        :class:`~nflag.constants.FlagellumConstants` (a mapping is not accepted).  The
-        printed pairs neglect chirality, as Sections III-IV do; the book passes
-        :math:`k_D = 0`.
+    f : FlagellumConstants or mapping of str to float
+        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; one set of
+        scalars, a mapping converted).  The printed pairs neglect chirality, as
+        Sections III-IV do; the book passes :math:`k_D = 0`.
     %(kappa:scalar)s
     %(omega0:scalar)s
     body : BodyDrag or None
@@ -145,8 +144,8 @@ def check_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
         :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
     system : LinearSystem
         The first-principles system of the same cell in the same variables,
-        :func:`adapted_system` ``(N, f, kappa, omega0, body)``; that it is the same cell
-        is not checked.
+        :func:`adapted_system` ``(N, f, kappa, omega0, body)``.  Its size is checked
+        against N; that it is the same cell otherwise is not.
 
     Returns
     -------
@@ -164,7 +163,8 @@ def check_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
     Raises
     ------
     ParameterError
-        If ``system`` is not a :class:`~nflag.model.linear.LinearSystem`, N is not an
+        If ``system`` is not a :class:`~nflag.model.linear.LinearSystem` of size
+        :math:`2N + 6`, N is not an
         integer :math:`\ge 3`, or ``kappa`` or ``omega0`` is not one finite number
         (``kappa > 0``).
     """
@@ -172,6 +172,9 @@ def check_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
         raise ParameterError(f"system must be a LinearSystem, got {type(system).__name__}")
     printed = printed_pairs(N, f, kappa, omega0, body)
     labels = pair_labels(N)
+    if system.A.shape != (2 * N + 6, 2 * N + 6):
+        raise ParameterError(f"system must be the cell's with N = {N} flagella (A of size "
+                             f"2N + 6 = {2 * N + 6}), got A of shape {system.A.shape}")
     out = {}
     for name in PAIRS:
         fp = pair(system, name)

@@ -260,6 +260,7 @@ def printed_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
 
     ``N = 3`` gives the Section 4A forms; pass ``N`` > 3 for the general ones.
     """
+    f = require_flagellum(f, "f")
     c = _coefficients(N, f, kappa, omega0, body)
     printed = _printed()
     values = dict(f.as_dict(), **c, N=N, omega_0=omega0)

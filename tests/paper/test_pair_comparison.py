@@ -102,3 +102,13 @@ def test_display_splits_a_matrix_equation_at_its_equals_sign():
     text = display("M x = b")
     assert text.startswith("$$") and "&M x \\\\" in text and "&\\qquad = b" in text
     assert display("a + b") == "$$\na + b\n$$"
+
+
+def test_check_pairs_takes_constants_as_a_mapping_and_refuses_another_cell(cell):
+    f, kappa, omega0, body = cell
+    system = adapted_system(4, f, kappa, omega0, body)
+    as_objects = check_pairs(4, f, kappa, omega0, body, system)
+    as_mapping = check_pairs(4, f.as_dict(), kappa, omega0, body, system)
+    assert as_mapping == as_objects
+    with pytest.raises(ParameterError, match=r"system must be the cell's with N = 3"):
+        check_pairs(3, f, kappa, omega0, body, system)
