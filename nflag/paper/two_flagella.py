@@ -372,8 +372,9 @@ class BlockMode:
     ``name`` is the paper's eigenvalue (``"A_T"`` or ``"A_R"``), ``axis`` the body axis
     of its block (``"y"`` or ``"z"``), ``vector`` the angle pattern
     :math:`(\\theta_1, \\theta_2, \\phi_1, \\phi_2)` (unit norm), ``U`` and ``Omega`` the
-    rigid-body motion it drives (eq:90c) and ``residual`` :math:`|Jv - \\lambda v|/|J|`
-    for the full first-principles Jacobian (zero up to round-off if the block is exact).
+    rigid-body motion it drives (eq:90c) and ``residual``
+    :math:`|Jv - \\lambda v|/\\max_{ij}|J_{ij}|` for the full first-principles Jacobian
+    (zero up to round-off if the block is exact).
     """
 
     name: str

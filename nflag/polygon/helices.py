@@ -15,7 +15,7 @@ __all__ = ["SAMPLE_BOX", "sample_helices"]
 
 
 #: The box of :func:`sample_helices`: log-uniform arc length L, pitch, helix radius and
-#: drag prefactor c (:math:`C_n = -4\\pi c`), uniform :math:`\\gamma = C_t/C_n`.
+#: drag prefactor c (:math:`C_n = -4\pi c`), uniform :math:`\gamma = C_t/C_n`.
 SAMPLE_BOX = {"L": (0.3, 20.0), "pitch": (0.5, 5.0), "radius": (0.05, 0.5), "c": (0.05, 0.6),
               "gamma": (0.4, 0.95)}
 

@@ -374,9 +374,10 @@ def model_i_critical_rates(
     r"""Closed-form critical spin rates of motor model (i) for :math:`k_D = 0`, any N.
 
     The paper's eq:153a, eq:153b with the torque-drive drag sums of the module
-    docstring: in plane :math:`C_{D1} \to C_{D1} - S K_T^2/K_F` and
-    :math:`C_{R1} \to C_{R1} - S K_F`, :math:`S = N/2`; since the spin elimination also
-    cancels the :math:`K_T` coupling :math:`C_{C1}`, these are *exact* for model (i),
+    docstring: in plane, on the y block as in :func:`~nflag.polygon.closed_form.critical_rates`,
+    :math:`C_{D2} \to C_{D2} - S_s K_T^2/K_F` and :math:`C_{R2} \to C_{R2} - S_s K_F`
+    (:math:`S_s = N/2` for :math:`N \ge 3`, 0 for ``N = 2``); since the spin elimination
+    also cancels the :math:`K_T` coupling :math:`C_{C2}`, these are *exact* for model (i),
     unlike eq:153a for the rotation drive.  The normal rates are unchanged.  For
     ``N = 2`` they are eq:81e1, eq:81e2 (model (i) coincides with the rotation drive).
     Multiply by :math:`|K_F|` for the critical torques (eq:T09).
