@@ -109,6 +109,40 @@ Raises
 ParameterError
     If a length is not positive or the filament is not slender: the logarithm
     :math:`\ln(2\ell/a)` of twice the length over the radius must exceed 1/2.""",
+    # The torque drive of Appendix B (nflag.polygon.torque, nflag.polygon.appendix_b).
+    "M0": r"""M0 : float or array_like
+    Signed motor torque :math:`M_0` (nondimensional, in the units of :math:`\kappa`);
+    the spin it sets is :math:`\omega_0 = M_0/|K_F|` (eq:T09), which needs
+    :math:`K_F < 0`.  Broadcasts.""",
+    "flagellum:appendix-b": r"""flagellum : FlagellumConstants or mapping of str to array_like
+    The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; a mapping of
+    arrays broadcasts over a grid); :math:`K_F < 0` is required (the spin
+    :math:`\omega_0 = M_0/|K_F|`, eq:T09).  Its :math:`k_D` is not used: Appendix B's
+    forms are those of :math:`k_D = 0`.""",
+    # Section 3's printed forms (nflag.paper.two_flagella).
+    "flagellum:section3": r"""flagellum : FlagellumConstants or mapping of str to float
+    The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).  The
+    printed forms involve :math:`k_C, k_T, k_F, K_T, K_F` only: the chirality
+    :math:`k_D` (neglected in Section 3) and :math:`K_C` are ignored.""",
+    "body:section3": r"""body : BodyDrag or None, optional
+    Body drag with :math:`C_D` and :math:`C_R` equal along y and z; those values
+    enter :math:`C_D' = C_D + 2k_C` and :math:`C_R' = C_R + 2k_C + 4k_T + 2k_F`
+    (the x values and a coupling ``C_C`` do not).  ``None`` (default) is the unit
+    Stokes sphere, :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.""",
+    # Raises entries of the linearisation (nflag.model.linear) and of Section 3's cell.
+    "raises:equilibrium": r"""ParameterError
+    If ``cell`` is not a :class:`~nflag.model.cell.Cell`, or its rest configuration is
+    not an equilibrium (:math:`U`, :math:`\Omega` or a bending rate there exceeds
+    1e-9 times the largest drive value, or 1e-9 if that is below one).""",
+    "raises:two-flagella": r"""ParameterError
+    If ``cell`` is not a :class:`~nflag.model.cell.Cell` with :math:`N = 2`, is
+    torque-driven, or its rest configuration is not an equilibrium.""",
+    # A number printed by the book's rule (nflag.plot.numbers).
+    "x:number": r"""x : real number
+    Finite; integers (``int``, numpy integers) print exactly, all digits.""",
+    "digits:number": r"""digits : int, optional
+    Significant digits of a non-integer, trailing zeros kept (an integer
+    :math:`\ge 1`, checked also for integer ``x``; default 3).""",
     # A sphere near a plane wall (nflag.physical.wall).
     "gap": r"""gap : float or array_like
     The gap between sphere and wall in sphere radii, :math:`\epsilon = h/R - 1 > 0`

@@ -184,7 +184,7 @@ def _residual_derivatives(cell: Cell):
     return system, dF, dM, dT
 
 
-@shared_parameters("cell")
+@shared_parameters("cell", "raises:equilibrium")
 def linearise(cell: Cell) -> tuple[np.ndarray, np.ndarray]:
     r"""The Jacobian and the rigid-body response at the rest configuration.
 
@@ -207,10 +207,7 @@ def linearise(cell: Cell) -> tuple[np.ndarray, np.ndarray]:
 
     Raises
     ------
-    ParameterError
-        If ``cell`` is not a :class:`~nflag.model.cell.Cell`, or its rest configuration is
-        not an equilibrium (:math:`U`, :math:`\Omega` or a bending rate there exceeds
-        1e-9 times the largest drive value, or 1e-9 if that is below one).
+    %(raises:equilibrium)s
     """
     system, dF, dM, dT = _residual_derivatives(cell)
     N, m = cell.N, system.m
@@ -224,7 +221,7 @@ def linearise(cell: Cell) -> tuple[np.ndarray, np.ndarray]:
     return np.concatenate([y_f[:, 0, :], y_f[:, 1, :]], axis=0), y_g
 
 
-@shared_parameters("cell")
+@shared_parameters("cell", "raises:equilibrium")
 def jacobian(cell: Cell) -> np.ndarray:
     r"""Jacobian :math:`J` of :math:`(\dot\theta, \dot\phi)` at the rest configuration.
 
@@ -246,10 +243,7 @@ def jacobian(cell: Cell) -> np.ndarray:
 
     Raises
     ------
-    ParameterError
-        If ``cell`` is not a :class:`~nflag.model.cell.Cell`, or its rest configuration is
-        not an equilibrium (:math:`U`, :math:`\Omega` or a bending rate there exceeds
-        1e-9 times the largest drive value, or 1e-9 if that is below one).
+    %(raises:equilibrium)s
     """
     return linearise(cell)[0]
 

@@ -126,6 +126,7 @@ class _Blocks:
     leakage: float
 
 
+@shared_parameters("raises:two-flagella")
 def first_principles_blocks(cell: Cell) -> _Blocks:
     r"""The blocks of eq:81d01-eq:81d04 read off the first-principles system.
 
@@ -171,9 +172,7 @@ def first_principles_blocks(cell: Cell) -> _Blocks:
 
     Raises
     ------
-    ParameterError
-        If ``cell`` is not a :class:`~nflag.model.cell.Cell` with :math:`N = 2`, is
-        torque-driven, or its rest configuration is not an equilibrium.
+    %(raises:two-flagella)s
     """
     _check_two(cell)
     A, B = _transformed(linear_system(cell))
@@ -213,7 +212,7 @@ def _primes(f: FlagellumConstants, body: BodyDrag | None) -> tuple[float, float]
     return float(d[printed.Cp_D]), float(d[printed.Cp_R])
 
 
-@shared_parameters("kappa:scalar", "omega0:scalar")
+@shared_parameters("flagellum:section3", "kappa:scalar", "omega0:scalar", "body:section3")
 def printed_blocks(
     flagellum: FlagellumConstants, kappa: float, omega0: float, body: BodyDrag | None = None
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
@@ -223,17 +222,10 @@ def printed_blocks(
 
     Parameters
     ----------
-    flagellum : FlagellumConstants or mapping of str to float
-        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).  The
-        printed blocks involve :math:`k_C, k_T, k_F, K_T, K_F` only: the chirality
-        :math:`k_D` (neglected in Section 3) and :math:`K_C` are ignored.
+    %(flagellum:section3)s
     %(kappa:scalar)s
     %(omega0:scalar)s
-    body : BodyDrag or None, optional
-        Body drag with :math:`C_D` and :math:`C_R` equal along y and z; those values
-        enter :math:`C_D' = C_D + 2k_C` and :math:`C_R' = C_R + 2k_C + 4k_T + 2k_F`
-        (the x values and a coupling ``C_C`` do not).  ``None`` (default) is the unit
-        Stokes sphere, :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+    %(body:section3)s
 
     Returns
     -------
@@ -258,7 +250,7 @@ def printed_blocks(
     return {name: printed.numeric(name.replace(":", ""))(**values) for name in BLOCKS}
 
 
-@shared_parameters("kappa", "omega0")
+@shared_parameters("flagellum:section3", "kappa", "omega0", "body:section3")
 def growth_rates_printed(
     flagellum: FlagellumConstants,
     kappa: Any,
@@ -281,17 +273,10 @@ def growth_rates_printed(
 
     Parameters
     ----------
-    flagellum : FlagellumConstants or mapping of str to float
-        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).  The
-        printed forms involve :math:`k_C, k_T, k_F, K_T, K_F` only: the chirality
-        :math:`k_D` (neglected in Section 3) and :math:`K_C` are ignored.
+    %(flagellum:section3)s
     %(kappa)s
     %(omega0)s
-    body : BodyDrag or None, optional
-        Body drag with :math:`C_D` and :math:`C_R` equal along y and z; those values
-        enter :math:`C_D' = C_D + 2k_C` and :math:`C_R' = C_R + 2k_C + 4k_T + 2k_F`
-        (the x values and a coupling ``C_C`` do not).  ``None`` (default) is the unit
-        Stokes sphere, :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
+    %(body:section3)s
     determinant : {"printed", "corrected"}, optional
         Which :math:`\Delta_D` divides :math:`A_T`: the printed
         :math:`C_D'k_F - 2k_F^2` or the block's :math:`C_D'k_F - 2k_T^2` (default).
@@ -334,6 +319,7 @@ def growth_rates_printed(
     return require_finite_result("the printed growth rates", out, kappa=kappa, omega0=omega0)
 
 
+@shared_parameters("raises:two-flagella")
 def pm_jacobian(cell: Cell) -> np.ndarray:
     r"""The first-principles Jacobian in the variables of eq:81d,
     :math:`J' = P J P^{-1}`, rows and columns :data:`PM_NAMES`.
@@ -356,9 +342,7 @@ def pm_jacobian(cell: Cell) -> np.ndarray:
 
     Raises
     ------
-    ParameterError
-        If ``cell`` is not a :class:`~nflag.model.cell.Cell` with :math:`N = 2`, is
-        torque-driven, or its rest configuration is not an equilibrium.
+    %(raises:two-flagella)s
     """
     _check_two(cell)
     J = linear_system(cell).jacobian()

@@ -16,6 +16,8 @@ import math
 import numbers
 import re
 
+from nflag._docs import shared_parameters
+
 __all__ = ["number_latex", "number_text", "unit_text"]
 
 _SUPERSCRIPT = str.maketrans("0123456789-+", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺")
@@ -79,16 +81,14 @@ def unit_text(unit: str) -> str:
     return re.sub(r"\^(-?\d+)", lambda m: m.group(1).translate(_SUPERSCRIPT), unit)
 
 
+@shared_parameters("x:number", "digits:number")
 def number_text(x: object, digits: int = 3, unit: str = "") -> str:
     r"""``x`` as text by the book's rule, e.g. ``"1.20 × 10⁻⁴ s⁻¹"``, ``"−0.52"``, ``"37"``.
 
     Parameters
     ----------
-    x : real number
-        Finite; integers (``int``, numpy integers) print exactly, all digits.
-    digits : int, optional
-        Significant digits of a non-integer, trailing zeros kept (:math:`\ge 1`;
-        default 3).
+    %(x:number)s
+    %(digits:number)s
     unit : str, optional
         Code spelling of the unit (``"1/s"``, ``"um"``, ``"N m"``), or empty (default).
 
@@ -119,16 +119,14 @@ def number_text(x: object, digits: int = 3, unit: str = "") -> str:
     return f"{text}{THIN_NBSP}{unit_text(unit)}" if unit else text
 
 
+@shared_parameters("x:number", "digits:number")
 def number_latex(x: object, digits: int = 3) -> str:
     r"""``x`` by the same rule as LaTeX for math: ``1.20\times10^{-4}``, ``-0.52``.
 
     Parameters
     ----------
-    x : real number
-        Finite; integers (``int``, numpy integers) print exactly, all digits.
-    digits : int, optional
-        Significant digits of a non-integer, trailing zeros kept (:math:`\ge 1`;
-        default 3).
+    %(x:number)s
+    %(digits:number)s
 
     Returns
     -------

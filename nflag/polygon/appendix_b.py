@@ -83,7 +83,7 @@ def _primes(f: Mapping[str, np.ndarray], body: BodyDrag | None) -> dict[str, np.
     return {"CDp": CDp, "CRp": CRp, "Delta_D": det[..., 0, 0], "Delta_R": det[..., 1, 0]}
 
 
-@shared_parameters("kappa")
+@shared_parameters("flagellum:appendix-b", "kappa", "M0")
 def appendix_b_systems(
     flagellum: Flagellum,
     kappa: Any,
@@ -105,16 +105,9 @@ def appendix_b_systems(
 
     Parameters
     ----------
-    flagellum : FlagellumConstants or mapping of str to array_like
-        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; a mapping
-        of arrays broadcasts over a grid); :math:`K_F < 0` is required (the spin
-        :math:`\omega_0 = M_0/|K_F|`, eq:T09).  Its :math:`k_D` is not used (the
-        systems are those of :math:`k_D = 0`).
+    %(flagellum:appendix-b)s
     %(kappa)s
-    M0 : float or array_like
-        Signed motor torque :math:`M_0` (nondimensional, in the units of
-        :math:`\kappa`); it enters the motor terms and, through
-        :math:`\omega_0 = M_0/|K_F|` (eq:T09), the propulsion.  Broadcasts.
+    %(M0)s
     body : BodyDrag or None, optional
         Body drag; ``None`` is the Stokes sphere of unit radius, :math:`C_D = -6\pi`,
         :math:`C_R = -8\pi`.  All four systems take :math:`C'_D = C_D + 2k_C` and
@@ -160,7 +153,7 @@ def appendix_b_systems(
             for key, (form, opts, order) in forms.items()}
 
 
-@shared_parameters("kappa", "body")
+@shared_parameters("flagellum:appendix-b", "kappa", "M0", "body")
 def appendix_b_matrix(
     flagellum: Flagellum,
     kappa: Any,
@@ -179,15 +172,9 @@ def appendix_b_matrix(
 
     Parameters
     ----------
-    flagellum : FlagellumConstants or mapping of str to array_like
-        The constants of one flagellum (nondimensional, :math:`R = \mu = 1`; a mapping
-        of arrays broadcasts over a grid); :math:`K_F < 0` is required (the spin
-        :math:`\omega_0 = M_0/|K_F|`, eq:T09).  Its :math:`k_D` is not used (the
-        entries are those of :math:`k_D = 0`).
+    %(flagellum:appendix-b)s
     %(kappa)s
-    M0 : float or array_like
-        Signed motor torque :math:`M_0` (nondimensional, in the units of
-        :math:`\kappa`); :math:`\omega_0 = M_0/|K_F|` (eq:T09).  Broadcasts.
+    %(M0)s
     %(body)s
     printed : bool, optional
         ``True``: the entries as printed; ``False`` (default): the signed forms.

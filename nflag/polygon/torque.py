@@ -119,7 +119,7 @@ def torque_flagellum(flagellum: Flagellum) -> dict[str, np.ndarray]:
     return f
 
 
-@shared_parameters("N", "flagellum", "kappa", "body")
+@shared_parameters("N", "flagellum", "kappa", "M0", "body")
 def torque_blocks(
     N: Any,
     flagellum: Flagellum,
@@ -139,9 +139,7 @@ def torque_blocks(
     %(N)s
     %(flagellum)s
     %(kappa)s
-    M0 : float or array_like
-        Signed motor torque :math:`M_0` (nondimensional); the spin it sets is
-        :math:`\omega_0 = -M_0/K_F` (eq:T09), so :math:`K_F < 0` is required.
+    %(M0)s
     %(body)s
     model : {"axis", "normal"}, optional
         The motor of Appendix B: (i) ``"axis"``, the torque along the flagellum
