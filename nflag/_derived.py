@@ -38,24 +38,28 @@ def computed_from(
     ``reduced_matrices``'s body applied to the result and to the arguments by name,
     defaults filled in.
 
-    The signature shown by :func:`inspect.signature` is ``source``'s with the body's
-    return annotation.  The docstring is the body's, with ``source``'s ``Parameters``
-    entries in the order of the signature; an entry of the body's own ``Parameters``
-    section replaces ``source``'s of the same name (a stage that accepts less, such as
-    scalars only).
+    The signature shown by :func:`inspect.signature` (and the annotations) are
+    ``source``'s with the body's return annotation.  The docstring is the body's, with
+    ``source``'s ``Parameters`` entries in the order of the signature (an entry of the
+    body's own ``Parameters`` section replaces ``source``'s of the same name: a stage
+    that accepts less, such as scalars only) and, if the body has none, ``source``'s
+    ``Raises`` section: the stage raises what ``source`` raises.
 
     Raises
     ------
     ValueError
-        If ``source`` has no ``Parameters`` section, or the body documents a parameter
-        that ``source`` does not take.
+        If ``source`` has no ``Parameters`` section, the body documents a parameter
+        that ``source`` does not take, or a parameter is documented by neither.
     """
     signature = inspect.signature(source)
 
     def decorate(step: Callable[[R, Mapping[str, Any]], S]) -> Callable[P, S]:
         @functools.wraps(step)
         def derived(*args: P.args, **kwargs: P.kwargs) -> S:
-            bound = signature.bind(*args, **kwargs)
+            try:
+                bound = signature.bind(*args, **kwargs)
+            except TypeError as exc:  # as Python words it, with the caller's name
+                raise TypeError(f"{step.__name__}() {exc}") from None
             bound.apply_defaults()
             return step(source(*bound.args, **bound.kwargs), bound.arguments)
 
@@ -63,6 +67,10 @@ def computed_from(
         del derived.__wrapped__
         returns = inspect.signature(step).return_annotation
         derived.__signature__ = signature.replace(return_annotation=returns)  # type: ignore[attr-defined]
+        derived.__annotations__ = {
+            **{k: v for k, v in source.__annotations__.items() if k != "return"},
+            **({"return": returns} if returns is not inspect.Signature.empty else {}),
+        }
         if source.__doc__ is not None:  # None under python -OO
             derived.__doc__ = _merged_doc(step, source, list(signature.parameters))
         return derived
@@ -75,44 +83,71 @@ def _sections(doc: str) -> list[tuple[str, int, int]]:
     return [(m["title"], m.start(), m.end()) for m in _HEADING.finditer(doc)]
 
 
-def _parameter_entries(doc: str) -> tuple[dict[str, str], str | None, tuple[int, int] | None]:
-    """The ``Parameters`` entries of ``doc`` by name (dedented), the section's indent
-    and the span of the whole section, or ``({}, None, None)`` if it has none."""
+def _section(doc: str, title: str) -> tuple[int, int] | None:
+    """The span of the whole section ``title`` of ``doc`` (heading to next heading)."""
     sections = _sections(doc)
-    for i, (title, start, body) in enumerate(sections):
-        if title != "Parameters":
-            continue
-        end = sections[i + 1][1] if i + 1 < len(sections) else len(doc)
-        indent = _HEADING.match(doc, start)["indent"]  # type: ignore[index]
-        entries: dict[str, str] = {}
-        name = None
-        for line in textwrap.dedent(doc[body:end]).rstrip().splitlines():
-            if line and not line[0].isspace():
-                name = line.split(" : ")[0].strip().lstrip("*")
+    for i, (name, start, _) in enumerate(sections):
+        if name == title:
+            return start, sections[i + 1][1] if i + 1 < len(sections) else len(doc)
+    return None
+
+
+def _parameter_entries(doc: str) -> tuple[dict[str, str], str | None, tuple[int, int] | None]:
+    """The ``Parameters`` entries of ``doc`` by name (dedented; ``a, b : float`` under
+    both names), the section's indent and its span, or ``({}, None, None)``."""
+    span = _section(doc, "Parameters")
+    if span is None:
+        return {}, None, None
+    heading = _HEADING.match(doc, span[0])
+    assert heading is not None
+    entries: dict[str, str] = {}
+    names: list[str] = []
+    for line in textwrap.dedent(doc[heading.end():span[1]]).rstrip().splitlines():
+        if line and not line[0].isspace():
+            names = [n.strip().lstrip("*") for n in line.split(" : ")[0].split(",")]
+            for name in names:
                 entries[name] = line
-            elif name is not None:
+        else:
+            for name in names:
                 entries[name] += "\n" + line
-        return entries, indent, (start, end)
-    return {}, None, None
+    return entries, heading["indent"], span
+
+
+#: Sections that numpydoc places after ``Raises``: a merged ``Raises`` goes before them.
+_AFTER_RAISES = ("Warns", "Warnings", "See Also", "Notes", "References", "Examples")
 
 
 def _merged_doc(step: Callable, source: Callable, order: list[str]) -> str:
-    inherited, indent, _ = _parameter_entries(source.__doc__ or "")
+    source_doc = source.__doc__ or ""
+    inherited, indent, _ = _parameter_entries(source_doc)
     if indent is None:
         raise ValueError(f"{source.__qualname__} has no Parameters section to share")
-    doc = step.__doc__ or ""
+    doc = (step.__doc__ or "").rstrip() + "\n" + indent
     own, own_indent, span = _parameter_entries(doc)
     unknown = set(own) - set(order)
     if unknown:
         raise ValueError(f"{step.__qualname__} documents {sorted(unknown)}, which "
                          f"{source.__qualname__} does not take")
     entries = {**inherited, **own}
-    body = "\n".join(entries[n].rstrip() for n in order if n in entries)
+    missing = [n for n in order if n not in entries]
+    if missing:
+        raise ValueError(f"{step.__qualname__}: no entry for {missing} in the Parameters "
+                         f"of {source.__qualname__} or its own")
+    # One entry per block ("a, b : float" stands once), in the order of the signature.
+    body = "\n".join(dict.fromkeys(entries[n].rstrip() for n in order))
     sections = _sections(doc)
-    if span is None and not sections:  # a summary only: the section goes at the end
-        return doc.rstrip() + "\n\n" + textwrap.indent(f"Parameters\n----------\n{body}\n", indent)
-    if span is None:  # before the body's first section
-        span = (sections[0][1], sections[0][1])
-        own_indent = _HEADING.match(doc, span[0])["indent"]  # type: ignore[index]
-    block = textwrap.indent(f"Parameters\n----------\n{body}\n", own_indent)
-    return doc[: span[0]] + block + "\n" + doc[span[1]:]
+    if span is None:  # before the body's first section, or at its end
+        at = sections[0][1] if sections else len(doc) - len(indent)
+        span, own_indent = (at, at), indent
+        if not sections and doc.strip():
+            doc = doc[:at] + "\n"
+            span = (at + 1, at + 1)
+    block = textwrap.indent(f"Parameters\n----------\n{body}\n", own_indent or "")
+    doc = doc[: span[0]] + block + "\n" + doc[span[1]:]
+    raises = _section(source_doc, "Raises")
+    if raises is not None and _section(doc, "Raises") is None:
+        text = textwrap.indent(textwrap.dedent(source_doc[raises[0]:raises[1]]).strip(), indent)
+        later = [start for title, start, _ in _sections(doc) if title in _AFTER_RAISES]
+        at = later[0] if later else len(doc.rstrip()) + 1
+        doc = doc[:at].rstrip() + "\n\n" + text + "\n\n" + (doc[at:] if later else indent)
+    return doc.lstrip("\n") if not (step.__doc__ or "").strip() else doc

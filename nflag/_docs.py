@@ -141,8 +141,8 @@ ParameterError
     "x:number": r"""x : real number
     Finite; integers (``int``, numpy integers) print exactly, all digits.""",
     "digits:number": r"""digits : int, optional
-    Significant digits of a non-integer, trailing zeros kept (an integer
-    :math:`\ge 1`, checked also for integer ``x``; default 3).""",
+    Significant digits of a non-integer, trailing zeros kept (an integer, Python or
+    numpy, :math:`\ge 1`, checked also for integer ``x``; default 3).""",
     # A sphere near a plane wall (nflag.physical.wall).
     "gap": r"""gap : float or array_like
     The gap between sphere and wall in sphere radii, :math:`\epsilon = h/R - 1 > 0`

@@ -21,7 +21,15 @@ from nflag.model.cell import Cell
 from nflag.model.frames import polygon_frames, rotation, skew
 from nflag.paper import polygon_blocks
 from nflag.paper import two_flagella as two
-from nflag.polygon import appendix_b, closed_form, perturbation, rods, symmetry, torque
+from nflag.polygon import (
+    appendix_b,
+    closed_form,
+    helices,
+    perturbation,
+    rods,
+    symmetry,
+    torque,
+)
 from nflag.validation import ParameterError
 
 #: A valid flagellum with propulsion, chirality off and axial rotational drag.
@@ -175,6 +183,8 @@ CASES = [
     case("N-torque", torque.torque_spectrum, dict(N=0, flagellum=F, kappa=1.0, M0=1.0),
          "N", "integer >= 2"),
     # --- shapes: the parameter, the shape expected and the one received ---
+    case("helices-skip", helices.sample_helices, dict(n=2, skip=-1), "skip", ">= 0"),
+    case("helices-skip-float", helices.sample_helices, dict(n=2, skip=1.5), "skip", ">= 0"),
     case("rod-bound-c-array", rods.rotation_bound, dict(c=np.array([1.0, 2.0])), "c",
          "got shape (2,)"),
     case("rod-bound-d-array", rods.rotation_bound_fixed_radius, dict(d=[0.1, 0.2]), "d",

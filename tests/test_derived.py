@@ -144,3 +144,55 @@ def test_polygon_stages_validate_and_document_like_their_source():
         for name in inspect.signature(stage).parameters:
             assert f"\n    {name} : " in doc, (stage.__name__, name)
     assert "N : int\n" in torque.torque_spectrum.__doc__  # its own, scalar, entry
+
+
+def test_combined_entries_raises_annotations_and_the_callers_name():
+    def source(n: int, a: float = 1.0, *, b: float = 0.0) -> float:
+        """S.
+
+        Parameters
+        ----------
+        n : int
+            How many.
+        a, b : float
+            Two factors.
+
+        Raises
+        ------
+        ValueError
+            If n is negative.
+        """
+        return n * a + b
+
+    @computed_from(source)
+    def twice(value, inputs) -> float:
+        """Twice.
+
+        Notes
+        -----
+        A note.
+        """
+        return 2 * value
+
+    doc = twice.__doc__
+    assert doc.count("a, b : float") == 1  # one entry for the two names, kept whole
+    # The source's Raises arrives, in numpydoc's order: after Parameters, before Notes.
+    assert doc.index("Parameters") < doc.index("Raises") < doc.index("If n is negative")
+    assert doc.index("If n is negative") < doc.index("Notes")
+    # (strings: this module has postponed annotations, as the package does)
+    assert twice.__annotations__ == {"n": "int", "a": "float", "b": "float", "return": "float"}
+    assert twice(2, 3.0, b=1.0) == 14.0
+    with pytest.raises(TypeError, match=r"^twice\(\) too many positional arguments"):
+        twice(1, 2.0, 3.0)
+
+    def undocumented(n, m):
+        """U.
+
+        Parameters
+        ----------
+        n : int
+            Only n.
+        """
+
+    with pytest.raises(ValueError, match=r"no entry for \['m'\]"):
+        computed_from(undocumented)(lambda value, inputs: None)

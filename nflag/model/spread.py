@@ -75,6 +75,12 @@ def spread_pattern(N: int) -> np.ndarray:
     Returns
     -------
     numpy.ndarray, shape (N,)
+        The :math:`p_i`, from -1 to 1 in equal steps.
+
+    Raises
+    ------
+    ParameterError
+        If ``N`` is not an integer :math:`\ge 2`.
     """
     return np.linspace(-1.0, 1.0, require_integer("N", N, 2))
 
@@ -359,9 +365,10 @@ def hook_crossings(s: float, N: int, flagellum: FlagellumConstants,
         eigenvalue of the rest state's Jacobian is zero, a degenerate one repeated
         (nondimensional, proportional to ``kappa``).  At :math:`s = 0` these are the exact
         rates of the 4x4 axis blocks (:func:`nflag.polygon.closed_form.critical_rates`
-        with ``model="exact"``), six for :math:`N \ge 3` and four for :math:`N = 2`
-        (where :math:`\omega_{0T3} = \omega_{0T}` and :math:`\omega_{0R} = \omega_{0R3}`,
-        each twice).
+        with ``model="exact"``) that are positive: all six for :math:`N \ge 3` and all
+        four for :math:`N = 2` (where :math:`\omega_{0T3} = \omega_{0T}` and
+        :math:`\omega_{0R} = \omega_{0R3}`, each twice) for the book's flagella; a
+        negative rate (a pulling drive's) is not a crossing at :math:`\omega_0 > 0`.
 
     Raises
     ------

@@ -326,7 +326,7 @@ def cite(text: str) -> str:
         return equation_name(label)
 
     out = _label_pattern().sub(named, text)
-    return re.sub(r"\)-\(", ")\u2013(", out)
+    return re.sub(r"(?<=\d)\)-\((?=\d)", ")\u2013(", out)  # (74)-(75) only
 
 
 def main(argv: list[str] | None = None) -> int:

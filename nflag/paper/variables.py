@@ -89,6 +89,11 @@ def pm_inverse(ordering: Ordering = "eq81d") -> np.ndarray:
     -------
     numpy.ndarray, shape (4, 4)
         The inverse, entries 0 and :math:`\pm 1/2`, without a numerical inversion.
+
+    Raises
+    ------
+    ParameterError
+        If ``ordering`` is not a key of :data:`ORDERINGS`.
     """
     return pm_transform(ordering).T / 2.0
 
@@ -108,6 +113,11 @@ def pm_similar(J: np.ndarray, ordering: Ordering = "eq81d") -> np.ndarray:
     -------
     numpy.ndarray, shape (4, 4)
         :math:`PJP^{-1}`, with :math:`P^{-1}` of :func:`pm_inverse`.
+
+    Raises
+    ------
+    ParameterError
+        If ``ordering`` is not a key of :data:`ORDERINGS`.
     """
     return pm_transform(ordering) @ np.asarray(J) @ pm_inverse(ordering)
 

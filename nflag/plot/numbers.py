@@ -30,7 +30,8 @@ _UNITS = {"um": "µm", "1/s": "s⁻¹", "rad/s": "rad s⁻¹", "Hz": "Hz", "N m"
 
 
 def _check_digits(digits: object) -> None:
-    if not (isinstance(digits, int) and not isinstance(digits, bool) and digits >= 1):
+    if not (isinstance(digits, numbers.Integral) and not isinstance(digits, bool)
+            and digits >= 1):
         raise ValueError(f"digits must be a positive integer, got {digits!r}")
 
 

@@ -244,7 +244,8 @@ def torque_onset_bracket(
     Returns
     -------
     dict of str to numpy.ndarray
-        Broadcast over ``kappa`` and the constants:
+        Broadcast over ``kappa`` and the constants (``theorem``, which does not involve
+        :math:`\kappa`, over the constants only):
 
         - ``omega_star``: the onset spin rate :math:`|M_0^*|/|K_F|` (nondimensional;
           ``inf`` if the pushing cell never goes unstable);

@@ -71,12 +71,13 @@ def sample_helices(
     Raises
     ------
     ParameterError
-        If ``n`` is not an integer :math:`\ge 1` or ``per_panel`` not an integer
-        :math:`\ge 2`.
+        If ``n`` is not an integer :math:`\ge 1`, ``skip`` not an integer :math:`\ge 0`
+        or ``per_panel`` not an integer :math:`\ge 2`.
     """
     from nflag.model.rft import DragCoefficients, flagellum_constants, helix
 
     n = require_integer("n", n, 1)
+    skip = require_integer("skip", skip, 0)
     names = tuple(SAMPLE_BOX)
     lo = np.array([SAMPLE_BOX[k][0] for k in names])
     hi = np.array([SAMPLE_BOX[k][1] for k in names])

@@ -173,6 +173,13 @@ def chiral_blocks(
     dict of str to tuple of (numpy.ndarray, numpy.ndarray)
         For each axis the pair ``(A, G)`` of
         :func:`~nflag.polygon.symmetry.block_systems`.
+
+    Raises
+    ------
+    ParameterError
+        If ``delta`` is not real, an argument is out of range (as for
+        :func:`~nflag.polygon.symmetry.block_systems`), the arguments do not broadcast,
+        or a result is not finite.
     """
     f = _base(flagellum)
     delta = require_real("delta", delta)

@@ -150,6 +150,13 @@ def torque_blocks(
     dict of str to tuple of (numpy.ndarray, numpy.ndarray)
         For each axis ``"x"``, ``"y"``, ``"z"`` the pair ``(A, G)`` of shapes
         ``(..., 4, 4)`` and ``(..., 4, 2)``, ``...`` the broadcast shape of the arguments.
+
+    Raises
+    ------
+    ParameterError
+        If ``model`` is not a motor of Appendix B, :math:`K_F = 0`, ``M0`` is not real,
+        the spin :math:`M_0/|K_F|` overflows, ``kappa`` is not positive, an argument is
+        out of range, the arguments do not broadcast, or a result is not finite.
     """
     _check_model(model)
     f = torque_flagellum(flagellum)
@@ -208,6 +215,11 @@ def torque_spectrum(J: Mapping[str, np.ndarray], inputs: Mapping[str, Any]) -> n
     -------
     numpy.ndarray
         The :math:`2N` eigenvalues, real if all are, by decreasing real part.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`torque_blocks`, and if an argument is not one scalar (one cell).
     """
     model = inputs["model"]
     p = PolygonCell(inputs["N"], inputs["flagellum"], inputs["kappa"], M0=inputs["M0"],

@@ -264,6 +264,11 @@ def block_diagonal(R: np.ndarray) -> np.ndarray:
     numpy.ndarray, shape (6B, 6B)
         A new float array: the self blocks :math:`\mathcal R_{aa}` on the diagonal,
         zeros elsewhere (the structure resistive-force theory assumes).
+
+    Raises
+    ------
+    ParameterError
+        If ``R`` is not a square matrix whose size is a positive multiple of 6.
     """
     R = np.asarray(R, dtype=float)
     if R.ndim != 2 or R.shape[0] != R.shape[1] or R.shape[0] % 6 or not R.size:

@@ -133,3 +133,5 @@ def test_cite_replaces_labels_and_ranges_only():
     # The one label without "eq:" is a number in prose; alone it is the label.
     assert cite("a ratio of 5.9, then 5.9.") == "a ratio of 5.9, then 5.9."
     assert cite("5.9") == "(85)" == cite("eq:5.9")
+    # Only two equation numbers are joined by an en dash, not any ")-(" in prose.
+    assert cite("eq:75-eq:76a") == "(31)\u2013(32)" and cite("g(a)-(b)") == "g(a)-(b)"

@@ -59,3 +59,8 @@ def test_the_docstring_examples_are_what_it_prints():
     assert number_text(-0.52, 2) == "−0.52" and number_text(37) == "37"
     assert "``1.20\\times10^{-4}``" in number_latex.__doc__
     assert number_latex(1.2e-4) == "1.20\\times10^{-4}" and number_latex(-0.52, 2) == "-0.52"
+
+
+def test_numpy_integer_digits_are_integers():
+    assert number_text(5, np.int64(3)) == "5" and number_text(0.123456, np.int64(2)) == "0.12"
+    assert number_latex(0.123456, np.int32(3)) == "0.123"
