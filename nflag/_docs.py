@@ -119,6 +119,9 @@ ParameterError
     arrays broadcasts over a grid); :math:`K_F < 0` is required (the spin
     :math:`\omega_0 = M_0/|K_F|`, eq:T09).  Its :math:`k_D` is not used: Appendix B's
     forms are those of :math:`k_D = 0`.""",
+    # Section IV's tables of differences (nflag.paper.pair_tables).
+    "raises:difference": r"""ParameterError
+    If a difference is negative or NaN (:func:`difference_text`).""",
     # Section 3's printed forms (nflag.paper.two_flagella).
     "flagellum:section3": r"""flagellum : FlagellumConstants or mapping of str to float
     The constants of one flagellum (nondimensional, :math:`R = \mu = 1`).  The

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
 
+from nflag._docs import shared_parameters
 from nflag.paper.numbering import name
 from nflag.paper.pair_comparison import PairCheck, pair_latex, phi_sign
 from nflag.plot.agreement import ROUND_OFF
@@ -98,6 +99,7 @@ def pair_forms_markdown(labels: Iterable[str]) -> str:
     return "\n".join(items)
 
 
+@shared_parameters("raises:difference")
 def pair_checks_markdown(checks: Mapping[str, PairCheck]) -> str:
     r"""One row per printed pair: its unknowns, its difference from the first-principles
     pair with :math:`\phi` towards :math:`+z` and towards :math:`-z`, and the growth rate
@@ -124,8 +126,7 @@ def pair_checks_markdown(checks: Mapping[str, PairCheck]) -> str:
     ------
     KeyError
         For a key that is not a pair.
-    ParameterError
-        If a difference is negative or NaN.
+    %(raises:difference)s
     """
     rows = ["| eq. | unknowns | difference | with $\\phi$ reversed "
             "| growth rate (s⁻¹), printed / first principles |",
@@ -137,6 +138,7 @@ def pair_checks_markdown(checks: Mapping[str, PairCheck]) -> str:
     return "\n".join(rows)
 
 
+@shared_parameters("raises:difference")
 def phi_sign_markdown(rows: Iterable[tuple[str, float, float]]) -> str:
     r"""The sign of :math:`\phi` each printed equation is written for: rows
     ``(label, difference, difference_reversed)`` (:func:`nflag.paper.pair_comparison.phi_sign`).
@@ -163,8 +165,7 @@ def phi_sign_markdown(rows: Iterable[tuple[str, float, float]]) -> str:
     ------
     KeyError
         For a label the paper does not have.
-    ParameterError
-        If a difference is negative or NaN.
+    %(raises:difference)s
     """
     out = ["| equation | $\\phi$ measured towards | difference, $+z$ | difference, $-z$ |",
            "|---|---|---:|---:|"]
