@@ -98,3 +98,58 @@ def test_dropped_couplings_are_of_order_delta_within_rft():
     coup = ENTRIES["eq75-drops-KT-couplings"].evidence()
     delta = ENTRIES["sec5-delta-estimate"].evidence()["rft-delta"]
     assert coup["kt-over-kf"] == pytest.approx(-2 * delta, rel=1e-9)
+
+
+# ---- the Errata page (nflag.paper.errata.page) ---------------------------------------
+
+
+def test_the_page_orders_findings_by_the_first_ledger_entry_naming_them():
+    from nflag.paper.errata import page
+    from nflag.paper.ledger import snapshot
+
+    records = snapshot.load()
+    ordered = page.in_paper_order(registry(), records)
+    assert sorted(e.key for e in ordered) == [e.key for e in registry()]  # a permutation
+    position = {r.key: i for i, r in enumerate(records)}
+    firsts = [min((position[r.key] for r in records if e.key in r.errata), default=len(records))
+              for e in ordered]
+    assert firsts == sorted(firsts)
+    unnamed = [e.key for e, f in zip(ordered, firsts, strict=True) if f == len(records)]
+    assert unnamed == sorted(unnamed)  # findings no entry names close the list, by key
+    # The registry records every difference the ledger finds (the page says so).
+    assert page.unrecorded(records, ordered) == []
+    assert page.unrecorded_list([]).startswith("None: every difference")
+    differs = [r for r in records if r.verdict == "differs"]
+    assert page.unrecorded(records, []) == differs
+
+
+def test_evidence_values_follow_the_number_rule():
+    from nflag.paper.errata import Evidence, page
+
+    assert page.evidence_value(True, 3) == "yes" and page.evidence_value(False, 3) == "no"
+    assert page.evidence_value(1.5 - 0.25j, 2) == "1.5 − 0.25i"
+    assert page.evidence_value(-0.001234, 2) == "−0.0012"
+    assert page.evidence_value("hook", 2) == "hook"
+    ev = Evidence().add("rate", 0.5, "a rate", "1/s").add("flag", True, "a flag", "1/s")
+    table = page.evidence_table(ev, 3)
+    assert table.splitlines()[2] == "| a rate | 0.500\u202fs⁻¹ |"  # the unit, in SI symbols
+    assert table.splitlines()[3] == "| a flag | yes |"  # a boolean takes no unit
+
+
+def test_a_finding_shows_every_part_of_its_record():
+    from nflag.paper.errata import page
+    from nflag.paper.ledger import snapshot
+
+    records = snapshot.load()
+    for e in registry():
+        evidence = e.evidence()
+        md = page.finding(e, evidence, records, 4)
+        assert md.startswith(f"(erratum-{e.key})=\n```{{rubric}}")
+        assert f"*{e.kind}.*" in md and "**What it changes.**" in md
+        assert f"Evidence ({len(evidence)} values" in md
+        assert md.count("| ") >= len(evidence) + 2  # header, rule, one row per value
+        named = sum(e.key in r.errata for r in records)
+        assert ("Equation ledger" in md) == (named > 0)
+        assert ("Reference: " in md) == bool(e.reference)
+    count, text = page.readings(records)
+    assert count == sum(bool(r.reading) for r in records) == len(text.splitlines())
