@@ -354,6 +354,10 @@ def first_order(
         J2 = (-2.0 * kF * np.linalg.solve(A0, derivs[axis] @ X1))[2:]
         first, second = eig2(J0)
         lam = np.array([complex(first), complex(second)])
+        # Before anything divides by the gap: relative to the block's own size (its
+        # largest entry bounds the spectral radius up to a factor 2).
+        if abs(lam[0] - lam[1]) <= 1e-12 * float(np.abs(J0).max()):
+            raise ParameterError(f"{axis} block has a double eigenvalue: first-order theory fails")
         V = np.stack([_right_vector(J0, l) for l in lam], axis=1)
         W = np.linalg.inv(V)  # rows: left eigenvectors with w_i . v_k = delta_ik
         slopes = np.array([W[i] @ J1 @ V[:, i] for i in range(2)])
@@ -362,8 +366,6 @@ def first_order(
                                + 2 * (W[i] @ J1 @ V[:, 1 - i]) * (W[1 - i] @ J1 @ V[:, i])
                                / (lam[i] - lam[1 - i]) for i in range(2)])
         dV = np.zeros((2, 2), dtype=complex)
-        if abs(lam[0] - lam[1]) <= 1e-12 * max(1.0, abs(lam[0])):
-            raise ParameterError(f"{axis} block has a double eigenvalue: first-order theory fails")
         for i in range(2):
             k = 1 - i
             dV[:, i] = (W[k] @ J1 @ V[:, i]) / (lam[i] - lam[k]) * V[:, k]
