@@ -125,10 +125,17 @@ test-package: env
 # rather than passing unnoticed; $(1) says what was expected.
 PYTEST_STATUS = || { rc=$$?; [ $$rc -eq 5 ] && echo "ERROR: pytest collected no $(1)"; exit $$rc; }
 
+# One BLAS thread in the test processes, as in the chapters' kernels: `make test` runs
+# two steps at once on two cores, and a BLAS thread per core in each would oversubscribe
+# them, its idle threads spinning (measured here: the package tests took 129 core-s with
+# the default threads, 90 with one, and less wall time too).  Only the thread count: the
+# BLAS kernel (OPENBLAS_CORETYPE) is the machine's, and the tests hold for any count.
+SERIAL_BLAS = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
+
 # The package tests but the pipeline's (tests/test_pipeline.py, next target); `make test`
 # runs them as two halves of about equal length, UNITS_A and the rest.
 UNITS_A := tests/stokeslets tests/model tests/plot tests/physical
-PYTEST_UNITS = $(PY) -m pytest -m "not site" --ignore=tests/test_pipeline.py
+PYTEST_UNITS = $(SERIAL_BLAS) $(PY) -m pytest -m "not site" --ignore=tests/test_pipeline.py
 
 test-units: env
 	@echo "== package tests"
@@ -145,7 +152,7 @@ _test-units-b: env
 
 test-pipeline: env
 	@echo "== pipeline tests (the book's runner, cache, failures, determinism)"
-	@$(PY) -m pytest -m "not site" tests/test_pipeline.py $(call PYTEST_STATUS,tests)
+	@$(SERIAL_BLAS) $(PY) -m pytest -m "not site" tests/test_pipeline.py $(call PYTEST_STATUS,tests)
 
 test-quick-book: env
 	@echo "== every chapter with its quick parameters, and the site from them"
