@@ -153,3 +153,50 @@ def test_a_finding_shows_every_part_of_its_record():
         assert ("Reference: " in md) == bool(e.reference)
     count, text = page.readings(records)
     assert count == sum(bool(r.reading) for r in records) == len(text.splitlines())
+
+
+def _synthetic(printed: str, corrected: str, reference: str = ""):
+    """A finding of known parts, for the page's layout (not a finding of the paper)."""
+    from nflag.paper.errata import Erratum, Evidence
+
+    evidence = Evidence().add("gap", 0.125, "the gap", "1/s").add("held", False, "held")
+    erratum = Erratum(key="synthetic-key", where="eq:75", kind="typo",
+                      summary="SUMMARY-TEXT", printed=printed, corrected=corrected,
+                      consequence="CONSEQUENCE-TEXT", evidence=lambda: evidence,
+                      reference=reference)
+    return erratum, evidence
+
+
+def test_a_finding_lays_out_its_parts_in_their_places():
+    import dataclasses
+
+    from nflag.paper.errata import page
+    from nflag.paper.ledger import snapshot
+
+    records = snapshot.load()
+    erratum, evidence = _synthetic(r"a_{1} = 2", "the sign of phi", reference="A book.")
+    # Three ledger entries name it: listed; five: folded into a dropdown.
+    for named, folded in ((3, False), (5, True)):
+        tagged = [dataclasses.replace(r, errata=(*r.errata, erratum.key))
+                  if i < named else r for i, r in enumerate(records)]
+        md = page.finding(erratum, evidence, tagged, 3)
+        assert md.startswith("(erratum-synthetic-key)=\n```{rubric} (31)\n```")  # eq:75
+        assert "*typo.*  SUMMARY-TEXT" in md
+        printed_card = md.split(":::{grid-item-card} Printed\n")[1].split("\n:::")[0]
+        corrected_card = md.split(":::{grid-item-card} Corrected\n")[1].split("\n:::")[0]
+        assert printed_card == "$$\na_{1} = 2\n$$"  # LaTeX: display math
+        assert corrected_card == "the sign of phi"  # prose: as text
+        assert "**What it changes.** CONSEQUENCE-TEXT" in md
+        table = md.split("Evidence (2 values, computed for this page)\n")[1].split("\n:::")[0]
+        assert table.splitlines()[2:] == ["| the gap | 0.125\u202fs⁻¹ |", "| held | no |"]
+        ledger = [line for line in md.splitlines() if line.startswith("* ")]
+        assert len(ledger) == named
+        assert all(line.rsplit(": ", 1)[1] in {f"{w} ({m})" for w in page.VERDICT_WORDS.values()
+                                                for m in ("symbolic", "mpmath")}
+                   for line in ledger)
+        assert (":::{dropdown} Equation ledger (5 entries)" in md) == folded
+        assert ("Equation ledger:\n" in md) == (not folded)
+        assert md.rstrip().endswith("Reference: A book.")
+    # A reading is shown with its equations named by their printed numbers.
+    read = [dataclasses.replace(records[0], reading="eq:75 as typed")]
+    assert page.readings(read) == (1, f"* {page.ref(read[0])}: (31) as typed")

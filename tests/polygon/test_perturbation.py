@@ -191,3 +191,23 @@ def test_errata_evidence_establishes_the_findings():
     assert abs(at0) > 3 * abs(change)  # the K_T part dominates the chirality at the RFT delta
     d = ev["sec5-delta-estimate"]
     assert d["paper-over-rft"] > 10
+
+
+def test_a_block_with_a_double_eigenvalue_is_refused_before_any_division(monkeypatch):
+    """First-order theory divides by the eigenvalue gap; a block with a double eigenvalue
+    (here J0 = c I, every vector an eigenvector) is refused by name, with no warning of a
+    division by zero first and no LinAlgError from the singular eigenvector matrix."""
+    import warnings
+
+    from nflag.polygon import perturbation
+    from nflag.validation import ParameterError
+
+    c = -0.3
+    A0 = np.eye(4)
+    G = np.array([[0.0, 0.0], [0.0, 0.0], [c, 0.0], [0.0, c]])
+    monkeypatch.setattr(perturbation, "chiral_blocks",
+                        lambda *a, **k: {axis: (A0, G) for axis in ("x", "y", "z")})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ParameterError, match="double eigenvalue"):
+            first_order(3, F.replace(k_D=0.0), KAPPA, omega_half(3), BODY)

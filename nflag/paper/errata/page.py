@@ -16,6 +16,8 @@ import numbers
 from collections.abc import Mapping, Sequence
 from typing import Any
 
+import numpy as np
+
 from nflag.paper.errata import Erratum, Evidence, reader_text
 from nflag.paper.ledger.page import ref
 from nflag.paper.ledger.render import Record, for_mathjax, table_cell
@@ -52,7 +54,7 @@ def text(s: str) -> str:
 
 def in_paper_order(errata: Sequence[Erratum], records: Sequence[Record]) -> list[Erratum]:
     """The findings in the paper's order: by the first ledger entry that names them (the
-    ledger is in the paper's order), then those no entry names, by key.
+    ledger is in the paper's order), then those no entry names; ties by key.
 
     Parameters
     ----------
@@ -74,7 +76,8 @@ def in_paper_order(errata: Sequence[Erratum], records: Sequence[Record]) -> list
 
 
 def evidence_value(value: Any, digits: int) -> str:
-    r"""One evidence value as text: numbers by the book's rule, booleans as yes/no.
+    r"""One evidence value as text: numbers by the book's rule, booleans (Python or numpy)
+    as yes/no.
 
     Parameters
     ----------
@@ -89,7 +92,7 @@ def evidence_value(value: Any, digits: int) -> str:
         ``"yes"``/``"no"``, ``"a + bi"`` (both parts by the number rule, a true minus
         sign), a number, or ``str(value)`` for anything else.
     """
-    if isinstance(value, bool):
+    if isinstance(value, bool | np.bool_):
         return "yes" if value else "no"
     if isinstance(value, complex):
         real = number_text(value.real, digits)
@@ -101,7 +104,8 @@ def evidence_value(value: Any, digits: int) -> str:
 
 
 def evidence_table(evidence: Evidence, digits: int) -> str:
-    r"""The evidence of one finding as a two-column table, label and value (with unit).
+    r"""The evidence of one finding as a two-column table: label, and value with its unit
+    (a real number's; booleans, complex numbers and text are shown without one).
 
     Parameters
     ----------
