@@ -35,10 +35,9 @@ def _check_digits(digits: object) -> None:
         raise ValueError(f"digits must be a positive integer, got {digits!r}")
 
 
-def _check(x: object, digits: object) -> float:
+def _check(x: object) -> float:
     if isinstance(x, bool) or not isinstance(x, numbers.Real):
         raise TypeError(f"a number to print must be real, got {x!r}")
-    _check_digits(digits)
     value = float(x)
     if not math.isfinite(value):
         raise ValueError(f"refusing to print {value} in the book")
@@ -111,7 +110,7 @@ def number_text(x: object, digits: int = 3, unit: str = "") -> str:
     if isinstance(x, numbers.Integral) and not isinstance(x, bool):
         text = f"{int(x):d}"
     else:
-        body, exponent = _parts(_check(x, digits), digits)
+        body, exponent = _parts(_check(x), digits)
         text = body if exponent is None else (
             f"{body} × 10{str(exponent).translate(_SUPERSCRIPT)}")
     text = text.replace("-", MINUS, 1) if text.startswith("-") else text
@@ -145,5 +144,5 @@ def number_latex(x: object, digits: int = 3) -> str:
     _check_digits(digits)
     if isinstance(x, numbers.Integral) and not isinstance(x, bool):
         return f"{int(x):d}"
-    body, exponent = _parts(_check(x, digits), digits)
+    body, exponent = _parts(_check(x), digits)
     return body if exponent is None else f"{body}\\times10^{{{exponent}}}"

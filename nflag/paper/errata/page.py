@@ -13,7 +13,7 @@ differences that no finding records (:func:`unrecorded`) and its readings of the
 from __future__ import annotations
 
 import numbers
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any
 
 import numpy as np
@@ -75,7 +75,7 @@ def in_paper_order(errata: Sequence[Erratum], records: Sequence[Record]) -> list
     return sorted(errata, key=lambda e: (first.get(e.key, len(records)), e.key))
 
 
-def evidence_value(value: Any, digits: int) -> str:
+def evidence_value(value: Any, digits: int, unit: str = "") -> str:
     r"""One evidence value as text: numbers by the book's rule, booleans (Python or numpy)
     as yes/no.
 
@@ -85,12 +85,15 @@ def evidence_value(value: Any, digits: int) -> str:
         The value.
     digits : int
         Significant digits of a non-integer number (:math:`\ge 1`).
+    unit : str, optional
+        The unit of a real number (code spelling, :func:`~nflag.plot.numbers.unit_text`);
+        booleans, complex numbers and text are shown without one.
 
     Returns
     -------
     str
         ``"yes"``/``"no"``, ``"a + bi"`` (both parts by the number rule, a true minus
-        sign), a number, or ``str(value)`` for anything else.
+        sign), a number with its unit, or ``str(value)`` for anything else.
     """
     if isinstance(value, bool | np.bool_):
         return "yes" if value else "no"
@@ -99,7 +102,7 @@ def evidence_value(value: Any, digits: int) -> str:
         imag = number_text(abs(value.imag), digits)
         return f"{real} {'+' if value.imag >= 0 else '−'} {imag}i"
     if isinstance(value, numbers.Real):
-        return number_text(value, digits)
+        return number_text(value, digits, unit)
     return str(value)
 
 
@@ -121,9 +124,7 @@ def evidence_table(evidence: Evidence, digits: int) -> str:
     """
     rows = ["| quantity | value |", "|:---|---:|"]
     for r in evidence.records():
-        shown = evidence_value(r.value, digits)
-        if r.unit and isinstance(r.value, numbers.Real) and not isinstance(r.value, bool):
-            shown = number_text(r.value, digits, r.unit)
+        shown = evidence_value(r.value, digits, r.unit)
         rows.append(f"| {table_cell(cite(r.label))} | {table_cell(shown)} |")
     return "\n".join(rows)
 
@@ -184,15 +185,14 @@ def finding(erratum: Erratum, evidence: Evidence, records: Sequence[Record],
     return "\n".join(out)
 
 
-def unrecorded(records: Sequence[Record], errata: Mapping[str, Erratum] | Sequence[Erratum]
-               ) -> list[Record]:
+def unrecorded(records: Sequence[Record], errata: Iterable[Erratum]) -> list[Record]:
     """The ledger entries that differ from the derivation but name no known finding.
 
     Parameters
     ----------
     records : sequence of Record
         The ledger's stored records.
-    errata : mapping of key to Erratum, or sequence of Erratum
+    errata : iterable of Erratum
         The findings.
 
     Returns
@@ -200,7 +200,7 @@ def unrecorded(records: Sequence[Record], errata: Mapping[str, Erratum] | Sequen
     list of Record
         In the ledger's order; empty when the registry records every difference.
     """
-    keys = set(errata) if isinstance(errata, Mapping) else {e.key for e in errata}
+    keys = {e.key for e in errata}
     return [r for r in records if r.verdict == "differs" and not set(r.errata) & keys]
 
 
