@@ -30,7 +30,7 @@ UV = $(shell command -v uv 2>/dev/null || echo "$(PYTHON) -m uv")
 
 .PHONY: help env env-locked book test test-package test-units test-pipeline test-quick-book \
   test-site lock clean _test-all _test-units-a _test-units-b _test-site-on-book \
-  _test-pipeline-on-book
+  _test-cache-on-book _test-tooling
 
 help:
 	@echo "make book   execute the chapters (cached) and build the site -> book/_build/html"
@@ -98,25 +98,25 @@ env-locked:
 book: env
 	@$(PY) -m nflag_book build --profile full --jobs $(JOBS)
 
-# Five steps on two job slots, each started as soon as a slot is free and what it
-# reads exists, so that neither core idles while work remains: the quick build of every
-# chapter; the package tests, in two halves (they need no book); then, once the quick
-# tree is built, the browser checks of its site and the pipeline tests (which compare a
-# clean build of real chapters with that tree, byte for byte).  -k runs every step even
-# when another fails, so one run shows every problem, except the two that read the quick
-# tree when its build failed (that failure names the chapter and cell); the target still
-# fails.  pytest's exit status 5 ("no tests collected") is reported and fails rather
+# Six steps on two job slots, each started as soon as a slot is free and what it reads
+# exists, so that neither core idles while work remains: the quick build of every
+# chapter; the package tests, in two halves (they need no book); once the quick tree is
+# built, the browser checks of its site; then the tests of the book's tooling, in two
+# parts, so that the last two steps end together rather than one core idling through
+# the other's tail: the cache tests (which also compare a clean build of real chapters
+# with the quick tree, byte for byte) and the rest (manifest, prose, interruption,
+# file-system errors, make env).  -k runs every step even when another fails, so one
+# run shows every problem, except the two that read the quick tree when its build
+# failed (that failure names the chapter and cell); the target still fails.  pytest's exit status 5 ("no tests collected") is reported and fails rather
 # than passing unnoticed.  --output-sync prints each step's output whole, as it finishes.
 test: env
 	@$(MAKE) -k -j2 --output-sync=target _test-all
 
-_test-all: test-quick-book _test-units-a _test-site-on-book _test-units-b _test-pipeline-on-book
+_test-all: test-quick-book _test-units-a _test-site-on-book _test-units-b _test-cache-on-book \
+  _test-tooling
 
 _test-site-on-book: test-quick-book
 	@$(MAKE) test-site
-
-_test-pipeline-on-book: test-quick-book
-	@$(MAKE) test-pipeline
 
 test-package: env
 	@$(MAKE) -k -j2 --output-sync=target test-units test-pipeline
@@ -132,10 +132,10 @@ PYTEST_STATUS = || { rc=$$?; [ $$rc -eq 5 ] && echo "ERROR: pytest collected no 
 # BLAS kernel (OPENBLAS_CORETYPE) is the machine's, and the tests hold for any count.
 SERIAL_BLAS = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 
-# The package tests but the pipeline's (tests/test_pipeline.py, next target); `make test`
-# runs them as two halves of about equal length, UNITS_A and the rest.
+# The package tests but the book tooling's (tests/book, next targets); `make test` runs
+# them as two halves of about equal length, UNITS_A and the rest.
 UNITS_A := tests/stokeslets tests/model tests/plot tests/physical
-PYTEST_UNITS = $(SERIAL_BLAS) $(PY) -m pytest -m "not site" --ignore=tests/test_pipeline.py
+PYTEST_UNITS = $(SERIAL_BLAS) $(PY) -m pytest -m "not site" --ignore=tests/book
 
 test-units: env
 	@echo "== package tests"
@@ -150,9 +150,25 @@ _test-units-b: env
 	@echo "== package tests, second half (all but $(UNITS_A))"
 	@$(PYTEST_UNITS) -o cache_dir=.pytest_cache/units-b $(addprefix --ignore=,$(UNITS_A)) $(call PYTEST_STATUS,tests)
 
+# The tests of the book's tooling (tests/book): all of them, or in `make test` the cache
+# tests, which read the quick tree, and the rest, which may run beside them (the tests
+# of interruption keep a TMPDIR of their own: another build sweeps a killed build's
+# kernel directories from the shared one).
+PYTEST_BOOK = $(SERIAL_BLAS) $(PY) -m pytest -m "not site"
+BOOK_CACHE := tests/book/test_cache.py
+
 test-pipeline: env
-	@echo "== pipeline tests (the book's runner, cache, failures, determinism)"
-	@$(SERIAL_BLAS) $(PY) -m pytest -m "not site" tests/test_pipeline.py $(call PYTEST_STATUS,tests)
+	@echo "== tests of the book's tooling (runner, cache, failures, determinism)"
+	@$(PYTEST_BOOK) tests/book $(call PYTEST_STATUS,tests)
+
+_test-cache-on-book: test-quick-book
+	@echo "== tests of the book's tooling: building and caching, determinism"
+	@$(PYTEST_BOOK) -o cache_dir=.pytest_cache/book-cache $(BOOK_CACHE) $(call PYTEST_STATUS,tests)
+
+_test-tooling: env
+	@echo "== tests of the book's tooling: manifest, prose, interruption, errors, make env"
+	@$(PYTEST_BOOK) -o cache_dir=.pytest_cache/book-rest tests/book --ignore=$(BOOK_CACHE) \
+	  $(call PYTEST_STATUS,tests)
 
 test-quick-book: env
 	@echo "== every chapter with its quick parameters, and the site from them"

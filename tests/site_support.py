@@ -92,7 +92,7 @@ def open_pages(server: str, pages: list[str], workers: int = 2,
 
     The pages are shared round-robin among ``workers`` browsers, each driven from a thread
     of its own (Playwright's sync API allows one instance per thread): typesetting a
-    page's math keeps one core busy, and the checks run beside the pipeline tests on a
+    page's math keeps one core busy, and the checks run beside other tests on a
     two-core machine whose other core is idle once those finish.  With ``search``, the
     first browser then searches the site for it: ``report["search"]``, the results.
     """

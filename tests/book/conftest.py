@@ -1,0 +1,27 @@
+"""Fixtures of the book tooling's tests: a built one-chapter copy, and a bare one."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.book.support import copy_project, run_cli, tiny_chapter, write_manifest
+
+
+@pytest.fixture(scope="session")
+def tiny_project(tmp_path_factory):
+    """A copy of the project whose manifest lists one tiny chapter, built once (quick)."""
+    root = copy_project(tmp_path_factory.mktemp("tiny") / "project")
+    for stale in (root / "notebooks").glob("*.md"):
+        stale.unlink()
+    (root / "notebooks" / "t1.md").write_text(tiny_chapter("t1"))
+    write_manifest(root, [{"chapter": "t1", "parameters": {"n": 5}, "quick": {"n": 3}}])
+    first = run_cli(root)
+    assert first.returncode == 0, first.stdout + first.stderr
+    return root, first
+
+
+@pytest.fixture
+def bare_project(tmp_path):
+    root = copy_project(tmp_path / "p")
+    (root / "notebooks" / "t1.md").write_text(tiny_chapter("t1"))
+    return root
