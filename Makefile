@@ -30,7 +30,7 @@ UV = $(shell command -v uv 2>/dev/null || echo "$(PYTHON) -m uv")
 
 .PHONY: help env env-locked book test test-package test-units test-pipeline test-quick-book \
   test-site lock clean _test-all _test-units-a _test-units-b _test-site-on-book \
-  _test-cache-on-book _test-tooling
+  _test-cache-on-book
 
 help:
 	@echo "make book   execute the chapters (cached) and build the site -> book/_build/html"
@@ -98,22 +98,24 @@ env-locked:
 book: env
 	@$(PY) -m nflag_book build --profile full --jobs $(JOBS)
 
-# Six steps on two job slots, each started as soon as a slot is free and what it reads
+# Five steps on two job slots, each started as soon as a slot is free and what it reads
 # exists, so that neither core idles while work remains: the quick build of every
-# chapter; the package tests, in two halves (they need no book); once the quick tree is
-# built, the browser checks of its site; then the tests of the book's tooling, in two
-# parts, so that the last two steps end together rather than one core idling through
-# the other's tail: the cache tests (which also compare a clean build of real chapters
-# with the quick tree, byte for byte) and the rest (manifest, prose, interruption,
-# file-system errors, make env).  -k runs every step even when another fails, so one
-# run shows every problem, except the two that read the quick tree when its build
-# failed (that failure names the chapter and cell); the target still fails.  pytest's exit status 5 ("no tests collected") is reported and fails rather
-# than passing unnoticed.  --output-sync prints each step's output whole, as it finishes.
+# chapter and the first half of the package tests; then the second half with the tests
+# of the book's tooling that need no book (manifest, prose, interruption, file-system
+# errors, make env), and, once the quick tree is built, the browser checks of its site
+# followed by the cache tests (which compare a clean build of real chapters with that
+# tree, byte for byte).  Measured here, the two slots then end within about 10 s of each
+# other.  Make starts a ready step that comes later in this list before one that
+# waited for the quick tree, so only steps that read the tree follow it.  -k runs every
+# step even when another fails, so one run shows every problem, except the two that
+# read the quick tree when its build failed (that failure names the chapter and cell);
+# the target still fails.  pytest's exit status 5 ("no tests collected") is reported
+# and fails rather than passing unnoticed.  --output-sync prints each step's output
+# whole, as it finishes.
 test: env
 	@$(MAKE) -k -j2 --output-sync=target _test-all
 
-_test-all: test-quick-book _test-units-a _test-site-on-book _test-units-b _test-cache-on-book \
-  _test-tooling
+_test-all: test-quick-book _test-units-a _test-site-on-book _test-units-b _test-cache-on-book
 
 _test-site-on-book: test-quick-book
 	@$(MAKE) test-site
@@ -132,8 +134,8 @@ PYTEST_STATUS = || { rc=$$?; [ $$rc -eq 5 ] && echo "ERROR: pytest collected no 
 # BLAS kernel (OPENBLAS_CORETYPE) is the machine's, and the tests hold for any count.
 SERIAL_BLAS = OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1 MKL_NUM_THREADS=1
 
-# The package tests but the book tooling's (tests/book, next targets); `make test` runs
-# them as two halves of about equal length, UNITS_A and the rest.
+# The package tests but the book tooling's (tests/book, below); `make test` runs them
+# as two halves, UNITS_A and the rest (with the tooling tests that need no book).
 UNITS_A := tests/stokeslets tests/model tests/plot tests/physical
 PYTEST_UNITS = $(SERIAL_BLAS) $(PY) -m pytest -m "not site" --ignore=tests/book
 
@@ -147,13 +149,14 @@ _test-units-a: env
 	@$(PYTEST_UNITS) -o cache_dir=.pytest_cache/units-a $(UNITS_A) $(call PYTEST_STATUS,tests)
 
 _test-units-b: env
-	@echo "== package tests, second half (all but $(UNITS_A))"
-	@$(PYTEST_UNITS) -o cache_dir=.pytest_cache/units-b $(addprefix --ignore=,$(UNITS_A)) $(call PYTEST_STATUS,tests)
+	@echo "== package tests, second half (all but $(UNITS_A)), and the book tooling's but $(BOOK_CACHE)"
+	@$(PYTEST_BOOK) -o cache_dir=.pytest_cache/units-b $(addprefix --ignore=,$(UNITS_A) $(BOOK_CACHE)) \
+	  $(call PYTEST_STATUS,tests)
 
 # The tests of the book's tooling (tests/book): all of them, or in `make test` the cache
-# tests, which read the quick tree, and the rest, which may run beside them (the tests
-# of interruption keep a TMPDIR of their own: another build sweeps a killed build's
-# kernel directories from the shared one).
+# tests, which read the quick tree, apart from the rest (with the second half above).
+# The tests of interruption keep a TMPDIR of their own: a build beside them sweeps a
+# killed build's kernel directories from the shared one.
 PYTEST_BOOK = $(SERIAL_BLAS) $(PY) -m pytest -m "not site"
 BOOK_CACHE := tests/book/test_cache.py
 
@@ -164,11 +167,6 @@ test-pipeline: env
 _test-cache-on-book: test-quick-book
 	@echo "== tests of the book's tooling: building and caching, determinism"
 	@$(PYTEST_BOOK) -o cache_dir=.pytest_cache/book-cache $(BOOK_CACHE) $(call PYTEST_STATUS,tests)
-
-_test-tooling: env
-	@echo "== tests of the book's tooling: manifest, prose, interruption, errors, make env"
-	@$(PYTEST_BOOK) -o cache_dir=.pytest_cache/book-rest tests/book --ignore=$(BOOK_CACHE) \
-	  $(call PYTEST_STATUS,tests)
 
 test-quick-book: env
 	@echo "== every chapter with its quick parameters, and the site from them"
