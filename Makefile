@@ -104,7 +104,7 @@ book: env
 # of the book's tooling that need no book (manifest, prose, interruption, file-system
 # errors, make env), and, once the quick tree is built, the browser checks of its site
 # followed by the cache tests (which compare a clean build of real chapters with that
-# tree, byte for byte).  Measured here, the two slots then end within about 10 s of each
+# tree, byte for byte).  Measured here, the two slots then end within seconds of each
 # other.  Make starts a ready step that comes later in this list before one that
 # waited for the quick tree, so only steps that read the tree follow it.  -k runs every
 # step even when another fails, so one run shows every problem, except the two that

@@ -95,8 +95,8 @@ def private_tmpdir(monkeypatch):
     Any build started meanwhile elsewhere (`make test` runs the browser checks and the
     other tests of the book's tooling beside these, and they build) rightly sweeps a
     killed runner's kernel directories from the shared one, which would hide those
-    an interrupted build failed to remove and remove those a killed one must leave.  Short, for the sockets'
-    107-byte path limit.
+    an interrupted build failed to remove and remove those a killed one must leave.
+    Short, for the sockets' 107-byte path limit.
     """
     path = Path(tempfile.mkdtemp(prefix="nft-"))
     monkeypatch.setenv("TMPDIR", str(path))
