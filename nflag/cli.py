@@ -1,4 +1,4 @@
-"""The ``nflag`` command line: spectra, critical rates, the ratio r and the presets.
+r"""The ``nflag`` command line: spectra, critical rates, the ratio r and the presets.
 
 Commands (``nflag COMMAND --help`` for each):
 
@@ -10,14 +10,14 @@ Commands (``nflag COMMAND --help`` for each):
     (:mod:`nflag.model.modes`).  A torque drive (Appendix B, ``--M0``) is linearised by
     :func:`nflag.model.modes.cell_modes`; its modes carry no branch name.
 ``critical``
-    The critical rotation rates :math:`\\omega_{0T}, \\omega_{0T3}, \\omega_{0R},
-    \\omega_{0R3}` (eq:153a, eq:153b; ``--model exact`` for the first-principles
-    crossings) and the first onset of instability for :math:`\\omega_0 > 0`, real or
+    The critical rotation rates :math:`\omega_{0T}, \omega_{0T3}, \omega_{0R},
+    \omega_{0R3}` (eq:153a, eq:153b; ``--model exact`` for the first-principles
+    crossings) and the first onset of instability for :math:`\omega_0 > 0`, real or
     oscillatory (``onset_*``, :func:`nflag.polygon.onset.first_onset`), whose branch is the
     ``most_unstable`` mode; with ``--preset`` also the frequencies
-    :math:`\\nu = \\omega/2\\pi` in Hz.
+    :math:`\nu = \omega/2\pi` in Hz.
 ``ratio``
-    :math:`r = \\omega_{0T}/\\omega_{0R}` for rod-like flagella (Section 3A, eq:153c).
+    :math:`r = \omega_{0T}/\omega_{0R}` for rod-like flagella (Section 3A, eq:153c).
 ``presets``
     The named parameter sets of :mod:`nflag.physical.presets` with their values and sources;
     ``--export NAME`` writes one as a cell file (:mod:`nflag.physical.cellfile`).
@@ -32,7 +32,7 @@ minutes per call at the default discretisation.  The default, ``rft``, prints ex
 what it printed before the option existed.
 
 Input is either nondimensional (``--kC ... --KF``, ``--kappa``, optional ``--CD``,
-``--CR``; units :math:`R = \\mu = 1`), a dimensional ``--preset`` or a cell file
+``--CR``; units :math:`R = \mu = 1`), a dimensional ``--preset`` or a cell file
 ``--cell FILE`` (SI units, :mod:`nflag.physical.cellfile`; its motor is the default drive
 of ``eigen``); mixing them is an error.  Plain text goes to stdout by default;
 ``--json`` prints exactly one JSON object on stdout instead.  Errors name the parameter

@@ -1,19 +1,19 @@
-"""The flagellum-frame resistance constants of eq:90a1 and the body drag.
+r"""The flagellum-frame resistance constants of eq:90a1 and the body drag.
 
 For an axisymmetric (or rotation-averaged) flagellum the three flagellum-frame
 tensors of the paper take the form (eq:90a1)
 
 .. math::
 
-    K_C^{(0)} = \\operatorname{diag}(k_C, k_C, K_C),\\quad
-    K_{TF}^{(0)} = \\begin{pmatrix} k_D & k_T & 0\\\\ -k_T & k_D & 0\\\\ 0 & 0 &
-    K_T\\end{pmatrix},\\quad K_{FF}^{(0)} = \\operatorname{diag}(k_F, k_F, K_F),
+    K_C^{(0)} = \operatorname{diag}(k_C, k_C, K_C),\quad
+    K_{TF}^{(0)} = \begin{pmatrix} k_D & k_T & 0\\ -k_T & k_D & 0\\ 0 & 0 &
+    K_T\end{pmatrix},\quad K_{FF}^{(0)} = \operatorname{diag}(k_F, k_F, K_F),
 
-with :math:`K_C^{(0)} = \\int C\\,ds`, :math:`K_{TF}^{(0)} = \\int C\\cdot\\tilde A\\,ds`,
-:math:`K_{FF}^{(0)} = \\int \\tilde A^T\\cdot C\\cdot\\tilde A\\,ds` (eq:m04, eq:20), the
+with :math:`K_C^{(0)} = \int C\,ds`, :math:`K_{TF}^{(0)} = \int C\cdot\tilde A\,ds`,
+:math:`K_{FF}^{(0)} = \int \tilde A^T\cdot C\cdot\tilde A\,ds` (eq:m04, eq:20), the
 flagellum axis along :math:`e_z` and the base at the origin.  Nondimensional units:
-cell radius :math:`R = 1` and viscosity :math:`\\mu = 1`, so that the body drag is
-:math:`C_D = -6\\pi`, :math:`C_R = -8\\pi`.
+cell radius :math:`R = 1` and viscosity :math:`\mu = 1`, so that the body drag is
+:math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
 """
 
 from __future__ import annotations
@@ -50,17 +50,17 @@ def require_torque_model(model: object, name: str = "torque model") -> TorqueMod
 
 @dataclass(frozen=True)
 class BodyDrag:
-    """Translational and rotational drag of the cell body.
+    r"""Translational and rotational drag of the cell body.
 
     ``C_D`` multiplies the body velocity (force :math:`C_D U`) and ``C_R`` the body
-    angular velocity (torque :math:`C_R \\Omega`).  The default is the Stokes sphere of
-    unit radius in unit viscosity: :math:`C_D = -6\\pi`, :math:`C_R = -8\\pi`.
+    angular velocity (torque :math:`C_R \Omega`).  The default is the Stokes sphere of
+    unit radius in unit viscosity: :math:`C_D = -6\pi`, :math:`C_R = -8\pi`.
     A spheroid aligned with the lab axes is described by per-axis values
     (``C_D = (C_D1, C_D2, C_D3)``).
 
     ``C_C`` is an optional translation-rotation coupling, the 3x3 matrix :math:`B` of
 
-    .. math:: F = C_D U + B\\,\\Omega,\\qquad T = B^T U + C_R\\,\\Omega,
+    .. math:: F = C_D U + B\,\Omega,\qquad T = B^T U + C_R\,\Omega,
 
     so that the body's 6x6 resistance (:attr:`resistance`) stays symmetric (the
     reciprocal theorem).  A sphere in the bulk has none (``None``, the default, is
@@ -130,12 +130,12 @@ class BodyDrag:
 
 @dataclass(frozen=True)
 class FlagellumConstants:
-    """The seven flagellum-frame constants of eq:90a1.
+    r"""The seven flagellum-frame constants of eq:90a1.
 
     Parameters
     ----------
     k_C, K_C : float
-        Transverse and axial translational resistance, :math:`\\int C\\,ds` (< 0).
+        Transverse and axial translational resistance, :math:`\int C\,ds` (< 0).
     k_T, K_T : float
         Off-diagonal transverse coupling and axial propulsion coefficient of
         :math:`K_{TF}^{(0)}`.  ``K_T`` is the force along the axis per unit rotation
@@ -145,7 +145,7 @@ class FlagellumConstants:
         Diagonal (chiral) part of :math:`K_{TF}^{(0)}`; zero for a rod (Section 5).
     k_F, K_F : float
         Transverse and axial rotational resistance about the base,
-        :math:`\\int \\tilde A^T C \\tilde A\\,ds`.  ``k_F < 0``; ``K_F <= 0``, where
+        :math:`\int \tilde A^T C \tilde A\,ds`.  ``k_F < 0``; ``K_F <= 0``, where
         ``K_F = 0`` is the active-rod idealisation (no drag for spinning about the axis).
 
     Raises
@@ -153,8 +153,8 @@ class FlagellumConstants:
     ParameterError
         If a value is not finite, has the wrong sign, or if the flagellum's 6x6
         resistance in its own frame,
-        :math:`\\begin{pmatrix}K_C^{(0)} & K_{TF}^{(0)}\\\\ K_{TF}^{(0)T} &
-        K_{FF}^{(0)}\\end{pmatrix}`, is not negative definite.  With ``K_F = 0`` the spin is
+        :math:`\begin{pmatrix}K_C^{(0)} & K_{TF}^{(0)}\\ K_{TF}^{(0)T} &
+        K_{FF}^{(0)}\end{pmatrix}`, is not negative definite.  With ``K_F = 0`` the spin is
         prescribed rather than resisted and the check applies to the 5x5 block without the spin.
     """
 

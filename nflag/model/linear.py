@@ -1,29 +1,29 @@
-"""Linearisation of the nonlinear balance about an equilibrium (Section 2C).
+r"""Linearisation of the nonlinear balance about an equilibrium (Section 2C).
 
 The state of flagellum ``i`` relative to its rest frame :math:`R_i^0` is a pair of
-angles :math:`q_i = (\\theta_i, \\phi_i)`:
+angles :math:`q_i = (\theta_i, \phi_i)`:
 
-.. math:: R_i(q) = R(\\theta_i; e_x^{0,(i)})\\cdot R_i^0\\cdot R(\\phi_i; e_y),
+.. math:: R_i(q) = R(\theta_i; e_x^{0,(i)})\cdot R_i^0\cdot R(\phi_i; e_y),
 
 which for the regular polygon is the frame of eq:90a0 (:func:`nflag.model.frames.polygon_frames`).
 Its angular velocity relative to the body is
-:math:`\\dot\\theta_i e_x^{0,(i)} + \\dot\\phi_i e_y^{(i)}`, so the rates follow from the
-bending rates of the balance as :math:`\\dot\\phi = w_y`, :math:`\\dot\\theta = w_x/\\cos\\phi`.
+:math:`\dot\theta_i e_x^{0,(i)} + \dot\phi_i e_y^{(i)}`, so the rates follow from the
+bending rates of the balance as :math:`\dot\phi = w_y`, :math:`\dot\theta = w_x/\cos\phi`.
 
-Three routes to the Jacobian :math:`J = \\partial(\\dot\\theta, \\dot\\phi)/\\partial(\\theta,
-\\phi)`, ordered :math:`(\\theta_1..\\theta_N, \\phi_1..\\phi_N)` as in eq:90c:
+Three routes to the Jacobian :math:`J = \partial(\dot\theta, \dot\phi)/\partial(\theta,
+\phi)`, ordered :math:`(\theta_1..\theta_N, \phi_1..\phi_N)` as in eq:90c:
 
 * :func:`jacobian_bruteforce`: sixth-order central differences of the full nonlinear
   balance (dense solves).  Independent of everything else; the reference for small N.
 * :func:`jacobian`: the implicit-function theorem on the residual
-  :math:`r(y, q) = \\mathsf{A}(q) y - b(q)`, :math:`dy/dq = -\\mathsf{A}_0^{-1}\\partial_q r`, with
-  :math:`\\partial_q r` obtained by perturbing every flagellum at once (each flagellum's
+  :math:`r(y, q) = \mathsf{A}(q) y - b(q)`, :math:`dy/dq = -\mathsf{A}_0^{-1}\partial_q r`, with
+  :math:`\partial_q r` obtained by perturbing every flagellum at once (each flagellum's
   residual depends on its own angles only), by the complex step.  Dense
-  :math:`2N\\times 2N`, any N.
+  :math:`2N\times 2N`, any N.
 * :mod:`nflag.polygon.symmetry`: the O(N) block decomposition (eq:150a, eq:150b).
 
 :func:`linear_system` returns the first-principles :math:`(2N+6)` system
-:math:`\\mathcal{A}\\Phi = \\mathsf{B} q` in the ordering of eq:90c, and
+:math:`\mathcal{A}\Phi = \mathsf{B} q` in the ordering of eq:90c, and
 :func:`printed_matrix` the matrices typed from the paper (eq:75, Eq:ch02).
 """
 
@@ -106,7 +106,7 @@ def angle_frames(cell: Cell, q: np.ndarray) -> np.ndarray:
 
 
 def angle_rates(cell: Cell, q: np.ndarray, method: str = "schur") -> np.ndarray:
-    """:math:`(\\dot\\theta_i, \\dot\\phi_i)` of the nonlinear model at angles ``q``, shape
+    r""":math:`(\dot\theta_i, \dot\phi_i)` of the nonlinear model at angles ``q``, shape
     (N, 2)."""
     cell = require_cell(cell)
     q = require_shape("q", q, (cell.N, 2))
@@ -140,14 +140,14 @@ def jacobian_bruteforce(cell: Cell, step: float = 1e-2, method: str = "dense") -
 
 
 def _residual_derivatives(cell: Cell):
-    """Per-flagellum derivatives of the residual at the equilibrium unknowns.
+    r"""Per-flagellum derivatives of the residual at the equilibrium unknowns.
 
     Returns the equilibrium block system and arrays ``dF, dM, dT`` of shape (2, N, 3):
     the derivative of flagellum ``j``'s force, torque and base torque (its own frame)
     with respect to its own angle ``a`` (0 = theta, 1 = phi).  Each flagellum's share
     of the residual depends on its own angles only, so one perturbation of every
     flagellum at once gives all N derivatives.  They are taken by the complex step,
-    :math:`f'(0) = \\mathrm{Im} f(ih)/h`, exact to round-off because nothing is
+    :math:`f'(0) = \mathrm{Im} f(ih)/h`, exact to round-off because nothing is
     subtracted; the hook torque enters through its first-order form, which has the same
     derivative at an unbent hook.
     """
@@ -250,29 +250,29 @@ def jacobian(cell: Cell) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class LinearSystem:
-    """The linearised balance :math:`\\mathcal{A}\\Phi = \\mathsf{B}\\,q` in the ordering of eq:90c.
+    r"""The linearised balance :math:`\mathcal{A}\Phi = \mathsf{B}\,q` in the ordering of eq:90c.
 
-    :math:`\\Phi = (U, \\Omega, \\dot\\theta_1..\\dot\\theta_N, \\dot\\phi_1..\\dot\\phi_N)`,
-    :math:`q = (\\theta_1..\\theta_N, \\phi_1..\\phi_N)`; rows are the force, the torque,
-    the in-plane (:math:`\\theta`) and out-of-plane (:math:`\\phi`) hook balances, so
-    :math:`\\mathsf{B}q` is the paper's :math:`b` of eq:90c2 at first order.
+    :math:`\Phi = (U, \Omega, \dot\theta_1..\dot\theta_N, \dot\phi_1..\dot\phi_N)`,
+    :math:`q = (\theta_1..\theta_N, \phi_1..\phi_N)`; rows are the force, the torque,
+    the in-plane (:math:`\theta`) and out-of-plane (:math:`\phi`) hook balances, so
+    :math:`\mathsf{B}q` is the paper's :math:`b` of eq:90c2 at first order.
     """
 
     A: np.ndarray
     B: np.ndarray
 
     def jacobian(self) -> np.ndarray:
-        """:math:`J = S\\mathcal{A}^{-1}\\mathsf{B}`, with S selecting the angle rates."""
+        r""":math:`J = S\mathcal{A}^{-1}\mathsf{B}`, with S selecting the angle rates."""
         return jacobian_from_system(self.A, self.B)
 
     def rigid_body_response(self) -> np.ndarray:
-        """The (6, 2N) map from angles to :math:`(U, \\Omega)`,
-        :math:`[\\mathcal{A}^{-1}\\mathsf{B}]_{:6}`."""
+        r"""The (6, 2N) map from angles to :math:`(U, \Omega)`,
+        :math:`[\mathcal{A}^{-1}\mathsf{B}]_{:6}`."""
         return np.linalg.solve(self.A, self.B)[:6]
 
 
 def jacobian_from_system(A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    """Angle-rate block of :math:`\\mathcal{A}^{-1}\\mathsf{B}` for a (2N+6) system."""
+    r"""Angle-rate block of :math:`\mathcal{A}^{-1}\mathsf{B}` for a (2N+6) system."""
     A = require_shape("A", A, (None, None))
     n = A.shape[0]
     if A.shape != (n, n) or n < 10 or n % 2:

@@ -1,4 +1,4 @@
-"""What the paper prints, and where the two routes meet it.
+r"""What the paper prints, and where the two routes meet it.
 
 ``numbering``
     the numbers the paper prints (equations, figures, sections, theorems), counted from
@@ -19,7 +19,7 @@
 ``two_flagella``
     Section 3 (N = 2) as printed, against both routes;
 ``variables``
-    the paper's variables: the :math:`\\pm` transform of N = 2, with its two orderings.
+    the paper's variables: the :math:`\pm` transform of N = 2, with its two orderings.
 """
 
 from nflag._lazy import submodules

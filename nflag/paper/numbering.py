@@ -93,7 +93,7 @@ class Numbering:
 
 
 def _strip_comments(text: str) -> str:
-    """Drop ``%`` comments (not ``\\%``) and ``comment`` environments."""
+    r"""Drop ``%`` comments (not ``\%``) and ``comment`` environments."""
     text = re.sub(r"(?<!\\)%[^\n]*", "", text)
     return re.sub(r"\\begin\{comment\}.*?\\end\{comment\}", "", text, flags=re.S)
 

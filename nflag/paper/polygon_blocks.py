@@ -1,4 +1,4 @@
-"""The 2x2 blocks of Section 4 in the paper's own variables: printed, verified, computed.
+r"""The 2x2 blocks of Section 4 in the paper's own variables: printed, verified, computed.
 
 Section 4 splits the :math:`(2N+6)` linear problem of the regular polygon (eq:90c) into
 pairs, each made of one rigid-body unknown and one combination of hook angles:
@@ -6,14 +6,14 @@ pairs, each made of one rigid-body unknown and one combination of hook angles:
 =========  =================  ==============================  ======================
 pair       unknowns           paper, N = 3 (Section 4A)       paper, any N (eq:150)
 =========  =================  ==============================  ======================
-``Tx``     :math:`U_x, \\dot{\\tilde\\theta}_1`     eq:130a                 eq:151a
-``Rx``     :math:`\\Omega_x, \\dot{\\tilde\\phi}_1`  eq:130b                 eq:151b
-``Tz``     :math:`U_z, \\dot{\\tilde\\phi}_3`       eq:132a                 eq:152a
-``Rz``     :math:`\\Omega_z, \\dot{\\tilde\\theta}_3` eq:132b                 eq:152b
+``Tx``     :math:`U_x, \dot{\tilde\theta}_1`     eq:130a                 eq:151a
+``Rx``     :math:`\Omega_x, \dot{\tilde\phi}_1`  eq:130b                 eq:151b
+``Tz``     :math:`U_z, \dot{\tilde\phi}_3`       eq:132a                 eq:152a
+``Rz``     :math:`\Omega_z, \dot{\tilde\theta}_3` eq:132b                 eq:152b
 =========  =================  ==============================  ======================
 
 A pair is written
-:math:`\\mathsf M\\,(X, \\dot{\\tilde a})^T = \\mathsf R\\,(\\tilde\\theta_k, \\tilde\\phi_k)^T`
+:math:`\mathsf M\,(X, \dot{\tilde a})^T = \mathsf R\,(\tilde\theta_k, \tilde\phi_k)^T`
 with :math:`X` the rigid-body unknown and :math:`k` the index of the combination; its
 two rows are the force (or torque) balance and the hook balance combined with the same
 weights as the angles.  This module
@@ -31,7 +31,7 @@ weights as the angles.  This module
 
 Rotation drive, chirality neglected as in Sections 3-4 (:math:`k_D = 0`): the
 first-principles x pairs then differ from the printed ones only by the
-translation-rotation coupling :math:`C_{C1} = \\sum_i K_T\\cos^2\\Theta_i` (Eq:ch03a),
+translation-rotation coupling :math:`C_{C1} = \sum_i K_T\cos^2\Theta_i` (Eq:ch03a),
 which eq:75 drops; :func:`pair` reports it as the pair's ``outside_coupling``.
 """
 
@@ -94,20 +94,20 @@ def pair_labels(N: int) -> dict[str, str]:
 
 
 def adapted_variables(N: int, scheme: Scheme = "eq150") -> np.ndarray:
-    """Rows :math:`V_{ki}` of the change of variables
-    :math:`\\tilde\\theta_k = \\sum_i V_{ki}\\theta_i`.
+    r"""Rows :math:`V_{ki}` of the change of variables
+    :math:`\tilde\theta_k = \sum_i V_{ki}\theta_i`.
 
-    The same matrix acts on the :math:`\\phi_i`.
+    The same matrix acts on the :math:`\phi_i`.
 
-    ``"section4A"`` (N = 3): :math:`\\theta_2-\\theta_3,\\ 2\\theta_1-\\theta_2-\\theta_3,\\
-    \\theta_1+\\theta_2+\\theta_3`.
-    ``"section4B"`` (N = 4): :math:`\\theta_2-\\theta_4,\\ \\theta_1-\\theta_3,\\
-    \\theta_1+\\theta_2+\\theta_3+\\theta_4,\\ \\theta_1-\\theta_2+\\theta_3-\\theta_4`;
-    ``"section4B-printed"`` the same with :math:`\\tilde\\theta_3 = \\theta_1+\\theta_2+\\theta_3`
+    ``"section4A"`` (N = 3): :math:`\theta_2-\theta_3,\ 2\theta_1-\theta_2-\theta_3,\
+    \theta_1+\theta_2+\theta_3`.
+    ``"section4B"`` (N = 4): :math:`\theta_2-\theta_4,\ \theta_1-\theta_3,\
+    \theta_1+\theta_2+\theta_3+\theta_4,\ \theta_1-\theta_2+\theta_3-\theta_4`;
+    ``"section4B-printed"`` the same with :math:`\tilde\theta_3 = \theta_1+\theta_2+\theta_3`
     as typed in Section 4B.
-    ``"eq150"`` (any N >= 3): :math:`\\sum\\theta_i\\sin\\Theta_i,\\ \\sum\\theta_i\\cos\\Theta_i,\\
-    \\sum\\theta_i` (eq:150a), completed by the Fourier modes :math:`\\cos m\\Theta_i,
-    \\sin m\\Theta_i` (:math:`2 \\le m < N/2`) and, for even N, :math:`(-1)^{i-1}`:
+    ``"eq150"`` (any N >= 3): :math:`\sum\theta_i\sin\Theta_i,\ \sum\theta_i\cos\Theta_i,\
+    \sum\theta_i` (eq:150a), completed by the Fourier modes :math:`\cos m\Theta_i,
+    \sin m\Theta_i` (:math:`2 \le m < N/2`) and, for even N, :math:`(-1)^{i-1}`:
     the combinations that exert no force or torque (the proof of Theorem 4.1).
     """
     N = require_integer("N", N, 3)
@@ -133,12 +133,12 @@ def adapted_variables(N: int, scheme: Scheme = "eq150") -> np.ndarray:
 
 
 def transform(system: LinearSystem, V: np.ndarray) -> LinearSystem:
-    """The system :math:`\\mathcal A\\Phi = \\mathsf B q` in the variables :math:`\\tilde q = Wq`.
+    r"""The system :math:`\mathcal A\Phi = \mathsf B q` in the variables :math:`\tilde q = Wq`.
 
-    :math:`W = \\operatorname{diag}(V, V)`; the unknowns become
-    :math:`(U, \\Omega, W\\dot q)` and the hook rows are combined with the weights of the
-    angles, as the paper does: :math:`\\tilde{\\mathcal A} = P\\mathcal A P^{-1}`,
-    :math:`\\tilde{\\mathsf B} = P\\mathsf B W^{-1}` with :math:`P = \\operatorname{diag}(1_6, W)`.
+    :math:`W = \operatorname{diag}(V, V)`; the unknowns become
+    :math:`(U, \Omega, W\dot q)` and the hook rows are combined with the weights of the
+    angles, as the paper does: :math:`\tilde{\mathcal A} = P\mathcal A P^{-1}`,
+    :math:`\tilde{\mathsf B} = P\mathsf B W^{-1}` with :math:`P = \operatorname{diag}(1_6, W)`.
     """
     if not isinstance(system, LinearSystem):
         raise ParameterError(f"system must be a LinearSystem, got {type(system).__name__}")
@@ -158,12 +158,12 @@ def transform(system: LinearSystem, V: np.ndarray) -> LinearSystem:
 
 @dataclass(frozen=True)
 class Pair:
-    """One 2x2 pair
-    :math:`\\mathsf M (X, \\dot{\\tilde a}) = \\mathsf R (\\tilde\\theta_k, \\tilde\\phi_k)`.
+    r"""One 2x2 pair
+    :math:`\mathsf M (X, \dot{\tilde a}) = \mathsf R (\tilde\theta_k, \tilde\phi_k)`.
 
     ``outside_coupling`` is the largest entry of the pair's two rows outside its own columns (in
-    :math:`\\tilde{\\mathcal A}` and :math:`\\tilde{\\mathsf B}`), relative to the largest
-    entry of ``M``: zero when the pair is closed, :math:`|C_{C1}|/\\max|M|` for the
+    :math:`\tilde{\mathcal A}` and :math:`\tilde{\mathsf B}`), relative to the largest
+    entry of ``M``: zero when the pair is closed, :math:`|C_{C1}|/\max|M|` for the
     first-principles x pairs (Eq:ch03a).
     """
 
@@ -194,14 +194,14 @@ def pair(system: LinearSystem, name: str) -> Pair:
 
 
 def reverse_phi(p: Pair, name: str) -> Pair:
-    """The same pair written for :math:`\\phi' = -\\phi` (tilt measured towards :math:`-z`).
+    r"""The same pair written for :math:`\phi' = -\phi` (tilt measured towards :math:`-z`).
 
-    The right-hand side's :math:`\\tilde\\phi` column changes sign; for the pairs whose rate
-    is :math:`\\dot{\\tilde\\phi}` (``Rx``, ``Tz``) the rate and the hook row do too, the
+    The right-hand side's :math:`\tilde\phi` column changes sign; for the pairs whose rate
+    is :math:`\dot{\tilde\phi}` (``Rx``, ``Tz``) the rate and the hook row do too, the
     row being combined, as the paper does, so that its right-hand side is
-    :math:`+\\kappa\\tilde\\phi'`: :math:`\\mathsf M' = D\\mathsf MD`,
-    :math:`\\mathsf R' = D\\mathsf RE` with
-    :math:`E = \\operatorname{diag}(1, -1)` and :math:`D = E` or :math:`1`.
+    :math:`+\kappa\tilde\phi'`: :math:`\mathsf M' = D\mathsf MD`,
+    :math:`\mathsf R' = D\mathsf RE` with
+    :math:`E = \operatorname{diag}(1, -1)` and :math:`D = E` or :math:`1`.
     """
     if name not in PAIRS:
         raise ParameterError(f"pair must be one of {sorted(PAIRS)}, got {name!r}")
@@ -234,29 +234,29 @@ def _coefficients(N: int, f: FlagellumConstants, kappa: float, omega0: float,
 
 def printed_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
                   body: BodyDrag | None = None) -> dict[str, Pair]:
-    """The pairs as typed in the paper: eq:130a-eq:132b for N = 3, eq:151a-eq:152b else.
+    r"""The pairs as typed in the paper: eq:130a-eq:132b for N = 3, eq:151a-eq:152b else.
 
-    The drag sums are eq:96b, eq:96d.  For N = 3, with :math:`s = \\sqrt3`:
+    The drag sums are eq:96b, eq:96d.  For N = 3, with :math:`s = \sqrt3`:
 
-    * eq:130a :math:`[[C_{D1}, -\\tfrac s2 k_T], [-s k_T, k_F]]`, right-hand side
-      :math:`(\\tfrac s2\\omega_0K_T\\tilde\\theta_1, \\kappa\\tilde\\theta_1)`;
-    * eq:130b :math:`[[C_{R1}, -\\tfrac s2 (k_T+k_F)], [-s(k_T+k_F), k_F]]`,
-      :math:`(\\tfrac s2\\omega_0(K_F\\tilde\\theta_1 - K_T\\tilde\\phi_1), \\kappa\\tilde\\phi_1)`;
+    * eq:130a :math:`[[C_{D1}, -\tfrac s2 k_T], [-s k_T, k_F]]`, right-hand side
+      :math:`(\tfrac s2\omega_0K_T\tilde\theta_1, \kappa\tilde\theta_1)`;
+    * eq:130b :math:`[[C_{R1}, -\tfrac s2 (k_T+k_F)], [-s(k_T+k_F), k_F]]`,
+      :math:`(\tfrac s2\omega_0(K_F\tilde\theta_1 - K_T\tilde\phi_1), \kappa\tilde\phi_1)`;
     * eq:132a :math:`[[C_{D3}, -k_T], [-k_T, k_F]]`,
-      :math:`(-\\omega_0K_T\\tilde\\phi_3, \\kappa\\tilde\\phi_3)`;
+      :math:`(-\omega_0K_T\tilde\phi_3, \kappa\tilde\phi_3)`;
     * eq:132b :math:`[[C_{R3}, k_T+k_F], [3(k_T+k_F), k_F]]`,
-      :math:`(-\\omega_0(K_F\\tilde\\phi_3 - K_T\\tilde\\theta_3), \\kappa\\tilde\\theta_3)`.
+      :math:`(-\omega_0(K_F\tilde\phi_3 - K_T\tilde\theta_3), \kappa\tilde\theta_3)`.
 
     For N >= 3 in the variables eq:150a-eq:150b, with :math:`S = N/2`:
 
     * eq:151a :math:`[[C_{D1}, -k_T], [-Sk_T, k_F]]`,
-      :math:`(\\omega_0K_T\\tilde\\theta_1, \\kappa\\tilde\\theta_1)`;
+      :math:`(\omega_0K_T\tilde\theta_1, \kappa\tilde\theta_1)`;
     * eq:151b :math:`[[C_{R1}, k_T+k_F], [S(k_T+k_F), k_F]]`,
-      :math:`(\\omega_0(K_F\\tilde\\theta_1 - K_T\\tilde\\phi_1), \\kappa\\tilde\\phi_1)`;
+      :math:`(\omega_0(K_F\tilde\theta_1 - K_T\tilde\phi_1), \kappa\tilde\phi_1)`;
     * eq:152a :math:`[[C_{D3}, -k_T], [-Nk_T, k_F]]`,
-      :math:`(\\omega_0K_T\\tilde\\phi_3, \\kappa\\tilde\\phi_3)`;
+      :math:`(\omega_0K_T\tilde\phi_3, \kappa\tilde\phi_3)`;
     * eq:152b :math:`[[C_{R3}, k_T+k_F], [N(k_T+k_F), k_F]]`,
-      :math:`(\\omega_0(K_F\\tilde\\phi_3 - K_T\\tilde\\theta_3), \\kappa\\tilde\\theta_3)`.
+      :math:`(\omega_0(K_F\tilde\phi_3 - K_T\tilde\theta_3), \kappa\tilde\theta_3)`.
 
     ``N = 3`` gives the Section 4A forms; pass ``N`` > 3 for the general ones.
     """
@@ -278,17 +278,17 @@ def printed_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
 
 def verified_pairs(N: int, f: FlagellumConstants, kappa: float, omega0: float,
                    body: BodyDrag | None = None) -> dict[str, Pair]:
-    """The pairs as the first-principles system gives them (chirality and :math:`C_{C1}` aside).
+    r"""The pairs as the first-principles system gives them (chirality and :math:`C_{C1}` aside).
 
     N = 3 (Section 4A variables): eq:130a as printed;
-    :math:`[[C_{R1}, \\tfrac s2(k_T+k_F)], [s(k_T+k_F), k_F]]` for eq:130b;
+    :math:`[[C_{R1}, \tfrac s2(k_T+k_F)], [s(k_T+k_F), k_F]]` for eq:130b;
     :math:`[[C_{D3}, k_T], [3k_T, k_F]]` with
-    :math:`(-\\omega_0K_T\\tilde\\phi_3, \\kappa\\tilde\\phi_3)` for eq:132a; eq:132b's matrix with
-    :math:`(-\\omega_0(K_F\\tilde\\phi_3 + K_T\\tilde\\theta_3), \\kappa\\tilde\\theta_3)`.
+    :math:`(-\omega_0K_T\tilde\phi_3, \kappa\tilde\phi_3)` for eq:132a; eq:132b's matrix with
+    :math:`(-\omega_0(K_F\tilde\phi_3 + K_T\tilde\theta_3), \kappa\tilde\theta_3)`.
     N > 3 (eq:150 variables): eq:151a, eq:151b as printed;
     :math:`[[C_{D3}, k_T], [Nk_T, k_F]]` with
-    :math:`(-\\omega_0K_T\\tilde\\phi_3, \\kappa\\tilde\\phi_3)` for eq:152a; eq:152b's matrix with
-    :math:`(-\\omega_0(K_F\\tilde\\phi_3 + K_T\\tilde\\theta_3), \\kappa\\tilde\\theta_3)`.
+    :math:`(-\omega_0K_T\tilde\phi_3, \kappa\tilde\phi_3)` for eq:152a; eq:152b's matrix with
+    :math:`(-\omega_0(K_F\tilde\phi_3 + K_T\tilde\theta_3), \kappa\tilde\theta_3)`.
     """
     c = _coefficients(N, f, kappa, omega0, body)
     kT, kF, kf, wT, wF, k = c["kT"], c["kF"], c["kf"], c["wT"], c["wF"], c["kappa"]
@@ -370,14 +370,14 @@ def printed_reduced(N: int, f: FlagellumConstants, kappa: float, omega0: float,
 
 def block_modes(A: np.ndarray, G: np.ndarray, J: np.ndarray | None = None
                 ) -> list[tuple[float, np.ndarray, float, float]]:
-    """Eigenmodes of one axis block and the rigid-body motion each one drives.
+    r"""Eigenmodes of one axis block and the rigid-body motion each one drives.
 
     ``A``, ``G`` are a 4x4 system
-    :math:`\\mathsf A (X_T, X_R, \\dot{\\tilde\\theta}, \\dot{\\tilde\\phi})
-    = \\mathsf G(\\tilde\\theta, \\tilde\\phi)` (:func:`nflag.polygon.symmetry.block_systems`; for
-    the normal axis :math:`X_T = U_z`, :math:`X_R = \\Omega_z`).  ``J`` is the 2x2 reduced matrix
+    :math:`\mathsf A (X_T, X_R, \dot{\tilde\theta}, \dot{\tilde\phi})
+    = \mathsf G(\tilde\theta, \tilde\phi)` (:func:`nflag.polygon.symmetry.block_systems`; for
+    the normal axis :math:`X_T = U_z`, :math:`X_R = \Omega_z`).  ``J`` is the 2x2 reduced matrix
     whose eigenvectors are used (default: the block's own,
-    :math:`[\\mathsf A^{-1}\\mathsf G]_{2:}`);
+    :math:`[\mathsf A^{-1}\mathsf G]_{2:}`);
     passing another ``J`` (e.g. one with a printed coupling) gives the motion that the
     same balance equations attach to *its* modes.  Returns ``(eigenvalue, (theta~,
     phi~), U, Omega)`` in :func:`nflag.polygon.symmetry.eig2` order, with each vector scaled so
@@ -396,11 +396,11 @@ def block_modes(A: np.ndarray, G: np.ndarray, J: np.ndarray | None = None
 
 
 def pair_rates(p: Pair) -> np.ndarray:
-    """The angle-rate row a pair implies,
-    :math:`\\dot{\\tilde a} = r_\\theta\\tilde\\theta_k + r_\\phi\\tilde\\phi_k`.
+    r"""The angle-rate row a pair implies,
+    :math:`\dot{\tilde a} = r_\theta\tilde\theta_k + r_\phi\tilde\phi_k`.
 
-    Solving :math:`\\mathsf M (X, \\dot{\\tilde a}) = \\mathsf R(\\tilde\\theta_k, \\tilde\\phi_k)`
-    for the rate; returns :math:`(r_\\theta, r_\\phi)`.  For the translation pairs the diagonal
+    Solving :math:`\mathsf M (X, \dot{\tilde a}) = \mathsf R(\tilde\theta_k, \tilde\phi_k)`
+    for the rate; returns :math:`(r_\theta, r_\phi)`.  For the translation pairs the diagonal
     entry is the growth rate (:math:`A_T` for ``Tx``, :math:`A_{T3}` for ``Tz``); for the
     rotation pairs it is :math:`A_{R3}` (``Rx``) or :math:`A_R` (``Rz``) and the other
     entry is the coupling of eq:131a / eq:133.
@@ -410,9 +410,9 @@ def pair_rates(p: Pair) -> np.ndarray:
 
 def printed_threshold(N: int, f: FlagellumConstants, kappa: float, name: str,
                       body: BodyDrag | None = None) -> float:
-    """Rotation rate at which the growth rate implied by a printed pair crosses zero.
+    r"""Rotation rate at which the growth rate implied by a printed pair crosses zero.
 
-    The diagonal entry of :func:`pair_rates` is affine in :math:`\\omega_0` (only the
+    The diagonal entry of :func:`pair_rates` is affine in :math:`\omega_0` (only the
     right-hand side depends on it), so two evaluations give its root.  For a correct
     pair this is the critical rate of eq:153a-eq:153b.
     """
@@ -444,12 +444,12 @@ def _real_eigenvalues(J: np.ndarray) -> list[float]:
 
 def pair_modes(J: np.ndarray, translation: Pair, rotation: Pair
                ) -> list[tuple[float, np.ndarray, float, float]]:
-    """Modes of a reduced 2x2 matrix and the motion that a translation and a rotation pair
+    r"""Modes of a reduced 2x2 matrix and the motion that a translation and a rotation pair
     attach to them.
 
-    ``J`` acts on :math:`(\\tilde\\theta_k, \\tilde\\phi_k)` -- the order of the pairs'
+    ``J`` acts on :math:`(\tilde\theta_k, \tilde\phi_k)` -- the order of the pairs'
     right-hand sides (for the normal axis reverse eq:133's order first).  For each
-    eigenvector :math:`v` the velocities are :math:`X = [\\mathsf M^{-1}\\mathsf R v]_0` of the
+    eigenvector :math:`v` the velocities are :math:`X = [\mathsf M^{-1}\mathsf R v]_0` of the
     two pairs.  Returns ``(eigenvalue, v, U, Omega)`` in :func:`nflag.polygon.symmetry.eig2` order,
     ``v`` scaled so that its largest component is +1.  The ratio ``Omega / U`` does not
     depend on that scaling: its sign is the sense of the screw motion of the mode.

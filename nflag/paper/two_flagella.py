@@ -1,40 +1,40 @@
-"""The cell with two flagella (Section 3): the four 2x2 blocks and the reduced system.
+r"""The cell with two flagella (Section 3): the four 2x2 blocks and the reduced system.
 
-With :math:`N = 2` the flagella sit at :math:`\\Theta = 0, \\pi` and the paper combines
-the angles into :math:`\\theta_\\pm = \\theta_1 \\pm \\theta_2`,
-:math:`\\phi_\\pm = \\phi_1 \\pm \\phi_2`.
-Ordering the angles as in eq:81d, :math:`q' = (\\theta_+, \\phi_+, \\phi_-, \\theta_-) = P q`
-with :math:`q = (\\theta_1, \\theta_2, \\phi_1, \\phi_2)` (:data:`PM_TRANSFORM`), the
+With :math:`N = 2` the flagella sit at :math:`\Theta = 0, \pi` and the paper combines
+the angles into :math:`\theta_\pm = \theta_1 \pm \theta_2`,
+:math:`\phi_\pm = \phi_1 \pm \phi_2`.
+Ordering the angles as in eq:81d, :math:`q' = (\theta_+, \phi_+, \phi_-, \theta_-) = P q`
+with :math:`q = (\theta_1, \theta_2, \phi_1, \phi_2)` (:data:`PM_TRANSFORM`), the
 (2N + 6) = 10 dimensional system of eq:90c splits into the :math:`x` pair
-:math:`(U_x, \\Omega_x)`, which no angle drives, and four 2x2 blocks (eq:81d01-eq:81d04)
+:math:`(U_x, \Omega_x)`, which no angle drives, and four 2x2 blocks (eq:81d01-eq:81d04)
 
 .. math::
 
-    \\begin{pmatrix} C_D' & k_T\\\\ 2k_T & k_F\\end{pmatrix}
-    \\begin{pmatrix} U_y\\\\ \\dot\\theta_-\\end{pmatrix} =
-    \\begin{pmatrix} -\\omega_0 K_T\\theta_-\\\\ \\kappa\\theta_-\\end{pmatrix},\\quad
-    \\begin{pmatrix} C_D' & k_T\\\\ 2k_T & k_F\\end{pmatrix}
-    \\begin{pmatrix} U_z\\\\ \\dot\\phi_+\\end{pmatrix} =
-    \\begin{pmatrix} -\\omega_0 K_T\\phi_+\\\\ \\kappa\\phi_+\\end{pmatrix},
+    \begin{pmatrix} C_D' & k_T\\ 2k_T & k_F\end{pmatrix}
+    \begin{pmatrix} U_y\\ \dot\theta_-\end{pmatrix} =
+    \begin{pmatrix} -\omega_0 K_T\theta_-\\ \kappa\theta_-\end{pmatrix},\quad
+    \begin{pmatrix} C_D' & k_T\\ 2k_T & k_F\end{pmatrix}
+    \begin{pmatrix} U_z\\ \dot\phi_+\end{pmatrix} =
+    \begin{pmatrix} -\omega_0 K_T\phi_+\\ \kappa\phi_+\end{pmatrix},
 
-    \\begin{pmatrix} C_R' & -(k_T+k_F)\\\\ -2(k_T+k_F) & k_F\\end{pmatrix}
-    \\begin{pmatrix} \\Omega_y\\\\ \\dot\\phi_-\\end{pmatrix} =
-    \\begin{pmatrix} \\omega_0 K_T\\phi_- - \\omega_0 K_F\\theta_-\\\\
-    \\kappa\\phi_-\\end{pmatrix},\\quad
-    \\begin{pmatrix} C_R' & k_T+k_F\\\\ 2(k_T+k_F) & k_F\\end{pmatrix}
-    \\begin{pmatrix} \\Omega_z\\\\ \\dot\\theta_+\\end{pmatrix} =
-    \\begin{pmatrix} -\\omega_0 K_T\\theta_+ - \\omega_0 K_F\\phi_+\\\\
-    \\kappa\\theta_+\\end{pmatrix},
+    \begin{pmatrix} C_R' & -(k_T+k_F)\\ -2(k_T+k_F) & k_F\end{pmatrix}
+    \begin{pmatrix} \Omega_y\\ \dot\phi_-\end{pmatrix} =
+    \begin{pmatrix} \omega_0 K_T\phi_- - \omega_0 K_F\theta_-\\
+    \kappa\phi_-\end{pmatrix},\quad
+    \begin{pmatrix} C_R' & k_T+k_F\\ 2(k_T+k_F) & k_F\end{pmatrix}
+    \begin{pmatrix} \Omega_z\\ \dot\theta_+\end{pmatrix} =
+    \begin{pmatrix} -\omega_0 K_T\theta_+ - \omega_0 K_F\phi_+\\
+    \kappa\theta_+\end{pmatrix},
 
 with :math:`C_D' = C_D + 2k_C`, :math:`C_R' = C_R + 2k_C + 4k_T + 2k_F`.  Eliminating the
 rigid-body velocities gives the block-triangular eq:81d with the growth rates
-eq:81d2a-eq:81d2c.  Solving the translation block for :math:`\\dot\\theta_-`,
+eq:81d2a-eq:81d2c.  Solving the translation block for :math:`\dot\theta_-`,
 
-.. math:: A_T = \\frac{2\\omega_0 K_T k_T + \\kappa C_D'}{\\Delta_D},\\qquad
-          \\Delta_D = \\det\\begin{pmatrix} C_D' & k_T\\\\ 2k_T & k_F\\end{pmatrix}
+.. math:: A_T = \frac{2\omega_0 K_T k_T + \kappa C_D'}{\Delta_D},\qquad
+          \Delta_D = \det\begin{pmatrix} C_D' & k_T\\ 2k_T & k_F\end{pmatrix}
           = C_D' k_F - 2k_T^2,
 
-whereas eq:81d2a prints :math:`\\Delta_D = C_D' k_F - 2k_F^2`
+whereas eq:81d2a prints :math:`\Delta_D = C_D' k_F - 2k_F^2`
 (:func:`growth_rates_printed`, ``determinant="printed"``); see
 :mod:`nflag.paper.errata.two_flagella`.
 
@@ -108,9 +108,9 @@ def _check_two(cell: Cell) -> None:
 
 
 def _transformed(ls: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
-    """:math:`\\mathcal{A}' = T\\mathcal{A}T^{-1}`, :math:`\\mathsf{B}' = T\\mathsf{B}P^{-1}` with
-    :math:`T = \\mathrm{diag}(1_6, P)`: unknowns :math:`(U, \\Omega, \\dot q')`, rows combined
-    the same way (hook row of :math:`\\theta_+` = row :math:`\\theta_1` + row :math:`\\theta_2`)."""
+    r""":math:`\mathcal{A}' = T\mathcal{A}T^{-1}`, :math:`\mathsf{B}' = T\mathsf{B}P^{-1}` with
+    :math:`T = \mathrm{diag}(1_6, P)`: unknowns :math:`(U, \Omega, \dot q')`, rows combined
+    the same way (hook row of :math:`\theta_+` = row :math:`\theta_1` + row :math:`\theta_2`)."""
     T = np.eye(10)
     T[6:, 6:] = PM_TRANSFORM
     Tinv = np.eye(10)
@@ -351,13 +351,13 @@ def pm_jacobian(cell: Cell) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class BlockMode:
-    """One of the four rigid-body modes of the two-flagella cell.
+    r"""One of the four rigid-body modes of the two-flagella cell.
 
     ``name`` is the paper's eigenvalue (``"A_T"`` or ``"A_R"``), ``axis`` the body axis
     of its block (``"y"`` or ``"z"``), ``vector`` the angle pattern
-    :math:`(\\theta_1, \\theta_2, \\phi_1, \\phi_2)` (unit norm), ``U`` and ``Omega`` the
+    :math:`(\theta_1, \theta_2, \phi_1, \phi_2)` (unit norm), ``U`` and ``Omega`` the
     rigid-body motion it drives (eq:90c) and ``residual``
-    :math:`|Jv - \\lambda v|/\\max_{ij}|J_{ij}|` for the full first-principles Jacobian
+    :math:`|Jv - \lambda v|/\max_{ij}|J_{ij}|` for the full first-principles Jacobian
     (zero up to round-off if the block is exact).
     """
 

@@ -1,17 +1,17 @@
-"""The paper's variables for N = 2: :math:`\\theta_\\pm = \\theta_1 \\pm \\theta_2`,
-:math:`\\phi_\\pm = \\phi_1 \\pm \\phi_2` (Section 3, Appendix B) -- the one home of the
-:math:`\\pm` transform.
+r"""The paper's variables for N = 2: :math:`\theta_\pm = \theta_1 \pm \theta_2`,
+:math:`\phi_\pm = \phi_1 \pm \phi_2` (Section 3, Appendix B) -- the one home of the
+:math:`\pm` transform.
 
-The angles of the model are ordered as in eq:90c, :math:`q = (\\theta_1, \\theta_2,
-\\phi_1, \\phi_2)`.  Two orderings of the :math:`\\pm` variables are used:
+The angles of the model are ordered as in eq:90c, :math:`q = (\theta_1, \theta_2,
+\phi_1, \phi_2)`.  Two orderings of the :math:`\pm` variables are used:
 
 ``"eq81d"``
-    :math:`(\\theta_+, \\phi_+, \\phi_-, \\theta_-)`, the order of the matrix eq:81d
+    :math:`(\theta_+, \phi_+, \phi_-, \theta_-)`, the order of the matrix eq:81d
     (two upper-triangular 2x2 blocks);
 ``"pairs"``
-    :math:`(\\theta_+, \\phi_+, \\theta_-, \\phi_-)`, the order of the systems eq:T10a1-eq:T10b2
+    :math:`(\theta_+, \phi_+, \theta_-, \phi_-)`, the order of the systems eq:T10a1-eq:T10b2
     and of eq:T11b (the :math:`+` pair, then the :math:`-` pair, each as
-    :math:`(\\theta, \\phi)`).
+    :math:`(\theta, \phi)`).
 
 :data:`PLUS_MINUS` is the 2x2 combination itself (rows :math:`+, -` of the flagella
 1, 2), from which both 4x4 matrices are built and which the symbolic derivation uses.

@@ -33,7 +33,7 @@ DESCRIPTIONS: dict[str, str] = {
 
 
 def symbol_latex(name: str) -> str:
-    """The paper's symbol for parameter ``name``, in math mode (``"\\kappa"``).
+    r"""The paper's symbol for parameter ``name``, in math mode (``"\kappa"``).
 
     Raises
     ------

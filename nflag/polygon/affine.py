@@ -27,7 +27,7 @@ __all__ = ["AffineOnset", "affine_onset", "scale_onset"]
 
 @dataclass(frozen=True)
 class AffineOnset:
-    """The first loss of stability along the drive, entry by entry.
+    r"""The first loss of stability along the drive, entry by entry.
 
     Attributes
     ----------
@@ -38,7 +38,7 @@ class AffineOnset:
     oscillatory : ndarray of bool
         True where the onset is a complex pair crossing the imaginary axis.
     frequency : ndarray
-        :math:`|\\operatorname{Im}\\lambda|` at the onset (0 for a real onset or none).
+        :math:`|\operatorname{Im}\lambda|` at the onset (0 for a real onset or none).
     undriven : ndarray of bool
         True where the block is already unstable at :math:`w = 0`.
     """

@@ -216,8 +216,8 @@ def _paper_rates(N: Any, f: Mapping[str, np.ndarray], kappa: np.ndarray,
 
 def _exact_rates(N: Any, f: Mapping[str, np.ndarray], kappa: np.ndarray,
                  body: BodyDrag | None) -> dict[str, np.ndarray]:
-    """The zero crossings of the first-principles blocks: eigenvalues of
-    :math:`\\kappa\\,G'^{-1} M L^{-1}` (module docstring)."""
+    r"""The zero crossings of the first-principles blocks: eigenvalues of
+    :math:`\kappa\,G'^{-1} M L^{-1}` (module docstring)."""
     # Entry by entry (2x2 algebra on arrays, never stacked): the grid of Fig. 4 has 10^6
     # points, where stacking 4x4 blocks and batched LAPACK calls cost 15x the paper's
     # closed forms.

@@ -62,19 +62,19 @@ SEARCH = ("every omega0 > 0: each 2x2 block is affine in omega0, so the roots of
 
 @dataclass(frozen=True)
 class Onset:
-    """The first loss of stability for :math:`\\omega_0 > 0`.
+    r"""The first loss of stability for :math:`\omega_0 > 0`.
 
     Attributes
     ----------
     omega0 : float or None
-        The smallest :math:`\\omega_0 > 0` at which an eigenvalue enters
-        :math:`\\operatorname{Re}\\lambda > 0` (same units as :math:`\\kappa`'s rate:
+        The smallest :math:`\omega_0 > 0` at which an eigenvalue enters
+        :math:`\operatorname{Re}\lambda > 0` (same units as :math:`\kappa`'s rate:
         rad per time unit); ``None`` when the polygon is stable for every
-        :math:`\\omega_0 > 0` (:data:`SEARCH`).
+        :math:`\omega_0 > 0` (:data:`SEARCH`).
     kind : {"real", "oscillatory"} or None
         A real eigenvalue through zero, or a complex pair through the imaginary axis.
     frequency : float or None
-        :math:`|\\operatorname{Im}\\lambda|` at the onset (0 for a real onset), rad per
+        :math:`|\operatorname{Im}\lambda|` at the onset (0 for a real onset), rad per
         time unit.
     block : {"in-plane", "normal"} or None
         The block that goes unstable: rigid-body motion in the plane of the flagella

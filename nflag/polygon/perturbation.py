@@ -1,65 +1,65 @@
-"""First-order perturbation theory in the chirality :math:`\\delta = k_D/k_F` (Section 5).
+r"""First-order perturbation theory in the chirality :math:`\delta = k_D/k_F` (Section 5).
 
-Section 5 puts the diagonal entry :math:`k_D` of :math:`\\mathsf{K}_{TF}^{(0)}` (eq:90a1)
+Section 5 puts the diagonal entry :math:`k_D` of :math:`\mathsf{K}_{TF}^{(0)}` (eq:90a1)
 back and treats it as a small perturbation of Sections 3-4, with
-:math:`\\delta \\sim k_D/k_F` (the expansion after eq:5.9).  Here the perturbation
+:math:`\delta \sim k_D/k_F` (the expansion after eq:5.9).  Here the perturbation
 problem is posed exactly as the paper poses it: every other constant is held fixed
-and :math:`k_D = \\delta\\,k_F` is varied.  (Within RFT :math:`k_D = -K_T/2`, so this
+and :math:`k_D = \delta\,k_F` is varied.  (Within RFT :math:`k_D = -K_T/2`, so this
 sweep leaves the set of RFT filaments; see :mod:`nflag.paper.errata.frames_and_matrices`,
 ``kD-not-independent``.)
 
-The linearised balance of the regular polygon splits into three :math:`4\\times4`
-systems :math:`\\mathsf{A}_j(\\delta)\\,X = \\mathsf{G}_j`
+The linearised balance of the regular polygon splits into three :math:`4\times4`
+systems :math:`\mathsf{A}_j(\delta)\,X = \mathsf{G}_j`
 (:func:`nflag.polygon.symmetry.block_systems`, which equal Eq:ch02 reduced with eq:150a, eq:150b),
-and :math:`\\mathsf{A}_j` is *affine* in :math:`k_D` while :math:`\\mathsf{G}_j` does not depend on
+and :math:`\mathsf{A}_j` is *affine* in :math:`k_D` while :math:`\mathsf{G}_j` does not depend on
 it:
 
-.. math:: \\mathsf{A}_j = \\mathsf{A}_j^{(0)} + k_D\\,\\mathsf{A}_j^{(1)}, \\qquad
-          J_j = \\mathsf{S}\\,\\mathsf{A}_j^{-1}\\mathsf{G}_j ,
+.. math:: \mathsf{A}_j = \mathsf{A}_j^{(0)} + k_D\,\mathsf{A}_j^{(1)}, \qquad
+          J_j = \mathsf{S}\,\mathsf{A}_j^{-1}\mathsf{G}_j ,
 
-with :math:`\\mathsf{S}` selecting the angle rates.  Differentiating
-:math:`\\mathsf{A}^{-1}` gives the exact first derivative of the reduced matrix of eq:5.9,
+with :math:`\mathsf{S}` selecting the angle rates.  Differentiating
+:math:`\mathsf{A}^{-1}` gives the exact first derivative of the reduced matrix of eq:5.9,
 
-.. math:: \\frac{dJ}{d\\delta}\\Big|_0
-          = -k_F\\,\\mathsf{S}\\,\\mathsf{A}^{(0)-1}\\mathsf{A}^{(1)}X_0,
-          \\qquad X_0 = \\mathsf{A}^{(0)-1}\\mathsf{G},
+.. math:: \frac{dJ}{d\delta}\Big|_0
+          = -k_F\,\mathsf{S}\,\mathsf{A}^{(0)-1}\mathsf{A}^{(1)}X_0,
+          \qquad X_0 = \mathsf{A}^{(0)-1}\mathsf{G},
 
-and, for a simple eigenvalue :math:`\\lambda_i` of :math:`J_0` with right and left
+and, for a simple eigenvalue :math:`\lambda_i` of :math:`J_0` with right and left
 eigenvectors :math:`v_i, w_i`, the first-order shift and eigenvector change
 
-.. math:: \\lambda_i'(0) = \\frac{w_i^T J' v_i}{w_i^T v_i},\\qquad
-          v_i'(0) = \\sum_{k\\ne i}\\frac{w_k^T J' v_i}{(\\lambda_i-\\lambda_k)\\,w_k^T v_k}\\,v_k .
+.. math:: \lambda_i'(0) = \frac{w_i^T J' v_i}{w_i^T v_i},\qquad
+          v_i'(0) = \sum_{k\ne i}\frac{w_k^T J' v_i}{(\lambda_i-\lambda_k)\,w_k^T v_k}\,v_k .
 
-The second derivative, :math:`\\lambda_i'' = w_i^TJ''v_i + 2\\sum_{k\\ne
-i}(w_i^TJ'v_k)(w_k^TJ'v_i)/(\\lambda_i-\\lambda_k)` with :math:`J'' =
--2k_F\\mathsf{S}\\mathsf{A}^{(0)-1}\\mathsf{A}^{(1)}X'` (normalised
+The second derivative, :math:`\lambda_i'' = w_i^TJ''v_i + 2\sum_{k\ne
+i}(w_i^TJ'v_k)(w_k^TJ'v_i)/(\lambda_i-\lambda_k)` with :math:`J'' =
+-2k_F\mathsf{S}\mathsf{A}^{(0)-1}\mathsf{A}^{(1)}X'` (normalised
 :math:`w_i^Tv_i = 1`), tells where the first-order term stops dominating: at
-:math:`|\\delta| \\sim |2\\lambda'/\\lambda''|`.
+:math:`|\delta| \sim |2\lambda'/\lambda''|`.
 
-The motion a mode drives is :math:`X v` (its first two entries are :math:`U_j, \\Omega_j`),
+The motion a mode drives is :math:`X v` (its first two entries are :math:`U_j, \Omega_j`),
 so its first-order change is :math:`X' v_i + X_0 v_i'` with
-:math:`X' = -k_F\\mathsf{A}^{(0)-1}\\mathsf{A}^{(1)}X_0`.
+:math:`X' = -k_F\mathsf{A}^{(0)-1}\mathsf{A}^{(1)}X_0`.
 
 For the normal (:math:`z`) block the perturbation is purely *off-diagonal*:
-:math:`\\mathsf{A}^{(1)}` only couples the pair :math:`(U_z, \\tilde\\phi_3)` to the pair
-:math:`(\\Omega_z, \\tilde\\theta_3)`, and the only other link between the pairs is the
-axial-torque term :math:`\\omega_0K_F` of eq:90b1.  Hence (:func:`normal_block_first_order`)
+:math:`\mathsf{A}^{(1)}` only couples the pair :math:`(U_z, \tilde\phi_3)` to the pair
+:math:`(\Omega_z, \tilde\theta_3)`, and the only other link between the pairs is the
+axial-torque term :math:`\omega_0K_F` of eq:90b1.  Hence (:func:`normal_block_first_order`)
 
-.. math:: \\frac{dA_R}{d\\delta} = k_F\\,\\frac{A_{RT3}\\,g_\\theta}{A_R - A_{T3}},\\qquad
-          \\frac{dA_{T3}}{d\\delta} = k_F\\Big(g_\\phi - \\frac{A_{RT3}\\,g_\\theta}{A_R -
-          A_{T3}}\\Big),
+.. math:: \frac{dA_R}{d\delta} = k_F\,\frac{A_{RT3}\,g_\theta}{A_R - A_{T3}},\qquad
+          \frac{dA_{T3}}{d\delta} = k_F\Big(g_\phi - \frac{A_{RT3}\,g_\theta}{A_R -
+          A_{T3}}\Big),
 
-with :math:`g(\\Omega, \\dot\\theta) = N[(C_{D3} + Nk_T)\\Omega + k_T\\dot\\theta]/\\Delta_{T3}`,
-:math:`g_\\theta = g(\\Omega^\\theta, A_R)`, :math:`g_\\phi = g(\\Omega^\\phi, A_{RT3})`,
-:math:`\\Omega^\\theta = -(\\omega_0K_T + (k_T+k_F)A_R)/C_{R3}` the rotation rate of the
-:math:`A_R` mode per unit :math:`\\tilde\\theta_3` and
-:math:`\\Omega^\\phi = -\\omega_0K_Fk_F/\\Delta_R` the rotation a unit :math:`\\tilde\\phi_3`
-drives.  :math:`A_{RT3}` and :math:`\\Omega^\\phi` are proportional to :math:`K_F`: **for a
+with :math:`g(\Omega, \dot\theta) = N[(C_{D3} + Nk_T)\Omega + k_T\dot\theta]/\Delta_{T3}`,
+:math:`g_\theta = g(\Omega^\theta, A_R)`, :math:`g_\phi = g(\Omega^\phi, A_{RT3})`,
+:math:`\Omega^\theta = -(\omega_0K_T + (k_T+k_F)A_R)/C_{R3}` the rotation rate of the
+:math:`A_R` mode per unit :math:`\tilde\theta_3` and
+:math:`\Omega^\phi = -\omega_0K_Fk_F/\Delta_R` the rotation a unit :math:`\tilde\phi_3`
+drives.  :math:`A_{RT3}` and :math:`\Omega^\phi` are proportional to :math:`K_F`: **for a
 flagellum without axial rotational drag the normal-block eigenvalues move only at
-second order in** :math:`\\delta`, while the former pure rotation about :math:`z` acquires
+second order in** :math:`\delta`, while the former pure rotation about :math:`z` acquires
 a translation at first order.
 
-All lengths in cell radii, :math:`\\mu = 1`.
+All lengths in cell radii, :math:`\mu = 1`.
 """
 
 from __future__ import annotations
@@ -109,13 +109,13 @@ Flagellum = FlagellumConstants | Mapping[str, Any]
 
 
 def chirality_derivative(N: Any) -> dict[str, np.ndarray]:
-    """:math:`\\mathsf{A}_j^{(1)} = \\partial\\mathsf{A}_j/\\partial k_D` of the three blocks.
+    r""":math:`\mathsf{A}_j^{(1)} = \partial\mathsf{A}_j/\partial k_D` of the three blocks.
 
     Read off :func:`nflag.polygon.symmetry.block_systems` (Eq:ch02 with Eq:ch03a, Eq:ch03b
     reduced by eq:150a, eq:150b): :math:`k_D` enters :math:`C_{Cj}` (with weight
     :math:`S_s, S_c, N`), the force/torque rows of the angle columns and the hook rows
-    of the rigid-body columns.  Unknowns :math:`(U_j, \\Omega_j, \\dot{\\tilde\\theta}_j,
-    \\dot{\\tilde\\phi}_j)`.  Shapes ``(..., 4, 4)`` for array ``N``.
+    of the rigid-body columns.  Unknowns :math:`(U_j, \Omega_j, \dot{\tilde\theta}_j,
+    \dot{\tilde\phi}_j)`.  Shapes ``(..., 4, 4)`` for array ``N``.
     """
     Nf = flagella_count(N)
     Ss, Sc = polygon_sums(Nf)
@@ -252,15 +252,15 @@ def track(exact: np.ndarray, predicted: np.ndarray) -> np.ndarray:
 
 @dataclass(frozen=True)
 class FirstOrder:
-    """First-order data of one reduced block at :math:`\\delta = 0`.
+    r"""First-order data of one reduced block at :math:`\delta = 0`.
 
     ``names`` are the paper's branches (:data:`nflag.polygon.symmetry.BRANCHES`);
-    ``eigenvalues[i]``, ``slopes[i]`` and ``curvatures[i]`` are :math:`\\lambda_i(0)`,
-    :math:`d\\lambda_i/d\\delta` and :math:`d^2\\lambda_i/d\\delta^2`;
+    ``eigenvalues[i]``, ``slopes[i]`` and ``curvatures[i]`` are :math:`\lambda_i(0)`,
+    :math:`d\lambda_i/d\delta` and :math:`d^2\lambda_i/d\delta^2`;
     ``vectors[:, i]`` the right eigenvector in
-    :math:`(\\tilde\\theta_j, \\tilde\\phi_j)`, normalised to unit length;
-    ``motion[:, i]`` the driven :math:`(U_j, \\Omega_j, \\dot{\\tilde\\theta}_j,
-    \\dot{\\tilde\\phi}_j)` and ``motion_slopes[:, i]`` its :math:`\\delta`-derivative.
+    :math:`(\tilde\theta_j, \tilde\phi_j)`, normalised to unit length;
+    ``motion[:, i]`` the driven :math:`(U_j, \Omega_j, \dot{\tilde\theta}_j,
+    \dot{\tilde\phi}_j)` and ``motion_slopes[:, i]`` its :math:`\delta`-derivative.
     """
 
     axis: str
@@ -273,17 +273,17 @@ class FirstOrder:
     motion_slopes: np.ndarray
 
     def predicted(self, delta: Any) -> np.ndarray:
-        """:math:`\\lambda_i(0) + \\delta\\,\\lambda_i'(0)`, shape ``(..., 2)``."""
+        r""":math:`\lambda_i(0) + \delta\,\lambda_i'(0)`, shape ``(..., 2)``."""
         d = np.asarray(delta, dtype=float)[..., None]
         return self.eigenvalues + d * self.slopes
 
     def predicted2(self, delta: Any) -> np.ndarray:
-        """The second-order prediction, adding :math:`\\tfrac12\\delta^2\\lambda_i''(0)`."""
+        r"""The second-order prediction, adding :math:`\tfrac12\delta^2\lambda_i''(0)`."""
         d = np.asarray(delta, dtype=float)[..., None]
         return self.eigenvalues + d * self.slopes + 0.5 * d**2 * self.curvatures
 
     def translation_per_rotation(self, delta: Any) -> np.ndarray:
-        """First-order :math:`|U_j|/|\\Omega_j|` of each mode, shape ``(..., 2)``."""
+        r"""First-order :math:`|U_j|/|\Omega_j|` of each mode, shape ``(..., 2)``."""
         d = np.asarray(delta, dtype=float)[..., None]
         m = self.motion + d[..., None, :] * self.motion_slopes
         return np.abs(m[..., 0, :]) / np.abs(m[..., 1, :])

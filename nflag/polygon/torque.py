@@ -1,27 +1,27 @@
-"""Motors that prescribe a torque (Appendix B), in closed form and in O(N).
+r"""Motors that prescribe a torque (Appendix B), in closed form and in O(N).
 
-With a torque drive each flagellum's spin :math:`\\tilde\\omega_t^{(i)}` is an unknown
+With a torque drive each flagellum's spin :math:`\tilde\omega_t^{(i)}` is an unknown
 and the full three-component torque balance eq:T01 is imposed.  Two motor models
 (Appendix B): (i) ``"axis"``, :math:`M_{motor} = M_0 e^{(i)}` along the flagellum, and
 (ii) ``"normal"``, :math:`M_{motor} = M_0 n^{(i)}` along the body normal.  At the
-equilibrium the spin is :math:`\\omega_0 = -M_0/K_F = M_0/|K_F|` (eq:T09).
+equilibrium the spin is :math:`\omega_0 = -M_0/K_F = M_0/|K_F|` (eq:T09).
 
 **Linearisation, derived from the first-principles balance** (and checked against
 :func:`nflag.model.linear.jacobian` of the torque-driven :class:`nflag.model.cell.Cell` to
 round-off in the tests):
 
-* *Spin.*  The axial torque balance (:math:`\\mathsf{Q}_0` part of eq:T04) at first order
-  is :math:`K_F\\,\\delta\\tilde\\omega_t^{(i)} + K_T\\,e^{(i)}\\!\\cdot U +
-  K_F\\,e^{(i)}\\!\\cdot\\Omega = 0`: the body motion along the flagellum axis changes its spin (the
+* *Spin.*  The axial torque balance (:math:`\mathsf{Q}_0` part of eq:T04) at first order
+  is :math:`K_F\,\delta\tilde\omega_t^{(i)} + K_T\,e^{(i)}\!\cdot U +
+  K_F\,e^{(i)}\!\cdot\Omega = 0`: the body motion along the flagellum axis changes its spin (the
   first term of eq:T07 carries :math:`K_T`, not :math:`K_F` as printed).  The spin change adds the
   force
-  :math:`K_T\\,\\delta\\tilde\\omega_t e^{(i)}` and the torque :math:`K_F\\,\\delta\\tilde\\omega_t
-  e^{(i)}` to the body balance (the lever arm :math:`x^{(i)}\\parallel e^{(i)}` adds nothing) and no
-  bending torque.  Summed with :math:`\\sum_i e^{(i)}e^{(i)T} = \\mathrm{diag}(S_c, S_s, 0)`
+  :math:`K_T\,\delta\tilde\omega_t e^{(i)}` and the torque :math:`K_F\,\delta\tilde\omega_t
+  e^{(i)}` to the body balance (the lever arm :math:`x^{(i)}\parallel e^{(i)}` adds nothing) and no
+  bending torque.  Summed with :math:`\sum_i e^{(i)}e^{(i)T} = \mathrm{diag}(S_c, S_s, 0)`
   (eq:79a), the rigid-body entries of block :math:`j` become
 
-  .. math:: C_{Dj} \\to C_{Dj} - S_j\\frac{K_T^2}{K_F},\\quad
-            C_{Cj} \\to C_{Cj} - S_jK_T,\\quad C_{Rj} \\to C_{Rj} - S_jK_F,
+  .. math:: C_{Dj} \to C_{Dj} - S_j\frac{K_T^2}{K_F},\quad
+            C_{Cj} \to C_{Cj} - S_jK_T,\quad C_{Rj} \to C_{Rj} - S_jK_F,
 
   with :math:`S_x = S_c`, :math:`S_y = S_s`, :math:`S_z = 0`: a flagellum free to spin
   has the axial drag :math:`K_C - K_T^2/K_F` (the Schur complement), loses its
@@ -29,22 +29,22 @@ round-off in the tests):
   about its axis.  For ``N = 2`` only the undriven :math:`x` block changes (the
   terms of eq:T07 vanish, as Appendix B says).
 * *Motor, model (ii).*  In the flagellum frame the motor torque has the bending part
-  :math:`\\mathsf{P}_0\\tilde M_{motor} \\simeq M_0(\\theta_i e_y - \\phi_i e_x)` (Appendix B),
-  so by eq:T05 the hook rows read :math:`k_F\\dot\\theta_i + \\ldots = \\kappa\\theta_i +
-  M_0\\phi_i` and :math:`k_F\\dot\\phi_i + \\ldots = \\kappa\\phi_i - M_0\\theta_i`.  Model (i) has
+  :math:`\mathsf{P}_0\tilde M_{motor} \simeq M_0(\theta_i e_y - \phi_i e_x)` (Appendix B),
+  so by eq:T05 the hook rows read :math:`k_F\dot\theta_i + \ldots = \kappa\theta_i +
+  M_0\phi_i` and :math:`k_F\dot\phi_i + \ldots = \kappa\phi_i - M_0\theta_i`.  Model (i) has
   no bending part.
 * *Hook modes.*  The :math:`2N-6` combinations that exert no force or torque obey
-  :math:`k_F\\dot q = \\kappa q` (model (i): :math:`\\kappa/k_F`, Theorem 4.1) or
-  :math:`k_F(\\dot\\theta, \\dot\\phi) = (\\kappa\\theta + M_0\\phi, \\kappa\\phi - M_0\\theta)`
-  (model (ii): the complex pairs :math:`(\\kappa \\pm iM_0)/k_F`).
+  :math:`k_F\dot q = \kappa q` (model (i): :math:`\kappa/k_F`, Theorem 4.1) or
+  :math:`k_F(\dot\theta, \dot\phi) = (\kappa\theta + M_0\phi, \kappa\phi - M_0\theta)`
+  (model (ii): the complex pairs :math:`(\kappa \pm iM_0)/k_F`).
 
-The reduced matrices are affine in :math:`M_0` (:math:`\\omega_0` and the motor terms are
+The reduced matrices are affine in :math:`M_0` (:math:`\omega_0` and the motor terms are
 both proportional to it), :math:`J_j(M_0) = J_j^{(0)} + M_0 J_j^{(1)}`, so each block's
 stability boundary is found in closed form (:func:`onset_torques`): a real eigenvalue
-crosses zero at a root of the quadratic :math:`\\det J_j(M_0)`, a complex pair at the root
-of the linear :math:`\\operatorname{tr}J_j(M_0)` where :math:`\\det J_j > 0`.
+crosses zero at a root of the quadratic :math:`\det J_j(M_0)`, a complex pair at the root
+of the linear :math:`\operatorname{tr}J_j(M_0)` where :math:`\det J_j > 0`.
 
-Units: cell radius :math:`R = 1`, viscosity :math:`\\mu = 1`.
+Units: cell radius :math:`R = 1`, viscosity :math:`\mu = 1`.
 """
 
 from __future__ import annotations

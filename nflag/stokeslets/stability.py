@@ -171,7 +171,7 @@ class StokesletCell:
 
     @property
     def bases(self) -> np.ndarray:
-        """Base points :math:`(1+g)\\boldsymbol n^{(i)}`, shape (N, 3)."""
+        r"""Base points :math:`(1+g)\boldsymbol n^{(i)}`, shape (N, 3)."""
         return (1.0 + self.gap) * polygon_frames(self.N)[:, :, 2]
 
     @property
@@ -275,7 +275,7 @@ def _hook_torques(cell: StokesletCell, frames: np.ndarray) -> np.ndarray:
 
 
 def _residuals(cell: StokesletCell, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """:math:`\\mathsf P\\mathcal R\\boldsymbol s` and :math:`\\mathsf P\\boldsymbol m` at ``q``."""
+    r""":math:`\mathsf P\mathcal R\boldsymbol s` and :math:`\mathsf P\boldsymbol m` at ``q``."""
     frames = polygon_chart_frames(cell.N, q)
     P = _projection(cell, frames)
     hook = P @ _hook_torques(cell, frames)
@@ -310,11 +310,11 @@ class Linearisation:
     step: float
 
     def jacobian(self, kappa: float, omega0: float) -> np.ndarray:
-        """:math:`J(\\kappa, \\omega_0)`, shape (2N, 2N)."""
+        r""":math:`J(\kappa, \omega_0)`, shape (2N, 2N)."""
         return kappa * self.J_kappa + omega0 * self.J_omega
 
     def response(self, kappa: float, omega0: float) -> np.ndarray:
-        """The body's :math:`(\\boldsymbol U, \\boldsymbol\\Omega)` per hook angle, (6, 2N)."""
+        r"""The body's :math:`(\boldsymbol U, \boldsymbol\Omega)` per hook angle, (6, 2N)."""
         return kappa * self.response_kappa + omega0 * self.response_omega
 
 

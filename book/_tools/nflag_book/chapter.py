@@ -109,9 +109,9 @@ class Chapter:
         glue(self._claim(key), plain, display=False)
 
     def quantity(self, key: str, value: Any, digits: int = 3, unit: str = "") -> None:
-        """Glue ``value`` written by the book's one rule (:mod:`nflag.plot.numbers`):
-        ``digits`` significant digits, :math:`\\times10^n` outside
-        :math:`10^{-3} \\le |x| < 10^4`, SI unit symbols.  In the page:
+        r"""Glue ``value`` written by the book's one rule (:mod:`nflag.plot.numbers`):
+        ``digits`` significant digits, :math:`\times10^n` outside
+        :math:`10^{-3} \le |x| < 10^4`, SI unit symbols.  In the page:
         ``{glue:md}`key:myst```.  The glued value's plain-text form is the number itself,
         so snapshots and tests still read it.
 

@@ -68,7 +68,7 @@ _MATH_RE = re.compile(r"(\$[^$]*\$)")
 
 
 def bib_escape(text: str) -> str:
-    """MyST caption text as BibTeX/LaTeX: specials escaped, ``*x*`` as ``\\textit{x}``,
+    r"""MyST caption text as BibTeX/LaTeX: specials escaped, ``*x*`` as ``\textit{x}``,
     ``$...$`` math kept as it is."""
     parts = _MATH_RE.split(text)
     out = []
@@ -133,7 +133,7 @@ _SUPERSCRIPTS = str.maketrans("0123456789-+", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺
 
 
 def plain_math(tex: str) -> str:
-    """Inline TeX as plain text: ``\\omega_{0T}`` -> ``ω0T``, ``10^{-3}`` -> ``10⁻³``.
+    r"""Inline TeX as plain text: ``\omega_{0T}`` -> ``ω0T``, ``10^{-3}`` -> ``10⁻³``.
 
     Subscripts are run in (plain text has no lowering); digit exponents are raised with
     Unicode superscripts, other exponents kept after ``^``.  Meant for titles and

@@ -1,4 +1,4 @@
-"""Findings about Section 4: the 2x2 blocks for N = 3, N = 4 and general N.
+r"""Findings about Section 4: the 2x2 blocks for N = 3, N = 4 and general N.
 
 The evidence uses the ``ecoli-complete`` preset (time unit 1 s) with the chirality
 dropped, :math:`k_D = 0`, as Sections 3-4 do, driven at :data:`DRIVE_FREQUENCY`, above
@@ -6,10 +6,10 @@ every critical rate (so that every growth rate named below is positive).  The pa
 are read off the first-principles linear system (:func:`nflag.model.linear.linear_system`)
 written in the paper's own variables (:mod:`nflag.paper.polygon_blocks`).
 
-Sign of :math:`\\phi`.  eq:90a0, eq:90a, eq:90b1 and eq:75 fix it: :math:`\\phi_i > 0`
+Sign of :math:`\phi`.  eq:90a0, eq:90a, eq:90b1 and eq:75 fix it: :math:`\phi_i > 0`
 tilts flagellum :math:`i` towards :math:`+z`.  eq:151a-eq:151b are written with that
 sign; the printed coupling of eq:131a (and Section 4B), the pairs eq:152a-eq:152b and
-the coupling of eq:133 are what the same physics gives with :math:`\\phi` measured the
+the coupling of eq:133 are what the same physics gives with :math:`\phi` measured the
 other way; eq:130b, eq:132a and eq:132b agree with neither sign.
 """
 

@@ -1,15 +1,15 @@
-"""Deciding whether a printed form equals its derivation, and whether a claim holds.
+r"""Deciding whether a printed form equals its derivation, and whether a claim holds.
 
 An identity is decided symbolically first: the difference of the two forms, component
 by component, is brought to a canonical form (:func:`nflag.paper.ledger.symbolic.is_zero`:
 absolute values of quantities of known sign evaluated, ``together``, numerator
-expanded, :math:`\\cos^2 + \\sin^2 = 1` reduced).  For rational functions of independent
+expanded, :math:`\cos^2 + \sin^2 = 1` reduced).  For rational functions of independent
 symbols that canonical form is zero iff the identity holds, so a nonzero one proves a
 difference.  When SymPy cannot settle a component (an unevaluated sign, a limit, a
 transcendental function), a high-precision numerical check decides: the difference is
 evaluated with mpmath at random *admissible* parameters -- the signs of eq:90a1, a
 negative-definite flagellum resistance (:math:`k_T^2 + k_D^2 < k_Ck_F`,
-:math:`K_T^2 < K_CK_F`), :math:`\\kappa > 0` -- and the outcome records which method decided.
+:math:`K_T^2 < K_CK_F`), :math:`\kappa > 0` -- and the outcome records which method decided.
 
 A :class:`Claim` is a statement proved by obligations: expressions that must vanish
 identically, be positive for every admissible parameter, or be finite.
@@ -126,10 +126,10 @@ def prepare(expr: sp.Expr, context: Mapping[sp.Symbol, sp.Expr] | None = None,
 
 
 class Sampler:
-    """Random admissible parameter values (deterministic for a seed), as mpmath numbers.
+    r"""Random admissible parameter values (deterministic for a seed), as mpmath numbers.
 
     ``N_values`` are the numbers of flagella drawn for a symbolic N; ``domain`` fixes the
-    sign of :math:`\\omega_0` or :math:`M_0` (``{"M_0": -1}``: pullers).
+    sign of :math:`\omega_0` or :math:`M_0` (``{"M_0": -1}``: pullers).
     """
 
     def __init__(self, seed: int = 20190403, N_values: Sequence[int] = (3, 4, 7),
@@ -205,16 +205,16 @@ def _numeric_zero(diffs: Sequence[sp.Expr], scales: Sequence[sp.Expr], sampler: 
 def compare(printed: Any, derived: Any, *, context: Mapping | None = None,
             constraints: Mapping | None = None, sampler: Sampler | None = None,
             points: int = 3, quick_reject: bool = False) -> Outcome:
-    """Whether the printed form equals the derived one (and the derived one is closed).
+    r"""Whether the printed form equals the derived one (and the derived one is closed).
 
     Parameters
     ----------
     printed, derived : expression, Matrix, Block or ODE
         Forms of the same shape; a derived block or ODE must also have an empty leak.
     context : mapping, optional
-        Values of the printed named quantities (:math:`C_{D1}`, :math:`\\Delta_T`, ...).
+        Values of the printed named quantities (:math:`C_{D1}`, :math:`\Delta_T`, ...).
     constraints : mapping, optional
-        Substitutions for both forms, e.g. :math:`\\omega_0 = -M_0/K_F` (eq:T09).
+        Substitutions for both forms, e.g. :math:`\omega_0 = -M_0/K_F` (eq:T09).
     sampler : Sampler, optional
         Source of admissible parameters for the numerical check.
     points : int

@@ -1,4 +1,4 @@
-"""The ledger's entries: each printed equation paired with its derivation.
+r"""The ledger's entries: each printed equation paired with its derivation.
 
 One :class:`Entry` per printed equation (or per named quantity of an equation that
 defines several), in the paper's order.  An entry holds
@@ -7,7 +7,7 @@ defines several), in the paper's order.  An entry holds
   part of it that is checked;
 * the printed form, from :mod:`nflag.paper.ledger.printed`, and the context that gives its
   named quantities their values (the verified :math:`C_{Dj}` of eq:76a, the
-  determinant of the derived block for a :math:`\\Delta`, ...), so that each entry
+  determinant of the derived block for a :math:`\Delta`, ...), so that each entry
   checks its own claim and a typo is charged to the one entry that contains it;
 * the derivation, from :mod:`nflag.paper.ledger.symbolic`, within the section's model (e.g.
   :math:`k_D = 0` in Sections 3-4) and, when the paper needs one, under a named
@@ -153,7 +153,7 @@ def _phi(k: object, *, tilde: bool = True) -> sp.Symbol:
 @cache
 def two(drive: str = "rotation", *, chirality: bool = False, couplings: bool = True
         ) -> S.SymbolicSystem:
-    """N = 2 in the variables :math:`\\theta_\\pm = \\theta_1 \\pm \\theta_2` (Section 3)."""
+    r"""N = 2 in the variables :math:`\theta_\pm = \theta_1 \pm \theta_2` (Section 3)."""
     groups = ("theta", "phi") if drive == "rotation" else ("theta", "phi", "omega")
     return S.polygon_system(2, drive, chirality=chirality, couplings=couplings).transformed(
         _PM, ("+", "-"), tilde=False, groups=groups)
@@ -168,8 +168,8 @@ def three(*, couplings: bool = True) -> S.SymbolicSystem:
 @cache
 def four(*, chirality: bool = False, couplings: bool = True, printed: bool = False
          ) -> S.SymbolicSystem:
-    """N = 4 in the variables of Section 4B (``printed=True``: with its printed
-    :math:`\\tilde\\theta_3`)."""
+    r"""N = 4 in the variables of Section 4B (``printed=True``: with its printed
+    :math:`\tilde\theta_3`)."""
     return S.polygon_system(4, chirality=chirality, couplings=couplings).transformed(
         P.sec4b_variables(printed=printed), (1, 2, 3, 4))
 
@@ -201,7 +201,7 @@ def _without(block: S.Block, angle: sp.Symbol) -> S.Block:
 
 @cache
 def two_ode(drive: str = "rotation", *, chirality: bool = False) -> S.ODE:
-    """The ODEs of eq:81d over :math:`(\\theta_+, \\phi_+, \\phi_-, \\theta_-)`, from the
+    r"""The ODEs of eq:81d over :math:`(\theta_+, \phi_+, \phi_-, \theta_-)`, from the
     y and z axis blocks (4x4 each: exact for either chirality)."""
     sysm = two(drive, chirality=chirality)
     tp, tm, pp, pm = _pm("theta", "+"), _pm("theta", "-"), _pm("phi", "+"), _pm("phi", "-")
@@ -269,7 +269,7 @@ def det(block: S.Block) -> sp.Expr:
 
 
 def critical_rate(rate: sp.Expr) -> sp.Expr:
-    """The :math:`\\omega_0` at which a growth rate (affine in :math:`\\omega_0` over a
+    r"""The :math:`\omega_0` at which a growth rate (affine in :math:`\omega_0` over a
     constant) vanishes."""
     num = sp.Poly(sp.expand(sp.numer(sp.together(rate))), omega0)
     if num.degree() != 1:
@@ -701,7 +701,7 @@ def _four_flagella() -> list[Entry]:
 
 @cache
 def torque_ode(approx: bool) -> S.ODE:
-    """Appendix B model (ii), N = 2: the ODEs in :math:`(\\theta_+, \\phi_+)`, from the two
+    r"""Appendix B model (ii), N = 2: the ODEs in :math:`(\theta_+, \phi_+)`, from the two
     2x2 blocks (``approx``: k_D = 0) or the 4x4 z-axis block (chirality kept)."""
     tp, pp = _pm("theta", "+"), _pm("phi", "+")
     if approx:

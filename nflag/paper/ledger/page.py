@@ -248,7 +248,7 @@ def _aligned(lines: Sequence[str]) -> str:
 
 
 def _matrix_entries(body: str) -> list[str]:
-    """The nonzero entries of a ``matrix`` environment's body, as ``(i,j):\\ x``."""
+    r"""The nonzero entries of a ``matrix`` environment's body, as ``(i,j):\ x``."""
     out = []
     for i, row in enumerate(_split_top(body, "\\\\"), 1):
         for j, cell in enumerate(_split_top(row, "&"), 1):

@@ -1,7 +1,7 @@
-"""The paper's printed equations, typed once from its LaTeX source as SymPy.
+r"""The paper's printed equations, typed once from its LaTeX source as SymPy.
 
 Nothing here is derived: each function returns what the paper prints, symbol for
-symbol, in the paper's own named quantities (:math:`C_{D1}`, :math:`\\Delta_T`,
+symbol, in the paper's own named quantities (:math:`C_{D1}`, :math:`\Delta_T`,
 :math:`A_{RT}`, ...).  Where the print needs a reading to be typed at all (an
 unbalanced bracket, a name used but never defined), the reading is the one stated in
 the ledger entry that uses the form; where it can be typed literally, it is, typos
@@ -11,7 +11,7 @@ Absolute values are typed unevaluated (:func:`ab`) so that the forms render as p
 with the sign conventions of eq:90a1 (every constant negative) they evaluate to signed
 expressions when compared.
 
-Conventions: ``cos(Theta)``, ``sin(Theta)`` are :math:`\\cos\\Theta_i, \\sin\\Theta_i` of a
+Conventions: ``cos(Theta)``, ``sin(Theta)`` are :math:`\cos\Theta_i, \sin\Theta_i` of a
 generic flagellum; the angles and rates are the symbols of
 :func:`nflag.paper.ledger.symbolic.angle_symbol` and
 :func:`~nflag.paper.ledger.symbolic.rate_symbol`,
@@ -110,7 +110,7 @@ kf = k_T + k_F  # the paper writes (k_T + k_F) throughout
 
 
 def eq90a0_composition_first_line() -> sp.Matrix:
-    """eq:90a0, first line: :math:`R(\\phi_i; e_y)\\cdot R(\\Theta_i+\\theta_i; e_x)\\cdot B`
+    r"""eq:90a0, first line: :math:`R(\phi_i; e_y)\cdot R(\Theta_i+\theta_i; e_x)\cdot B`
     (lab axes), as a function of the angles."""
     th, ph = sp.symbols("theta phi", real=True)
     a = Theta + th
@@ -121,8 +121,8 @@ def eq90a0_composition_first_line() -> sp.Matrix:
 
 
 def eq90a0_expansion() -> sp.Matrix:
-    """eq:90a0, second line: the first-order expansion of :math:`R_i` in
-    :math:`\\theta_i, \\phi_i`."""
+    r"""eq:90a0, second line: the first-order expansion of :math:`R_i` in
+    :math:`\theta_i, \phi_i`."""
     th, ph = sp.symbols("theta phi", real=True)
     R0 = sp.Matrix([[0, _sin, _cos], [0, -_cos, _sin], [1, 0, 0]])
     Rt = sp.Matrix([[0, _cos, -_sin], [0, _sin, _cos], [0, 0, 0]])
@@ -131,8 +131,8 @@ def eq90a0_expansion() -> sp.Matrix:
 
 
 def eq90a_summand() -> sp.Matrix:
-    """eq:90a: flagellum i's share of :math:`F_{prop}`,
-    :math:`\\omega_0 K_T(-\\theta_i\\sin\\Theta_i, \\theta_i\\cos\\Theta_i, \\phi_i)`."""
+    r"""eq:90a: flagellum i's share of :math:`F_{prop}`,
+    :math:`\omega_0 K_T(-\theta_i\sin\Theta_i, \theta_i\cos\Theta_i, \phi_i)`."""
     th, ph = sp.symbols("theta phi", real=True)
     return omega0 * K_T * sp.Matrix([-th * _sin, th * _cos, ph])
 
@@ -145,7 +145,7 @@ def eq90b1_summand() -> sp.Matrix:
 
 
 def eq90c2_summand() -> sp.Matrix:
-    """eq:90c2: :math:`b = (-F_{prop}, -M_{prop}, \\kappa\\theta_i, \\kappa\\phi_i)`, flagellum
+    r"""eq:90c2: :math:`b = (-F_{prop}, -M_{prop}, \kappa\theta_i, \kappa\phi_i)`, flagellum
     i's share."""
     th, ph = sp.symbols("theta phi", real=True)
     return sp.Matrix([*(-eq90a_summand()), *(-eq90b1_summand()), kappa * th, kappa * ph])
@@ -156,8 +156,8 @@ def eq90c2_summand() -> sp.Matrix:
 
 
 def eq76_summands() -> dict[str, sp.Expr]:
-    """eq:76a-eq:76d: :math:`C_{Dj} = C_D + \\sum_i(\\cdot)`,
-    :math:`C_{Rj} = C_R + \\sum_i(\\cdot)`;
+    r"""eq:76a-eq:76d: :math:`C_{Dj} = C_D + \sum_i(\cdot)`,
+    :math:`C_{Rj} = C_R + \sum_i(\cdot)`;
     the summands (per flagellum) of the six coefficients."""
     kk = k_C + 2 * k_T + k_F
     return {
@@ -171,11 +171,11 @@ def eq76_summands() -> dict[str, sp.Expr]:
 
 
 def eq75_vector_entries(*, literal: bool = False, last: bool = False) -> dict[str, sp.Expr]:
-    """The entries :math:`i` of the six N-vectors listed after eq:76d.
+    r"""The entries :math:`i` of the six N-vectors listed after eq:76d.
 
-    The first is printed :math:`C_{TF1} = -k_T(\\sin\\Theta_1, \\cdots, -\\sin\\Theta_N)^T`.
-    Read as :math:`-k_T\\sin\\Theta_i` for every i (``literal=False``); ``literal=True``
-    with ``last=True`` gives the last entry as printed, :math:`+k_T\\sin\\Theta_N`.
+    The first is printed :math:`C_{TF1} = -k_T(\sin\Theta_1, \cdots, -\sin\Theta_N)^T`.
+    Read as :math:`-k_T\sin\Theta_i` for every i (``literal=False``); ``literal=True``
+    with ``last=True`` gives the last entry as printed, :math:`+k_T\sin\Theta_N`.
     """
     ctf1 = -k_T * _sin
     if literal and last:
@@ -211,8 +211,8 @@ def _at(expr: sp.Expr, cT: sp.Expr, sT: sp.Expr) -> sp.Expr:
 
 @cache
 def polygon_coefficients(n: int) -> dict[sp.Symbol, sp.Expr]:
-    """:math:`C_{Dj}, C_{Rj}, C_{Cj}` of the n-gon from the printed sums eq:76a-eq:76d and
-    Eq:ch03a, evaluated with the exact :math:`\\Theta_i` (a context for the printed forms)."""
+    r""":math:`C_{Dj}, C_{Rj}, C_{Cj}` of the n-gon from the printed sums eq:76a-eq:76d and
+    Eq:ch03a, evaluated with the exact :math:`\Theta_i` (a context for the printed forms)."""
     trig = polygon_trig(n)
     out = {}
     for name, summand in {**eq76_summands(), **eq_ch03a_summands()}.items():
@@ -308,7 +308,7 @@ def _pm(group: str, sign: str) -> sp.Symbol:
 
 
 def pm_symbols(ordering: str = "eq81d") -> tuple[sp.Symbol, ...]:
-    """:math:`\\theta_\\pm, \\phi_\\pm` as symbols, in an ordering of
+    r""":math:`\theta_\pm, \phi_\pm` as symbols, in an ordering of
     :data:`nflag.paper.variables.ORDERINGS`."""
     return tuple(angle_symbol(group, sign) for group, sign in ORDERINGS[ordering])
 
@@ -348,7 +348,7 @@ def eq81d04() -> Block:
 
 
 def eq81d() -> ODE:
-    """eq:81d over :math:`(\\theta_+, \\phi_+, \\phi_-, \\theta_-)`."""
+    r"""eq:81d over :math:`(\theta_+, \phi_+, \phi_-, \theta_-)`."""
     A_R, A_RT, A_T = named("A_R"), named("A_RT"), named("A_T")
     J = sp.Matrix([[A_R, A_RT, 0, 0], [0, A_T, 0, 0], [0, 0, A_R, -A_RT], [0, 0, 0, A_T]])
     return ODE(J, pm_symbols("eq81d"))
@@ -359,19 +359,19 @@ def eq81d2a() -> sp.Expr:
 
 
 def eq81d2b() -> sp.Expr:
-    """Printed :math:`\\Delta_R^{-1}(2\\omega_0|K_T(k_T+k_F)-\\kappa|C_R'|)`; the first bar
+    r"""Printed :math:`\Delta_R^{-1}(2\omega_0|K_T(k_T+k_F)-\kappa|C_R'|)`; the first bar
     is read as closing after :math:`(k_T+k_F)`."""
     return named("Delta_R") ** -1 * (2 * omega0 * ab(K_T * kf) - kappa * ab(Cp_R))
 
 
 def eq81d2c() -> sp.Expr:
-    """Printed :math:`\\Delta_R^{-1}(2\\omega_0|K_F(k_T+k_F)|`; the bracket is read as closed."""
+    r"""Printed :math:`\Delta_R^{-1}(2\omega_0|K_F(k_T+k_F)|`; the bracket is read as closed."""
     return named("Delta_R") ** -1 * (2 * omega0 * ab(K_F * kf))
 
 
 def eq81d2_determinants(*, corrected: bool = False) -> sp.Matrix:
-    """:math:`\\Delta_D = C_D'k_F - 2k_F^2`, :math:`\\Delta_R = C_R'k_F - 2(k_T+k_F)^2` (after
-    eq:81d2c); ``corrected=True``: :math:`\\Delta_D = C_D'k_F - 2k_T^2`, the determinant of
+    r""":math:`\Delta_D = C_D'k_F - 2k_F^2`, :math:`\Delta_R = C_R'k_F - 2(k_T+k_F)^2` (after
+    eq:81d2c); ``corrected=True``: :math:`\Delta_D = C_D'k_F - 2k_T^2`, the determinant of
     the block eq:81d01."""
     return sp.Matrix([Cp_D * k_F - 2 * (k_T if corrected else k_F) ** 2, Cp_R * k_F - 2 * kf**2])
 
@@ -385,8 +385,8 @@ def eq81e2() -> sp.Expr:
 
 
 def eq82a() -> sp.Expr:
-    """eq:82a per unit length and velocity:
-    :math:`C_n[1 - (1-\\gamma)\\sin^2\\Psi\\sin^2\\beta]`."""
+    r"""eq:82a per unit length and velocity:
+    :math:`C_n[1 - (1-\gamma)\sin^2\Psi\sin^2\beta]`."""
     return C_n * (1 - (1 - gamma) * sp.sin(Psi) ** 2 * sp.sin(beta) ** 2)
 
 
@@ -479,7 +479,7 @@ def eq132b() -> Block:
 
 
 def normal_ode() -> ODE:
-    """eq:133 over :math:`(\\tilde\\phi_3, \\tilde\\theta_3)`:
+    r"""eq:133 over :math:`(\tilde\phi_3, \tilde\theta_3)`:
     :math:`[[A_{T3}, 0], [-A_{RT3}, A_R]]`."""
     J = sp.Matrix([[named("A_T3"), 0], [-named("A_RT3"), named("A_R")]])
     return ODE(J, (_t("phi", 3), _t("theta", 3)))
@@ -501,13 +501,13 @@ def normal_rates(n: sp.Expr) -> dict[str, sp.Expr]:
 
 
 def sec4b_theta3_weights() -> sp.Matrix:
-    """Section 4B: :math:`\\tilde\\theta_3 = \\theta_1 + \\theta_2 + \\theta_3` (weights on
-    :math:`\\theta_1..\\theta_4`)."""
+    r"""Section 4B: :math:`\tilde\theta_3 = \theta_1 + \theta_2 + \theta_3` (weights on
+    :math:`\theta_1..\theta_4`)."""
     return sp.Matrix([[1, 1, 1, 0]])
 
 
 def sec4b_variables(*, printed: bool = True) -> sp.Matrix:
-    """Section 4B's :math:`\\tilde\\theta_1..\\tilde\\theta_4` as rows of :math:`T^{-1}`."""
+    r"""Section 4B's :math:`\tilde\theta_1..\tilde\theta_4` as rows of :math:`T^{-1}`."""
     third = list(sec4b_theta3_weights()) if printed else [1, 1, 1, 1]
     return sp.Matrix([[0, 1, 0, -1], [1, 0, -1, 0], third, [1, -1, 1, -1]])
 
@@ -553,8 +553,8 @@ def eq152d() -> sp.Expr:
 
 
 def eq152_determinants() -> sp.Matrix:
-    """After eq:152d: ":math:`\\Delta_T = C_{D1}k_F - Nk_T^2` and
-    :math:`\\Delta_{R3} = C_{R1}k_F - N(k_T+k_F)^2`", the determinants of eq:152a-eq:152b."""
+    r"""After eq:152d: ":math:`\Delta_T = C_{D1}k_F - Nk_T^2` and
+    :math:`\Delta_{R3} = C_{R1}k_F - N(k_T+k_F)^2`", the determinants of eq:152a-eq:152b."""
     return sp.Matrix([named("C_D1") * k_F - N * k_T**2, named("C_R1") * k_F - N * kf**2])
 
 
@@ -573,9 +573,9 @@ def eq153() -> dict[str, sp.Expr]:
 
 
 def sec5_x_block() -> Block:
-    """The 4x4 system printed after Eq:ch03b, with its scalar entries read as the
-    coefficients of the vectors of eq:75 / Eq:ch03b: :math:`C_{TF1} \\to -k_T`,
-    :math:`D_{TF1} \\to k_D`, :math:`D_{TR1} \\to k_D`, :math:`C_{TR1} \\to k_T + k_F`."""
+    r"""The 4x4 system printed after Eq:ch03b, with its scalar entries read as the
+    coefficients of the vectors of eq:75 / Eq:ch03b: :math:`C_{TF1} \to -k_T`,
+    :math:`D_{TF1} \to k_D`, :math:`D_{TR1} \to k_D`, :math:`C_{TR1} \to k_T + k_F`."""
     C_D1, C_R1, C_C1 = named("C_D1"), named("C_R1"), named("C_C1")
     CTF1, DTF1, DTR1, CTR1 = -k_T, k_D, k_D, kf
     t1, p1 = _t("theta", 1), _t("phi", 1)
@@ -616,7 +616,7 @@ def eq73b() -> sp.Matrix:
 
 
 def eq73c(*, corrected: bool = False) -> sp.Matrix:
-    """As printed, or with :math:`\\cos\\Theta_i` in the two entries where the derivation has it."""
+    r"""As printed, or with :math:`\cos\Theta_i` in the two entries where the derivation has it."""
     f = _cos if corrected else _sin
     return sp.Matrix([
         [k_T * _sin**2, -k_T * _sin * _cos, k_D * _sin],
@@ -632,8 +632,8 @@ def eq73d() -> sp.Matrix:
 
 
 def appendix_a_sums() -> sp.Matrix:
-    """:math:`\\sum_i\\sin\\Theta_i = \\sum_i\\cos\\Theta_i =
-    \\sum_i\\sin\\Theta_i\\cos\\Theta_i = 0`."""
+    r""":math:`\sum_i\sin\Theta_i = \sum_i\cos\Theta_i =
+    \sum_i\sin\Theta_i\cos\Theta_i = 0`."""
     return sp.zeros(3, 1)
 
 
@@ -645,14 +645,14 @@ Omega_vec = sp.Matrix(OMEGA_SYMBOLS)
 
 
 def eqT07() -> sp.Matrix:
-    """:math:`Q_0\\cdot K_{FT}^{(0)}\\cdot R_i^{-1}\\cdot U \\simeq K_F(\\cos\\Theta_iU_x +
-    \\sin\\Theta_iU_y)e_z`."""
+    r""":math:`Q_0\cdot K_{FT}^{(0)}\cdot R_i^{-1}\cdot U \simeq K_F(\cos\Theta_iU_x +
+    \sin\Theta_iU_y)e_z`."""
     return sp.Matrix([0, 0, K_F * (_cos * U_SYMBOLS[0] + _sin * U_SYMBOLS[1])])
 
 
 def eqT07_rotation_term() -> sp.Matrix:
-    """The second term after eq:T07:
-    :math:`K_F(\\Omega_x\\cos\\Theta_i + \\Omega_y\\sin\\Theta_i)e_z`."""
+    r"""The second term after eq:T07:
+    :math:`K_F(\Omega_x\cos\Theta_i + \Omega_y\sin\Theta_i)e_z`."""
     return sp.Matrix([0, 0, K_F * (OMEGA_SYMBOLS[0] * _cos + OMEGA_SYMBOLS[1] * _sin)])
 
 
@@ -661,18 +661,18 @@ def eqT09() -> sp.Expr:
 
 
 def motor_bending_normal() -> sp.Matrix:
-    """Model (ii): :math:`P_0\\cdot\\tilde M_{motor} \\simeq M_0(\\theta_i e_y - \\phi_i e_x)`."""
+    r"""Model (ii): :math:`P_0\cdot\tilde M_{motor} \simeq M_0(\theta_i e_y - \phi_i e_x)`."""
     th, ph = sp.symbols("theta phi", real=True)
     return sp.Matrix([-M0 * ph, M0 * th, 0])
 
 
 def motor_bending_axis() -> sp.Matrix:
-    """Model (i): the correction :math:`P_0\\cdot\\tilde M_{motor}` vanishes."""
+    r"""Model (i): the correction :math:`P_0\cdot\tilde M_{motor}` vanishes."""
     return sp.zeros(3, 1)
 
 
 def eqT10a1(*, sign: int = 1) -> Block:
-    """As printed with ``sign=1`` (:math:`+M_0\\theta_+`)."""
+    r"""As printed with ``sign=1`` (:math:`+M_0\theta_+`)."""
     pp, tp = _pm("phi", "+"), _pm("theta", "+")
     return _block([[Cp_D, k_T], [2 * k_T, k_F]],
                   [-omega0 * K_T * pp, kappa * pp + sign * M0 * tp],
@@ -680,8 +680,8 @@ def eqT10a1(*, sign: int = 1) -> Block:
 
 
 def eqT10a2(*, printed: bool = True) -> Block:
-    """As printed, or (``printed=False``) with the propulsion of eq:81d04 and
-    :math:`+M_0\\phi_+`."""
+    r"""As printed, or (``printed=False``) with the propulsion of eq:81d04 and
+    :math:`+M_0\phi_+`."""
     tp, pp = _pm("theta", "+"), _pm("phi", "+")
     if printed:
         rhs = [-omega0 * K_T * pp - omega0 * K_F * tp, kappa * tp - M0 * pp]
@@ -885,13 +885,13 @@ def numeric(form: str, **options: Any) -> Numeric:
 
 
 def latex(form: str, *, part: Any = None, lhs: str | None = None, **options: Any) -> str:
-    """The LaTeX of a printed form: :func:`sympy.latex` of it.
+    r"""The LaTeX of a printed form: :func:`sympy.latex` of it.
 
     ``form`` and ``options`` as for :func:`numeric`; ``part`` selects a key of a dict
     form, an entry of a matrix form (an index), or a field of a Block or ODE
     (``"matrix"``, ``"rhs"``, ``"unknowns"``, ...); ``lhs`` (LaTeX) is prefixed as
-    ``lhs = ...``.  A whole dict form gives ``name = value`` lines joined by ``\\\\``, a
-    Block its matrix equation :math:`M x = b`, an ODE :math:`\\dot q = Jq`.
+    ``lhs = ...``.  A whole dict form gives ``name = value`` lines joined by ``\\``, a
+    Block its matrix equation :math:`M x = b`, an ODE :math:`\dot q = Jq`.
     """
     obj = DERIVED[form](**options) if form in DERIVED else globals()[form](**options)
     if part is not None:

@@ -1,39 +1,39 @@
-"""The first-principles linearisation of Section 2, written symbolically (SymPy).
+r"""The first-principles linearisation of Section 2, written symbolically (SymPy).
 
 Everything the ledger calls *derived* comes from here, and nothing here is typed from
 the paper's results: the inputs are the model of Section 2 only.
 
 * The flagellum-frame tensors of eq:90a1, :math:`K_C^{(0)}`, :math:`K_{TF}^{(0)}`,
   :math:`K_{FF}^{(0)}`.
-* The frame of flagellum :math:`i`, :math:`R_i = R(\\Theta_i+\\theta_i; e_z)\\cdot B\\cdot
-  R(\\phi_i; e_y)` (the composition whose expansion eq:90a0 prints; see
+* The frame of flagellum :math:`i`, :math:`R_i = R(\Theta_i+\theta_i; e_z)\cdot B\cdot
+  R(\phi_i; e_y)` (the composition whose expansion eq:90a0 prints; see
   :mod:`nflag.model.frames`), and the lab tensors :math:`K^{(i)} = R_i K^{(0)} R_i^T` (eq:50a).
-* The balance of eq:m04, eq:10, eq:20 with :math:`A_i = A'_i + \\tilde A_i`,
-  :math:`A'_i = -[x^{(i)}]_\\times` and the attachment point :math:`x^{(i)} = e^{(i)}`
+* The balance of eq:m04, eq:10, eq:20 with :math:`A_i = A'_i + \tilde A_i`,
+  :math:`A'_i = -[x^{(i)}]_\times` and the attachment point :math:`x^{(i)} = e^{(i)}`
   at rest on the unit sphere: flagellum force
-  :math:`F_i = K_C U + (K_C A' + K_{TF})\\Omega + K_{TF}\\omega`, torque about the
+  :math:`F_i = K_C U + (K_C A' + K_{TF})\Omega + K_{TF}\omega`, torque about the
   centre :math:`M_i = (A'^T K_C + K_{FT})U + (A'^T K_C A' + A'^T K_{TF} + K_{FT}A' +
-  K_{FF})\\Omega + (A'^T K_{TF} + K_{FF})\\omega` and torque about the base
-  :math:`\\tilde M_i = K_{FT}U + (K_{FT}A' + K_{FF})\\Omega + K_{FF}\\omega`, with
-  :math:`C_D U + \\sum F_i = 0` (eq:06), :math:`C_R\\Omega + \\sum M_i = 0` (eq:11) and
-  the hook balance :math:`P_i\\cdot\\tilde M_i + M_{elast} = 0` (eq:21a) or, for a
-  torque drive, :math:`\\tilde M_i + M_{elast} + M_{motor} = 0` (eq:21b, eq:T01).
-* The hook torque :math:`M_{elast} = -\\kappa\\, e_{rest}\\times e` (the first-order form
-  of Section 2A's :math:`-\\kappa\\vartheta e_\\perp`).
+  K_{FF})\Omega + (A'^T K_{TF} + K_{FF})\omega` and torque about the base
+  :math:`\tilde M_i = K_{FT}U + (K_{FT}A' + K_{FF})\Omega + K_{FF}\omega`, with
+  :math:`C_D U + \sum F_i = 0` (eq:06), :math:`C_R\Omega + \sum M_i = 0` (eq:11) and
+  the hook balance :math:`P_i\cdot\tilde M_i + M_{elast} = 0` (eq:21a) or, for a
+  torque drive, :math:`\tilde M_i + M_{elast} + M_{motor} = 0` (eq:21b, eq:T01).
+* The hook torque :math:`M_{elast} = -\kappa\, e_{rest}\times e` (the first-order form
+  of Section 2A's :math:`-\kappa\vartheta e_\perp`).
 
-Linearising about the equilibrium :math:`U = \\Omega = \\dot\\theta = \\dot\\phi = 0`
-gives :math:`\\mathcal{A}\\Phi = b` (eq:90c): :math:`\\mathcal{A}` is the coefficient
-matrix at rest and :math:`b = -\\partial_q r_0\\, q`, where :math:`r_0(q)` is the residual
+Linearising about the equilibrium :math:`U = \Omega = \dot\theta = \dot\phi = 0`
+gives :math:`\mathcal{A}\Phi = b` (eq:90c): :math:`\mathcal{A}` is the coefficient
+matrix at rest and :math:`b = -\partial_q r_0\, q`, where :math:`r_0(q)` is the residual
 of the balance with only the prescribed spin (or motor torque) acting.
 
 Two ways to evaluate the polygon are provided.  :func:`polygon_system` substitutes the
-exact values of :math:`\\cos\\Theta_i, \\sin\\Theta_i` for a given N and returns the full
+exact values of :math:`\cos\Theta_i, \sin\Theta_i` for a given N and returns the full
 :math:`(2N+6)` system, which can then be rewritten in any angle variables
 (:meth:`SymbolicSystem.transformed`).  :func:`general_block` works for a symbolic N:
-each per-flagellum quantity is a trigonometric polynomial in :math:`\\Theta_i`, written
-as a Laurent polynomial in :math:`z = e^{i\\Theta_i}`, and
-:math:`\\sum_i z_i^k = N[k \\equiv 0 \\bmod N]`; a sum with no harmonic of order
-:math:`\\ge N` is therefore :math:`N` times its mean, and the block records the highest
+each per-flagellum quantity is a trigonometric polynomial in :math:`\Theta_i`, written
+as a Laurent polynomial in :math:`z = e^{i\Theta_i}`, and
+:math:`\sum_i z_i^k = N[k \equiv 0 \bmod N]`; a sum with no harmonic of order
+:math:`\ge N` is therefore :math:`N` times its mean, and the block records the highest
 harmonic it met so that the N for which it holds is known, not assumed.
 """
 
@@ -104,7 +104,7 @@ _B = sp.Matrix([[0, 0, 1], [0, -1, 0], [1, 0, 0]])
 
 
 def skew(v: sp.Matrix) -> sp.Matrix:
-    """:math:`[v]_\\times`, the matrix with :math:`[v]_\\times w = v\\times w`."""
+    r""":math:`[v]_\times`, the matrix with :math:`[v]_\times w = v\times w`."""
     return sp.Matrix([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
 
 
@@ -117,9 +117,9 @@ def _rot_y(ca, sa) -> sp.Matrix:
 
 
 def frame(cT=c, sT=s, th=theta, ph=phi) -> sp.Matrix:
-    """:math:`R_i = R(\\Theta_i + \\theta_i; e_z)\\cdot B\\cdot R(\\phi_i; e_y)`, exact in angles.
+    r""":math:`R_i = R(\Theta_i + \theta_i; e_z)\cdot B\cdot R(\phi_i; e_y)`, exact in angles.
 
-    ``c, s`` are :math:`\\cos\\Theta_i, \\sin\\Theta_i`.
+    ``c, s`` are :math:`\cos\Theta_i, \sin\Theta_i`.
     """
     return _rot_z(cT, sT) * _rot_z(sp.cos(th), sp.sin(th)) * _B * _rot_y(sp.cos(ph), sp.sin(ph))
 
@@ -134,9 +134,9 @@ def flagellum_tensors(*, chirality: bool = True) -> tuple[sp.Matrix, sp.Matrix, 
 
 
 def on_circle(expr: sp.Expr) -> sp.Expr:
-    """Canonical form of a polynomial in ``c, s`` modulo :math:`c^2 + s^2 = 1`.
+    r"""Canonical form of a polynomial in ``c, s`` modulo :math:`c^2 + s^2 = 1`.
 
-    Every power :math:`c^k` becomes :math:`c^{k \\bmod 2}(1-s^2)^{\\lfloor k/2\\rfloor}`,
+    Every power :math:`c^k` becomes :math:`c^{k \bmod 2}(1-s^2)^{\lfloor k/2\rfloor}`,
     so two polynomials agree on the unit circle iff their canonical forms are equal.
     """
     expr = sp.expand(expr)
@@ -165,17 +165,17 @@ def is_zero(expr: sp.Expr) -> bool:
 
 @dataclass(frozen=True, eq=False)
 class FlagellumLinearisation:
-    """One flagellum's share of the linearised balance, as functions of ``c, s``.
+    r"""One flagellum's share of the linearised balance, as functions of ``c, s``.
 
     Coefficient blocks at rest (3x3): the force ``F_U, F_O, F_w``, the torque about the
     centre ``M_U, M_O, M_w`` and the torque about the base ``T_U, T_O, T_w`` (rows in
     the flagellum frame :math:`e_x^{(i)}, e_y^{(i)}, e^{(i)}`); the ``*_w`` blocks act on
     the flagellum's angular velocity relative to the body written in its own frame,
-    :math:`(\\dot\\theta, \\dot\\phi, \\omega_t)`.  ``dF, dM, dT`` (3x2, columns
-    :math:`\\theta, \\phi`) are the derivatives of the residual at the equilibrium, where
-    the spin :math:`\\omega_0` (and the motor torque :math:`M_0`) act alone.
+    :math:`(\dot\theta, \dot\phi, \omega_t)`.  ``dF, dM, dT`` (3x2, columns
+    :math:`\theta, \phi`) are the derivatives of the residual at the equilibrium, where
+    the spin :math:`\omega_0` (and the motor torque :math:`M_0`) act alone.
     ``T0`` is the base torque at the equilibrium (flagellum frame): its z component
-    :math:`K_F\\omega_0 + M_0` fixes the spin of a torque drive (eq:T09).
+    :math:`K_F\omega_0 + M_0` fixes the spin of a torque drive (eq:T09).
     """
 
     F_U: sp.Matrix
@@ -204,12 +204,12 @@ class FlagellumLinearisation:
 @cache
 def flagellum_linearisation(drive: Drive = "rotation", *, chirality: bool = True
                             ) -> FlagellumLinearisation:
-    """Per-flagellum first-principles linearisation (module docstring), in ``c, s``.
+    r"""Per-flagellum first-principles linearisation (module docstring), in ``c, s``.
 
-    ``drive`` is ``"rotation"`` (prescribed spin :math:`\\omega_0`, Sections 2-5),
+    ``drive`` is ``"rotation"`` (prescribed spin :math:`\omega_0`, Sections 2-5),
     ``"axis"`` (motor torque :math:`M_0 e^{(i)}`, Appendix B model (i)) or ``"normal"``
     (:math:`M_0 n^{(i)}`, model (ii)).  For the torque drives the equilibrium spin is
-    the symbol :math:`\\omega_0`, tied to :math:`M_0` by the z component of ``T0``.
+    the symbol :math:`\omega_0`, tied to :math:`M_0` by the z component of ``T0``.
     """
     if drive not in get_args(Drive):
         raise ValueError(f"drive must be 'rotation', 'axis' or 'normal', got {drive!r}")
@@ -235,7 +235,7 @@ def flagellum_linearisation(drive: Drive = "rotation", *, chirality: bool = True
 
 @cache
 def _frame_derivatives() -> tuple[sp.Matrix, tuple[sp.Matrix, sp.Matrix]]:
-    """:math:`R_i` at rest and its derivatives in :math:`\\theta, \\phi` there."""
+    r""":math:`R_i` at rest and its derivatives in :math:`\theta, \phi` there."""
     Rq = frame()
     rest = {theta: 0, phi: 0}
     return Rq.subs(rest), (Rq.diff(theta).subs(rest), Rq.diff(phi).subs(rest))
@@ -275,10 +275,10 @@ def _rotation_linearisation() -> FlagellumLinearisation:
 
 
 def lab_tensors(*, chirality: bool = True) -> dict[str, sp.Matrix]:
-    """One flagellum's lab tensors at rest and the products Appendix A prints, in ``c, s``.
+    r"""One flagellum's lab tensors at rest and the products Appendix A prints, in ``c, s``.
 
     :math:`K^{(i)} = R_i K^{(0)} R_i^T` (eq:50a) with :math:`R_i` at rest and
-    :math:`A'_i = -[x^{(i)}]_\\times`, :math:`x^{(i)} = (c, s, 0)`.  Keys: ``"K_C"``,
+    :math:`A'_i = -[x^{(i)}]_\times`, :math:`x^{(i)} = (c, s, 0)`.  Keys: ``"K_C"``,
     ``"K_C A'"``, ``"K_TF"``, ``"A'^T K_C A'"``, ``"A'^T K_TF"``, ``"K_FF"``.
     """
     KC0, KTF0, KFF0 = flagellum_tensors(chirality=chirality)
@@ -298,16 +298,16 @@ Psi, beta = sp.symbols("Psi beta", real=True)
 
 
 def rft_tensor(t: sp.Matrix) -> sp.Matrix:
-    """The local resistance of eq:m01, :math:`C_t tt + C_n(1 - tt)`, :math:`C_t = \\gamma C_n`."""
+    r"""The local resistance of eq:m01, :math:`C_t tt + C_n(1 - tt)`, :math:`C_t = \gamma C_n`."""
     tt = t * t.T
     return gamma * C_n * tt + C_n * (_EYE - tt)
 
 
 def rod_tensors() -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
-    """:math:`K_C^{(0)}, K_{TF}^{(0)}, K_{FF}^{(0)}` of a straight rod of length L (eq:m04, eq:20).
+    r""":math:`K_C^{(0)}, K_{TF}^{(0)}, K_{FF}^{(0)}` of a straight rod of length L (eq:m04, eq:20).
 
-    :math:`\\xi = \\sigma e_z`, :math:`[\\tilde A]_{pq} = \\varepsilon_{pqr}\\xi_r`, i.e.
-    :math:`\\tilde A = -[\\xi]_\\times` (eq:m05), integrated over :math:`\\sigma \\in [0, L]`.
+    :math:`\xi = \sigma e_z`, :math:`[\tilde A]_{pq} = \varepsilon_{pqr}\xi_r`, i.e.
+    :math:`\tilde A = -[\xi]_\times` (eq:m05), integrated over :math:`\sigma \in [0, L]`.
     """
     sigma = sp.Symbol("sigma", positive=True)
     ez = sp.Matrix([0, 0, 1])
@@ -318,8 +318,8 @@ def rod_tensors() -> tuple[sp.Matrix, sp.Matrix, sp.Matrix]:
 
 
 def helix_local_drag() -> sp.Expr:
-    """:math:`dF\\cdot e_x^{(i)}` per unit length and velocity for a segment with tangent
-    :math:`t = \\cos\\Psi e_z + \\sin\\Psi(-\\sin\\beta e_x + \\cos\\beta e_y)` moving along
+    r""":math:`dF\cdot e_x^{(i)}` per unit length and velocity for a segment with tangent
+    :math:`t = \cos\Psi e_z + \sin\Psi(-\sin\beta e_x + \cos\beta e_y)` moving along
     :math:`e_x^{(i)}` (eq:m01)."""
     t = sp.Matrix([-sp.sin(Psi) * sp.sin(beta), sp.sin(Psi) * sp.cos(beta), sp.cos(Psi)])
     ex = sp.Matrix([1, 0, 0])
@@ -327,14 +327,14 @@ def helix_local_drag() -> sp.Expr:
 
 
 def helix_averaged_drag() -> sp.Expr:
-    """The phase average :math:`\\frac{1}{2\\pi}\\int_0^{2\\pi}` of :func:`helix_local_drag` over
-    :math:`\\beta` (a fast rotation, Section 2B)."""
+    r"""The phase average :math:`\frac{1}{2\pi}\int_0^{2\pi}` of :func:`helix_local_drag` over
+    :math:`\beta` (a fast rotation, Section 2B)."""
     return sp.expand(sp.integrate(helix_local_drag(), (beta, 0, 2 * sp.pi)) / (2 * sp.pi))
 
 
 @cache
 def polygon_trig(n: int) -> tuple[tuple[sp.Expr, sp.Expr], ...]:
-    """Exact :math:`(\\cos\\Theta_i, \\sin\\Theta_i)`, :math:`\\Theta_i = 2\\pi(i-1)/n`."""
+    r"""Exact :math:`(\cos\Theta_i, \sin\Theta_i)`, :math:`\Theta_i = 2\pi(i-1)/n`."""
     out = []
     for i in range(n):
         ang = 2 * sp.pi * i / n
@@ -343,7 +343,7 @@ def polygon_trig(n: int) -> tuple[tuple[sp.Expr, sp.Expr], ...]:
 
 
 def angle_symbol(group: str, label: object, *, tilde: bool = False) -> sp.Symbol:
-    """The angle :math:`\\theta_k` / :math:`\\tilde\\theta_k` (``group`` ``"theta"`` or ``"phi"``).
+    r"""The angle :math:`\theta_k` / :math:`\tilde\theta_k` (``group`` ``"theta"`` or ``"phi"``).
 
     One constructor for the derivation and the printed forms, so that both name the
     same SymPy symbol (``label`` 1, 2, ..., or ``"+"``, ``"-"``).
@@ -353,7 +353,7 @@ def angle_symbol(group: str, label: object, *, tilde: bool = False) -> sp.Symbol
 
 
 def rate_symbol(group: str, label: object, *, tilde: bool = False) -> sp.Symbol:
-    """The rate :math:`\\dot\\theta_k` / :math:`\\dot{\\tilde\\theta}_k` (display only)."""
+    r"""The rate :math:`\dot\theta_k` / :math:`\dot{\tilde\theta}_k` (display only)."""
     base = f"\\tilde{{\\{group}}}" if tilde else f"\\{group}"
     return sp.Symbol(f"\\dot{{{base}}}_{{{label}}}")
 
@@ -365,9 +365,9 @@ OMEGA_SYMBOLS = sp.symbols("Omega_x Omega_y Omega_z")
 
 @dataclass(frozen=True, eq=False)
 class SymbolicSystem:
-    """A linear system :math:`\\mathcal{A}\\Phi = b` with :math:`b` linear in the angles.
+    r"""A linear system :math:`\mathcal{A}\Phi = b` with :math:`b` linear in the angles.
 
-    ``rows`` and ``unknowns`` name the equations and the components of :math:`\\Phi`;
+    ``rows`` and ``unknowns`` name the equations and the components of :math:`\Phi`;
     ``rhs`` is a column of expressions in the ``angles``.
     """
 
@@ -382,14 +382,14 @@ class SymbolicSystem:
 
     def transformed(self, Tinv: sp.Matrix, labels: Sequence[object], *, tilde: bool = True,
                     groups: Sequence[str] = ("theta", "phi")) -> SymbolicSystem:
-        """Rewrite the system in new angle variables :math:`\\tilde q = T^{-1} q`.
+        r"""Rewrite the system in new angle variables :math:`\tilde q = T^{-1} q`.
 
         ``Tinv`` (n x n) defines the new variables of each angle group from the old
-        ones (row k: the weights of :math:`\\tilde\\theta_k`).  The hook rows are
-        combined with the same weights -- the row of :math:`\\tilde\\theta_k` is
-        :math:`\\sum_i (T^{-1})_{ki}` (row of :math:`\\theta_i`) -- and the rates are
+        ones (row k: the weights of :math:`\tilde\theta_k`).  The hook rows are
+        combined with the same weights -- the row of :math:`\tilde\theta_k` is
+        :math:`\sum_i (T^{-1})_{ki}` (row of :math:`\theta_i`) -- and the rates are
         substituted with :math:`T`.  ``labels`` name the new variables (``"+", "-"``
-        for :math:`\\theta_\\pm`, or ``1, 2, 3`` with ``tilde=True``); the new rows are
+        for :math:`\theta_\pm`, or ``1, 2, 3`` with ``tilde=True``); the new rows are
         ``"theta[+]"`` etc.  A torque drive's axial rows and spins are combined the same
         way when ``"omega"`` is among the ``groups``.
         """
@@ -423,10 +423,10 @@ class SymbolicSystem:
 
     def block(self, rows: Sequence[str], angles: Sequence[sp.Symbol], *,
               isolated: bool = False) -> Block:
-        """The sub-system of ``rows`` in the unknowns those rows carry.
+        r"""The sub-system of ``rows`` in the unknowns those rows carry.
 
         The unknown of a row is the one whose rate it balances (``"F_y"`` carries
-        :math:`U_y`, ``"M_z"`` :math:`\\Omega_z`, ``"theta[-]"`` :math:`\\dot\\theta_-`).
+        :math:`U_y`, ``"M_z"`` :math:`\Omega_z`, ``"theta[-]"`` :math:`\dot\theta_-`).
         Whatever the rows contain outside the block (other unknowns, angles not in
         ``angles``) is the ``leak``: the block is a closed system iff it all vanishes.
         ``isolated=True`` also puts into the leak what the *other* rows contain of the
@@ -453,7 +453,7 @@ class SymbolicSystem:
 
 @dataclass(frozen=True, eq=False)
 class Block:
-    """A small closed system :math:`M\\dot x = G q` (rates and rigid-body velocities).
+    r"""A small closed system :math:`M\dot x = G q` (rates and rigid-body velocities).
 
     ``matrix`` multiplies the ``unknowns``; ``rhs`` is a column of expressions in the
     ``angles``; ``leak`` lists everything the block's rows contain outside it (all zero
@@ -477,7 +477,7 @@ class Block:
 
 @dataclass(frozen=True, eq=False)
 class ODE:
-    """Linear ODEs :math:`\\dot q = J q` over ``variables`` (angles), with the leak of the
+    r"""Linear ODEs :math:`\dot q = J q` over ``variables`` (angles), with the leak of the
     blocks they were solved from (all zero iff the ODEs are closed)."""
 
     matrix: sp.Matrix
@@ -486,12 +486,12 @@ class ODE:
 
 
 def _ring_matrices(*mats: sp.Matrix):
-    """The matrices over one polynomial ring (algebraic numbers such as :math:`\\sqrt3` as
+    r"""The matrices over one polynomial ring (algebraic numbers such as :math:`\sqrt3` as
     extra generators), and the map back to expressions.
 
     Exact linear algebra over a polynomial ring (``DomainMatrix``) is orders of magnitude
     faster than on SymPy expressions; a polynomial identity in an extra generator
-    :math:`r` holds in particular at :math:`r = \\sqrt 3`.
+    :math:`r` holds in particular at :math:`r = \sqrt 3`.
     """
     from sympy.polys.constructor import construct_domain
     from sympy.polys.matrices import DomainMatrix
@@ -517,7 +517,7 @@ def _ring_matrices(*mats: sp.Matrix):
 
 
 def exact_det(M: sp.Matrix) -> sp.Expr:
-    """:math:`\\det M`, expanded (polynomial-ring arithmetic)."""
+    r""":math:`\det M`, expanded (polynomial-ring arithmetic)."""
     (A,), to_expr = _ring_matrices(M)
     return to_expr(A.det())
 
@@ -541,11 +541,11 @@ def solve_block(block: Block) -> sp.Matrix:
 
 
 def static_determinant(block: Block, rigid: Sequence[int] = (0, 1)) -> sp.Expr:
-    """:math:`\\det[M_{:,rigid} \\,|\\, -G]` of an axis block, polynomial in :math:`\\omega_0`.
+    r""":math:`\det[M_{:,rigid} \,|\, -G]` of an axis block, polynomial in :math:`\omega_0`.
 
-    Its ODEs :math:`\\dot q = Jq` have a zero eigenvalue iff a static state exists --
-    rates zero, :math:`M_{:,rigid}(U, \\Omega) = Gq` with :math:`q \\ne 0` -- i.e. iff this
-    determinant vanishes (for an invertible M, :math:`\\det J = \\pm` it :math:`/\\det M`).
+    Its ODEs :math:`\dot q = Jq` have a zero eigenvalue iff a static state exists --
+    rates zero, :math:`M_{:,rigid}(U, \Omega) = Gq` with :math:`q \ne 0` -- i.e. iff this
+    determinant vanishes (for an invertible M, :math:`\det J = \pm` it :math:`/\det M`).
     The critical rotation rates are its roots.
     """
     M = block.matrix
@@ -555,9 +555,9 @@ def static_determinant(block: Block, rigid: Sequence[int] = (0, 1)) -> sp.Expr:
 
 
 def ode(blocks: Sequence[Block], variables: Sequence[sp.Symbol]) -> ODE:
-    """The ODEs of ``variables`` from the blocks that carry their rates.
+    r"""The ODEs of ``variables`` from the blocks that carry their rates.
 
-    The rate of the angle :math:`X_k` is the unknown :math:`\\dot X_k` of whichever block
+    The rate of the angle :math:`X_k` is the unknown :math:`\dot X_k` of whichever block
     has it (:func:`rate_symbol`); a rate's coefficients on angles outside ``variables``
     join the leak, as do the blocks' own leaks.
     """
@@ -587,9 +587,9 @@ def _rate_of(angle: sp.Symbol) -> sp.Symbol:
 @cache
 def polygon_system(n: int, drive: Drive = "rotation", *, chirality: bool = True,
                    couplings: bool = True) -> SymbolicSystem:
-    """The linearised balance of the regular n-gon (see :func:`_polygon_system`).
+    r"""The linearised balance of the regular n-gon (see :func:`_polygon_system`).
 
-    ``couplings=False`` removes :math:`K_T` from :math:`\\mathcal{A}` (it enters only
+    ``couplings=False`` removes :math:`K_T` from :math:`\mathcal{A}` (it enters only
     through :math:`C_{C1}, C_{C2}` of Eq:ch03a), as eq:75 does.
     """
     full = _polygon_system(n, drive, chirality)
@@ -601,11 +601,11 @@ def polygon_system(n: int, drive: Drive = "rotation", *, chirality: bool = True,
 
 @cache
 def _polygon_system(n: int, drive: Drive, chirality: bool) -> SymbolicSystem:
-    """The linearised balance of the regular n-gon with exact trigonometric values.
+    r"""The linearised balance of the regular n-gon with exact trigonometric values.
 
-    Unknowns :math:`\\Phi = (U, \\Omega, \\dot\\theta_1..\\dot\\theta_n,
-    \\dot\\phi_1..\\dot\\phi_n)` in the ordering of eq:90c, plus the spin perturbations
-    :math:`\\delta\\omega_i` for a torque drive (whose equilibrium spin :math:`\\omega_0`
+    Unknowns :math:`\Phi = (U, \Omega, \dot\theta_1..\dot\theta_n,
+    \dot\phi_1..\dot\phi_n)` in the ordering of eq:90c, plus the spin perturbations
+    :math:`\delta\omega_i` for a torque drive (whose equilibrium spin :math:`\omega_0`
     satisfies eq:T09).  Rows: the force ``F_x..F_z``, the torque ``M_x..M_z``, the hook
     balances ``theta_i`` (along :math:`e_x^{(i)}`), ``phi_i`` (along :math:`e_y^{(i)}`)
     and, for a torque drive,
@@ -669,7 +669,7 @@ def _laurent(expr: sp.Expr) -> dict[int, sp.Expr]:
 
 
 def polygon_sum(expr: sp.Expr) -> tuple[sp.Expr, int]:
-    """:math:`\\sum_{i=1}^N f(\\Theta_i)` for symbolic N, and the highest harmonic of f.
+    r""":math:`\sum_{i=1}^N f(\Theta_i)` for symbolic N, and the highest harmonic of f.
 
     Returns ``(N * mean, k_max)``: the sum equals ``N * mean`` for every
     :math:`N > k_{max}` (a harmonic of order k sums to zero unless N divides k).
@@ -693,20 +693,20 @@ def trig_coefficients(expr: sp.Expr) -> tuple[sp.Expr, sp.Expr, sp.Expr]:
 
 
 def axis_pattern(axis: str) -> sp.Expr:
-    """The weight :math:`p_j(\\Theta)` of eq:150a-eq:150b: sin (x), cos (y), 1 (z)."""
+    r"""The weight :math:`p_j(\Theta)` of eq:150a-eq:150b: sin (x), cos (y), 1 (z)."""
     return {"x": s, "y": c, "z": sp.S.One}[axis]
 
 
 @cache
 def general_block(axis: str, *, chirality: bool = True, couplings: bool = True
                   ) -> tuple[Block, int]:
-    """The :math:`4\\times4` system of one body axis for a symbolic N (eq:150a-eq:150b).
+    r"""The :math:`4\times4` system of one body axis for a symbolic N (eq:150a-eq:150b).
 
-    Unknowns :math:`(U_j, \\Omega_j, \\dot{\\tilde\\theta}_j, \\dot{\\tilde\\phi}_j)`, angles
-    :math:`(\\tilde\\theta_j, \\tilde\\phi_j)` with :math:`j` = 1, 2, 3 for x, y, z; the rows
+    Unknowns :math:`(U_j, \Omega_j, \dot{\tilde\theta}_j, \dot{\tilde\phi}_j)`, angles
+    :math:`(\tilde\theta_j, \tilde\phi_j)` with :math:`j` = 1, 2, 3 for x, y, z; the rows
     are the force and the torque along the axis and the hook balances weighted by
-    :math:`p_j(\\Theta_i)` (:func:`axis_pattern`) and summed over the flagella.  A rate
-    or angle enters a force or torque row through :math:`\\sum_i f(\\Theta_i)\\theta_i`
+    :math:`p_j(\Theta_i)` (:func:`axis_pattern`) and summed over the flagella.  A rate
+    or angle enters a force or torque row through :math:`\sum_i f(\Theta_i)\theta_i`
     with f a combination of 1, cos, sin (checked), i.e. through the variables of
     eq:150a.  The leak holds the rows' coefficients on the other axes' unknowns and
     angles.  Returns the block and the highest harmonic met in a polygon sum: the block
