@@ -26,7 +26,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from typing import Any, ClassVar, Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -503,23 +503,6 @@ class Ordering:
     translation_exact: bool
     rotation_exact: bool
 
-    #: The keys of the dict this used to be (the chapter and the errata read them).
-    KEYS: ClassVar[dict[str, str]] = {
-        "CD1/CD3": "CD1_CD3",
-        "CD3/CD1": "CD3_CD1",
-        "CR3/CR1": "CR3_CR1",
-        "printed condition CD1/CD3 > 2": "printed_condition",
-        "translation ordering (paper)": "translation_paper",
-        "rotation ordering (paper)": "rotation_paper",
-        "translation ordering (exact)": "translation_exact",
-        "rotation ordering (exact)": "rotation_exact",
-    }
-
-    def __getitem__(self, key: str) -> Any:
-        """The field named by its former dict key (:data:`KEYS`)."""
-        if key not in self.KEYS:
-            raise KeyError(f"{key!r}: an Ordering has the keys {list(self.KEYS)}")
-        return getattr(self, self.KEYS[key])
 
 @shared_parameters("N:polygon", "flagellum:scalar", "kappa:seconds", "body:sphere")
 def ordering(
@@ -537,8 +520,7 @@ def ordering(
     Returns
     -------
     Ordering
-        The drag ratios, the printed condition and the four orderings (also readable
-        by their former dict keys, e.g. ``result["CD1/CD3"]``).
+        The drag ratios, the printed condition and the four orderings.
     """
     d = drag_sums(N, flagellum, body)
     paper = critical_rates(N, flagellum, kappa, body, model="paper")

@@ -124,12 +124,12 @@ def test_spheroid_keeps_the_ordering_and_the_printed_ratio_fails():
     shape, body = _ecoli_spheroid()
     f, k = estimate.preset_constants("ecoli-complete", length=shape.equatorial)
     o = estimate.ordering(N, f, k, body)
-    assert not o["printed condition CD1/CD3 > 2"]
-    assert o["CD3/CD1"] < 2 and o["CR3/CR1"] < 2
-    assert all(o[key] for key in ("translation ordering (paper)", "rotation ordering (paper)",
-                                  "translation ordering (exact)", "rotation ordering (exact)"))
+    assert not o.printed_condition
+    assert o.CD3_CD1 < 2 and o.CR3_CR1 < 2
+    assert o.translation_paper and o.rotation_paper
+    assert o.translation_exact and o.rotation_exact
     fs, ks = estimate.preset_constants("ecoli-complete")
-    assert not estimate.ordering(N, fs, ks)["printed condition CD1/CD3 > 2"]  # nor for the sphere
+    assert not estimate.ordering(N, fs, ks).printed_condition  # nor for the sphere
 
 
 def test_the_ordering_condition_is_CD3_over_CD1_below_two():
@@ -141,8 +141,8 @@ def test_the_ordering_condition_is_CD3_over_CD1_below_two():
         CD3_body = target * float(base["C_D1"]) - N * f.k_C
         body = BodyDrag(C_D=(-6 * math.pi, -6 * math.pi, CD3_body), C_R=-8 * math.pi)
         o = estimate.ordering(N, f, k, body)
-        assert o["CD3/CD1"] == pytest.approx(target, rel=1e-12)
-        assert o["translation ordering (paper)"] is expected
+        assert o.CD3_CD1 == pytest.approx(target, rel=1e-12)
+        assert o.translation_paper is expected
 
 
 def test_spheroid_body_tends_to_the_sphere():

@@ -59,17 +59,17 @@ def _spheroid_evidence() -> Evidence:
     C_D = body.C_D
     return (
         Evidence()
-        .add("sphere-cd-ratio", sphere["CD1/CD3"], r"sphere: $C_{D1}/C_{D3}$")
-        .add("sphere-printed-condition", sphere["printed condition CD1/CD3 > 2"],
+        .add("sphere-cd-ratio", sphere.CD1_CD3, r"sphere: $C_{D1}/C_{D3}$")
+        .add("sphere-printed-condition", sphere.printed_condition,
              r"sphere: the printed condition $C_{D1}/C_{D3} > 2$ holds")
-        .add("spheroid-cd-ratio", spheroid["CD1/CD3"], r"E. coli spheroid: $C_{D1}/C_{D3}$")
-        .add("spheroid-printed-condition", spheroid["printed condition CD1/CD3 > 2"],
+        .add("spheroid-cd-ratio", spheroid.CD1_CD3, r"E. coli spheroid: $C_{D1}/C_{D3}$")
+        .add("spheroid-printed-condition", spheroid.printed_condition,
              r"E. coli spheroid: the printed condition $C_{D1}/C_{D3} > 2$ holds")
         .add("spheroid-body-ratio", float(C_D[0] / C_D[2]),
              r"spheroid body alone: $C_{D,\perp}/C_{D,\parallel}$")
-        .add("spheroid-translation-order", spheroid["translation ordering (exact)"],
+        .add("spheroid-translation-order", spheroid.translation_exact,
              r"E. coli spheroid: $\omega_{0T3} < \omega_{0T}$ (first principles)")
-        .add("spheroid-rotation-order", spheroid["rotation ordering (exact)"],
+        .add("spheroid-rotation-order", spheroid.rotation_exact,
              r"E. coli spheroid: $\omega_{0R} < \omega_{0R3}$ (first principles)")
     )
 
