@@ -27,7 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg
 
-__all__ = ["REAL_TOL", "AffineOnset", "bialternate", "first_onset", "pencil_crossings"]
+__all__ = ["REAL_TOL", "PencilOnset", "bialternate", "first_onset", "pencil_crossings"]
 
 #: A pencil eigenvalue counts as real when its imaginary part is below this fraction of
 #: its modulus; as finite when :math:`|\beta|` exceeds this fraction of :math:`|\alpha|`.
@@ -86,8 +86,11 @@ def bialternate(M: np.ndarray) -> np.ndarray:
 
 
 @dataclass(frozen=True)
-class AffineOnset:
+class PencilOnset:
     r"""The first loss of stability of :math:`J_0 + \omega_0 J_1` for :math:`\omega_0 > 0`.
+
+    One dense system (any size), found from the pencils; the polygon's :math:`2\times2`
+    blocks, entry by entry over a grid, have :class:`nflag.polygon.affine.AffineOnset`.
 
     Attributes
     ----------
@@ -109,7 +112,7 @@ class AffineOnset:
     index: int
 
 
-def first_onset(J0: np.ndarray, J1: np.ndarray, real_tol: float = REAL_TOL) -> AffineOnset:
+def first_onset(J0: np.ndarray, J1: np.ndarray, real_tol: float = REAL_TOL) -> PencilOnset:
     r"""The first onset of instability of :math:`J_0 + \omega_0 J_1`, real or oscillatory.
 
     Parameters
@@ -122,7 +125,7 @@ def first_onset(J0: np.ndarray, J1: np.ndarray, real_tol: float = REAL_TOL) -> A
 
     Returns
     -------
-    AffineOnset
+    PencilOnset
 
     Raises
     ------
@@ -137,7 +140,7 @@ def first_onset(J0: np.ndarray, J1: np.ndarray, real_tol: float = REAL_TOL) -> A
                                  pencil_crossings(bialternate(J0), bialternate(J1), real_tol)])
     candidates = np.unique(candidates)
     if candidates.size == 0:
-        return AffineOnset(None, False, 0.0, -1)
+        return PencilOnset(None, False, 0.0, -1)
     # Midpoints between consecutive candidates, and one beyond the last.
     probes = np.append(0.5 * (candidates[1:] + candidates[:-1]), 2.0 * candidates[-1])
     for w, probe in zip(candidates, probes, strict=True):
@@ -147,6 +150,6 @@ def first_onset(J0: np.ndarray, J1: np.ndarray, real_tol: float = REAL_TOL) -> A
         k = int(np.argmin(np.abs(lam.real)))
         rho = float(np.abs(lam).max())
         oscillatory = abs(lam[k].imag) > real_tol * rho
-        return AffineOnset(float(w), bool(oscillatory),
+        return PencilOnset(float(w), bool(oscillatory),
                            abs(float(lam[k].imag)) if oscillatory else 0.0, k)
-    return AffineOnset(None, False, 0.0, -1)
+    return PencilOnset(None, False, 0.0, -1)
