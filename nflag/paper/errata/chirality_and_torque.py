@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from nflag.compare import relative_error
 from nflag.model.balance import solve
 from nflag.model.cell import Cell
 from nflag.model.linear import angle_frames, jacobian
@@ -247,7 +248,7 @@ def _model_i_evidence() -> Evidence:
         Jt = jacobian(Cell.polygon(N, f, kappa, M0=M0, torque_model="axis"))
         Jr = jacobian(Cell.polygon(N, f, kappa, omega0=M0 / abs(f.K_F)))
         a, b = np.sort_complex(np.linalg.eigvals(Jt)), np.sort_complex(np.linalg.eigvals(Jr))
-        ev.add(f"n{N}-spectrum-difference", float(np.abs(a - b).max() / np.abs(b).max()),
+        ev.add(f"n{N}-spectrum-difference", relative_error(a, b),
                rf"$N = {N}$: largest difference of the spectra of model (i) and of the "
                "rotation drive, relative to the largest eigenvalue ($k_D = 0$)")
     N = 4

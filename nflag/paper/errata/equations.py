@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import sympy as sp
 
+from nflag.compare import relative_error
 from nflag.model.cell import Cell
 from nflag.model.linear import jacobian
 from nflag.paper.errata import Erratum, Evidence
@@ -86,7 +87,7 @@ def _appendix_b_chirality_evidence() -> Evidence:
             Cell.polygon(2, g, 1.0, M0=M0, torque_model="normal")))) for g in (f, achiral)]
         ev.add(f"{short}-kd-over-kt", f.k_D / f.k_T, f"{name}: $k_D/k_T$ (RFT)")
         ev.add(f"{short}-eigenvalue-shift",
-               float(np.abs(eig[0] - eig[1]).max() / np.abs(eig[1]).max()),
+               relative_error(eig[0], eig[1]),
                f"{name}: largest eigenvalue change from $k_D$, relative to the largest "
                r"eigenvalue (model (ii), $N = 2$, $M_0$ at the lower rotation-given onset)")
     return ev

@@ -20,6 +20,7 @@ from typing import Any
 
 import numpy as np
 
+from nflag.compare import symmetric_relative_error
 from nflag.model.cell import Cell
 from nflag.model.linear import linear_system
 from nflag.paper.errata import Erratum, Evidence
@@ -62,9 +63,7 @@ def reference(N: int) -> dict[str, Any]:
 def _mismatch(a: Any, b: Any) -> float:
     """Largest entry difference of two pairs, the matrix and the right-hand side each
     relative to its own largest entry."""
-    dM = np.abs(a.M - b.M).max() / max(np.abs(a.M).max(), np.abs(b.M).max())
-    dR = np.abs(a.R - b.R).max() / max(np.abs(a.R).max(), np.abs(b.R).max())
-    return float(max(dM, dR))
+    return max(symmetric_relative_error(a.M, b.M), symmetric_relative_error(a.R, b.R))
 
 
 def _pair_evidence(N: int, name: str, label: str) -> Evidence:

@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from nflag.compare import relative_error
 from nflag.model.cell import Cell
 from nflag.model.linear import (
     jacobian,
@@ -104,7 +105,7 @@ def _ctf1_evidence() -> Evidence:
              rf"eigenvalues at $\kappa/k_F$, as read ({name('T2')}: $2N - 6 = 6$)")
         .add("literal-hook-eigenvalues", at_hook(ev_lit),
              r"eigenvalues at $\kappa/k_F$, literal")
-        .add("literal-shift", float(np.abs(ev_lit - ev_read).max() / np.abs(ev_read).max()),
+        .add("literal-shift", relative_error(ev_lit, ev_read),
              r"largest eigenvalue shift, literal vs read, relative to the largest eigenvalue")
     )
 
