@@ -52,8 +52,43 @@ __all__ = [
     "rod",
     "rod_constants",
     "rotation_average",
+    "slender_prefactor",
 ]
 
+
+
+def slender_prefactor(length: Any, radius: Any) -> np.ndarray:
+    r"""The prefactor of the slender-filament drag law, :math:`c = [\ln(2\ell/a) + 1/2]^{-1}`
+    (Section 3A), so that :math:`C_n = -4\pi\mu c` (:func:`normal_drag`).
+
+    The one place the law is written: :meth:`DragCoefficients.slender_rod` (:math:`\ell`
+    the rod length, the paper's :math:`L`, and :math:`a` its :math:`d`),
+    :meth:`DragCoefficients.gray_hancock` (:math:`\ell` the helical pitch) and the
+    rod-like flagella of Fig. 4 (:func:`nflag.polygon.rods.slender_rod_prefactor`) use it.
+
+    Parameters
+    ----------
+    length : float or array_like
+        The length :math:`\ell > 0`.
+    radius : float or array_like
+        Filament radius :math:`a > 0`, in the unit of ``length``.
+
+    Returns
+    -------
+    numpy.ndarray
+        :math:`c`, broadcast over ``length`` and ``radius``.
+
+    Raises
+    ------
+    ParameterError
+        If a length is not positive, or unless :math:`\ln(2\ell/a) + 1/2 > 0`.
+    """
+    length = np.asarray(require_positive("length", length), dtype=float)
+    radius = np.asarray(require_positive("radius", radius), dtype=float)
+    denom = np.log(2.0 * length / radius) + 0.5
+    if np.any(denom <= 0):
+        raise ParameterError("ln(2 length/radius) + 1/2 must be > 0: the filament is not slender")
+    return 1.0 / denom
 
 
 def normal_drag(c: Any) -> Any:
@@ -169,8 +204,8 @@ class DragCoefficients:
                 f"{source} needs 2*{name}/radius > e^0.5 (a slender filament), got "
                 f"{name}={scale!r}, radius={radius!r}"
             )
-        return cls(C_n=-4.0 * math.pi / (log + 0.5), C_t=-2.0 * math.pi / (log - 0.5),
-                   source=source)
+        return cls(C_n=float(normal_drag(slender_prefactor(scale, radius))),
+                   C_t=-2.0 * math.pi / (log - 0.5), source=source)
 
     @classmethod
     @shared_parameters("returns:drag")

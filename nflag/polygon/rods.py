@@ -31,11 +31,10 @@ from typing import Any
 import numpy as np
 
 from nflag.constants import BodyDrag
-from nflag.model.rft import normal_drag
+from nflag.model.rft import normal_drag, slender_prefactor
 from nflag.polygon.closed_form import critical_rates
 from nflag.polygon.symmetry import flagella_count
 from nflag.validation import (
-    ParameterError,
     require_integer,
     require_positive,
     require_positive_scalar,
@@ -198,7 +197,8 @@ def rotation_window(c: float, N: int = 2) -> tuple[float, float] | None:
 
 def slender_rod_prefactor(L: Any, d: Any) -> np.ndarray:
     r"""The RFT prefactor of a slender rod, :math:`c = [\ln(2L/d) + 1/2]^{-1}` (Section 3A),
-    so that :math:`C_n = -4\pi\mu c`.
+    so that :math:`C_n = -4\pi\mu c` (:func:`nflag.model.rft.slender_prefactor`, with the
+    rod's length and radius named as in Fig. 4).
 
     Parameters
     ----------
@@ -217,12 +217,9 @@ def slender_rod_prefactor(L: Any, d: Any) -> np.ndarray:
     ParameterError
         Unless :math:`\ln(2L/d) + 1/2 > 0` (the rod is slender enough for the formula).
     """
-    L = np.asarray(require_positive("L", L), dtype=float)
-    d = np.asarray(require_positive("d", d), dtype=float)
-    denom = np.log(2.0 * L / d) + 0.5
-    if np.any(denom <= 0):
-        raise ParameterError("ln(2L/d) + 1/2 must be > 0: the flagellum is not slender")
-    return 1.0 / denom
+    require_positive("L", L)
+    require_positive("d", d)
+    return slender_prefactor(L, d)
 
 
 def unity_contour_radius(L: Any, N: Any = 2) -> np.ndarray:

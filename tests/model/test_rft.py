@@ -16,9 +16,11 @@ from nflag.model.rft import (
     flagellum_constants,
     flagellum_tensors,
     helix,
+    normal_drag,
     rod,
     rod_constants,
     rotation_average,
+    slender_prefactor,
 )
 from nflag.validation import ParameterError
 
@@ -130,6 +132,24 @@ def test_drag_models():
     rod_c = DragCoefficients.slender_rod(10.0, 0.02)
     # Section 3A: c = (log(2L/d) + 0.5)^-1
     assert rod_c.c == pytest.approx(1 / (math.log(1000) + 0.5))
+
+
+def test_one_log_law_for_rods_helices_and_fig4():
+    """Section 3A's c = [ln(2l/a) + 1/2]^-1 is written once: the slender rod's and Gray &
+    Hancock's C_n are -4 pi c of it, and Fig. 4's rods take the same c."""
+    from nflag.polygon.rods import slender_rod_prefactor
+
+    lengths, radii = np.array([10.0, 2.22, 50.0]), np.array([0.02, 0.01, 0.05])
+    c = slender_prefactor(lengths, radii)
+    np.testing.assert_allclose(c, 1 / (np.log(2 * lengths / radii) + 0.5), rtol=1e-15)
+    for i, (ell, a) in enumerate(zip(lengths, radii, strict=True)):
+        assert DragCoefficients.slender_rod(ell, a).C_n == normal_drag(c[i])
+        assert DragCoefficients.gray_hancock(ell, a).C_n == normal_drag(c[i])
+    np.testing.assert_array_equal(slender_rod_prefactor(lengths, radii), c)
+    with pytest.raises(ParameterError, match="not slender"):
+        slender_prefactor(1.0, 5.0)
+    with pytest.raises(ParameterError, match="d must be > 0"):
+        slender_rod_prefactor(1.0, -5.0)
 
 
 @pytest.mark.parametrize(
