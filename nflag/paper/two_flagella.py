@@ -201,7 +201,7 @@ def _printed():
     return printed
 
 
-def _primes(f: FlagellumConstants, body: BodyDrag | None) -> tuple[float, float]:
+def _printed_primed_drags(f: FlagellumConstants, body: BodyDrag | None) -> tuple[float, float]:
     """:math:`C_D', C_R'` as printed after eq:81d04 (:func:`printed.two_flagella_definitions`)."""
     body = require_body(body)
     CD, CR = body.per_axis()
@@ -244,7 +244,7 @@ def printed_blocks(
     f = require_flagellum(flagellum)
     kappa = require_positive_scalar("kappa", kappa)
     omega0 = require_real_scalar("omega0", omega0)
-    CDp, CRp = _primes(f, body)
+    CDp, CRp = _printed_primed_drags(f, body)
     values = dict(f.as_dict(), Cp_D=CDp, Cp_R=CRp, omega_0=omega0, kappa=kappa)
     printed = _printed()
     return {name: printed.numeric(name.replace(":", ""))(**values) for name in BLOCKS}
@@ -298,7 +298,7 @@ def growth_rates_printed(
         finite (e.g. a vanishing determinant).
     """
     f = require_flagellum(flagellum)
-    CDp, CRp = _primes(f, body)
+    CDp, CRp = _printed_primed_drags(f, body)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
     omega0 = require_real("omega0", omega0)
     if determinant not in ("printed", "corrected"):

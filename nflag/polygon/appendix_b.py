@@ -73,7 +73,10 @@ def _ledger_printed():
     return printed
 
 
-def _primes(f: Mapping[str, np.ndarray], body: BodyDrag | None) -> dict[str, np.ndarray]:
+def _primed_drags(f: Mapping[str, np.ndarray], body: BodyDrag | None) -> dict[str, np.ndarray]:
+    r"""Appendix B's primed drags :math:`C_D', C_R'` of the two-flagella cell and the
+    determinants :math:`\Delta_D, \Delta_R` of its blocks (from the z entries: see the
+    ``body`` entry)."""
     d = drag_sums(2, f, body)
     CDp = d["C_D3"]  # C_D + 2 k_C (the z and y entries coincide for N = 2)
     CRp = d["C_R3"]  # C_R + 2(k_C + 2k_T + k_F)
@@ -131,7 +134,7 @@ def appendix_b_systems(
         do not broadcast.
     """
     f = torque_flagellum(flagellum)
-    p = _primes(f, body)
+    p = _primed_drags(f, body)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
     M0 = require_real("M0", M0)
     require_broadcast(kappa=kappa, M0=M0, **f)
@@ -195,7 +198,7 @@ def appendix_b_matrix(
         do not broadcast, or an entry is not finite.
     """
     f = torque_flagellum(flagellum)
-    p = _primes(f, body)
+    p = _primed_drags(f, body)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
     M0 = require_real("M0", M0)
     require_broadcast(kappa=kappa, M0=M0, **f)
@@ -278,7 +281,7 @@ def torque_onset_bracket(
     eT, eR = np.abs(np.real(exact["omega0T"])), np.abs(np.real(exact["omega0R"]))
     lo_e, hi_e = np.minimum(eT, eR), np.maximum(eT, eR)
     tol = 1e-10
-    p = _primes(f, body)
+    p = _primed_drags(f, body)
     CR = require_body(body).per_axis()[1][2]
     theorem = ((f["k_D"] == 0) & (f["K_T"] * f["k_T"] > 0) & (f["K_T"] * (f["k_T"] + f["k_F"]) > 0)
                & (p["Delta_D"] > 0) & (p["Delta_R"] > 0) & (CR + 2 * f["k_C"] + 2 * f["k_T"] < 0))
