@@ -27,7 +27,11 @@ Data flow, each module importing only those before it:
     counting the modes of pure rotation of a cell;
 ``unequal``
     unequal flagella, hooks or motors on the polygon: thresholds by the exact pencil or
-    by continuation of the steady branch (the Discussion's open case).
+    by continuation of the steady branch (the Discussion's open case);
+``spread``
+    how the polygon's thresholds move when one parameter (hook stiffness, length or
+    motor rate) is spread evenly over its flagella: hook crossings by the pencil, the
+    steady branch followed from rest for lengths and motors, where it turns to swimming.
 """
 
 from nflag._lazy import submodules
@@ -42,6 +46,7 @@ __all__ = [
     "mode_census",
     "modes",
     "rft",
+    "spread",
     "system_comparison",
     "unequal",
 ]

@@ -12,10 +12,20 @@
 ``estimate``
     the Discussion's estimate of the critical frequencies in Hz;
 ``cellfile``
-    your own cell: a bacterium described in a TOML file in physical units (``--cell``).
+    your own cell: a bacterium described in a TOML file in physical units (``--cell``);
+``notation``
+    the paper's symbol for each named parameter, for tables and captions;
+``wall``
+    a sphere's resistance near a plane wall (Brenner's series, Jeffery's, near-wall
+    asymptotics, far-field reflections), the body drag it makes and the polygon's
+    critical rates against the gap;
+``literature``
+    published values set beside the book's nonlinear and random-cell results, each with
+    its source.
 """
 
 from nflag._lazy import submodules
 
-__all__ = ["cellfile", "estimate", "presets", "species", "spheroid", "units"]
+__all__ = ["cellfile", "estimate", "literature", "notation", "presets", "species",
+           "spheroid", "units", "wall"]
 __getattr__, __dir__ = submodules(__name__, __all__)

@@ -30,7 +30,11 @@ r"""The analytic route: the regular N-polygon by its symmetry, in O(N).
     the paper's symbol for each mode label (:math:`A_T`, :math:`A_{R3}`, ...);
 ``rods``
     rod-like flagella (Section 3A): the ratio r of Fig. 4, its r = 1 contours in the
-    prefactor and the filament radius, and how N moves them (Section 4D).
+    prefactor and the filament radius, and how N moves them (Section 4D);
+``wall``
+    the polygon with a wall's body drag, which couples translation to rotation: the x and
+    y blocks tied into one in-plane system, the z block apart, and the exact thresholds
+    (oscillatory in the plane once the wall couples and :math:`k_D \ne 0`).
 
 Nothing here uses the first-principles balance, except where a docstring says a dense
 check is made; the two routes are compared in :mod:`nflag.paper`.
@@ -51,5 +55,6 @@ __all__ = [
     "symmetry",
     "torque",
     "torque_branches",
+    "wall",
 ]
 __getattr__, __dir__ = submodules(__name__, __all__)

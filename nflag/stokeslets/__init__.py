@@ -34,6 +34,31 @@ spin phases, steps and base gaps, are shipped in ``data/``
 (``scripts/stokeslet_thresholds.py``); :mod:`~nflag.stokeslets.defaults` holds the
 discretisation the command line and chapter 84 use.
 
+Modules
+-------
+``kernel``
+    the regularised Stokeslet of a point force and of a uniform force on a straight
+    segment (integrated in closed form);
+``surfaces``
+    the body: regularised point forces on the spherical Fibonacci points,
+    :math:`\varepsilon = h/3`;
+``filaments``
+    a flagellum as a chain of straight segments, :math:`\varepsilon = \sqrt e\,a`;
+``resistance``
+    the grand resistance matrix of rigid bodies from the no-slip collocation;
+``helix``
+    the seven constants of one rigid helix alone in the fluid, spin-averaged;
+``cell``
+    the spin-averaged grand resistance matrix of a sphere with :math:`N` helices;
+``interactions``
+    how strongly the bodies of a cell interact (its off-diagonal blocks), for the
+    regular-polygon cells shipped in ``data/``;
+``stability``
+    the polygon linearised with the interacting resistance: critical rates, first onset,
+    hook modes, and the shipped runs;
+``defaults``
+    the discretisation of the command line and chapter 84 (imports no linear algebra).
+
 References
 ----------
 (``cortez2005`` and ``zhao2021`` in ``book/references.bib``; the bibliographic data are
@@ -64,7 +89,8 @@ _MODULES = ["cell", "defaults", "filaments", "helix", "interactions", "kernel", 
             "stability", "surfaces"]
 _module, _dir = submodules(__name__, _MODULES)
 
-__all__ = sorted(_API)
+#: The curated names, then the modules (each resolved lazily, as the names are).
+__all__ = [*sorted(_API), *_MODULES]
 
 
 def __getattr__(name: str):
