@@ -887,7 +887,32 @@ def _join_numeric_values(argv: Sequence[str]) -> list[str]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run ``nflag``; returns the exit status (0 success, 2 bad input)."""
+    """Run ``nflag``; returns the exit status (0 success, 2 bad input).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The arguments after the program's name, e.g. ``["critical", "--preset",
+        "ecoli", "--json"]``; default ``sys.argv[1:]``.  A negative number after a
+        numeric option (``--KT -7e-16``) is joined to it first (``--KT=-7e-16``).
+
+    Returns
+    -------
+    int
+        The exit status: 0 when the command's output was printed on stdout (text, or
+        with ``--json`` one JSON object; with ``--json`` its warnings also go to
+        stderr); :data:`EXIT_USAGE` (2) for input rejected after parsing (a parameter
+        out of range, conflicting options) or a numerical failure (overflow, division
+        by zero, an invalid operation or a singular matrix), the message on stderr;
+        :data:`EXIT_BROKEN_PIPE` (141) when stdout was closed early.
+
+    Raises
+    ------
+    SystemExit
+        From :mod:`argparse`: status 2 for arguments it rejects itself (an unknown
+        option, a value that is not a finite number, a missing command), 0 after
+        ``--help`` or ``--version``.
+    """
     parser = build_parser()
     args = parser.parse_args(_join_numeric_values(sys.argv[1:] if argv is None else argv))
     handler: Callable[[argparse.Namespace], Result] = args.handler

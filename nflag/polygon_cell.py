@@ -114,7 +114,29 @@ class PolygonCell:
     # the drive
 
     def with_drive(self, *, omega0: float | None = None, M0: float | None = None) -> PolygonCell:
-        """The same cell with another drive (exactly one of ``omega0``, ``M0``)."""
+        r"""The same cell with another drive (exactly one of ``omega0``, ``M0``).
+
+        Parameters
+        ----------
+        omega0 : float or None, optional
+            A rotation drive: the signed flagellar rotation rate :math:`\omega_0`
+            relative to the body (nondimensional).
+        M0 : float or None, optional
+            A torque drive: the signed motor torque :math:`M_0` (Appendix B; its
+            direction is this cell's ``torque_model``).
+
+        Returns
+        -------
+        PolygonCell
+            A new cell with the other parameters unchanged and the old drive dropped,
+            validated again (:func:`dataclasses.replace`).
+
+        Raises
+        ------
+        ParameterError
+            Unless exactly one of ``omega0`` and ``M0`` is given, or if it is not one
+            finite real number.
+        """
         if (omega0 is None) == (M0 is None):
             raise ParameterError("give exactly one of omega0 (rotation drive) or M0 "
                                  "(torque drive)")
@@ -131,7 +153,21 @@ class PolygonCell:
 
     def cell(self) -> Cell:
         """The first-principles :class:`~nflag.model.cell.Cell` at rest
-        (:meth:`~nflag.model.cell.Cell.polygon`); needs a drive."""
+        (:meth:`~nflag.model.cell.Cell.polygon`); needs a drive.
+
+        Returns
+        -------
+        Cell
+            The cell of Section 2C at its rest configuration: ``N`` identical flagella
+            normal to the unit sphere at the vertices of the regular polygon, with this
+            cell's constants, hooks, body drag and drive (``omega0``, or ``M0`` with
+            ``torque_model``).
+
+        Raises
+        ------
+        ParameterError
+            If the cell has no drive.
+        """
         from nflag.model.cell import Cell
 
         if self.omega0 is None and self.M0 is None:
@@ -141,15 +177,44 @@ class PolygonCell:
                             M0=self.M0, torque_model=self.torque_model, body=self.body)
 
     def jacobian(self) -> np.ndarray:
-        r"""The dense :math:`2N\times 2N` Jacobian (:func:`nflag.model.linear.jacobian`)."""
+        r"""The dense :math:`2N\times 2N` Jacobian (:func:`nflag.model.linear.jacobian`).
+
+        Returns
+        -------
+        numpy.ndarray, shape (2N, 2N)
+            :math:`J = \partial(\dot\theta, \dot\phi)/\partial(\theta, \phi)` at rest,
+            rows and columns ordered :math:`(\theta_1..\theta_N, \phi_1..\phi_N)` as in
+            eq:90c; its eigenvalues are the growth rates (nondimensional, inverse time
+            in the unit of the drive).  Rotation or torque drive alike.
+
+        Raises
+        ------
+        ParameterError
+            If the cell has no drive, or its rest configuration is not an equilibrium.
+        """
         from nflag.model.linear import jacobian
 
         return jacobian(self.cell())
 
     def modes(self) -> list[Mode]:
-        """Every eigenmode of the dense linearisation (:mod:`nflag.model.modes`), sorted by
+        r"""Every eigenmode of the dense linearisation (:mod:`nflag.model.modes`), sorted by
         decreasing real part; a rotation drive's modes carry the paper's branch names
-        (:meth:`labelled_spectrum`), a torque drive's do not."""
+        (:meth:`labelled_spectrum`), a torque drive's do not.
+
+        Returns
+        -------
+        list of Mode
+            :math:`2N` :class:`~nflag.model.modes.Mode`, by decreasing real part of the
+            eigenvalue (then imaginary part), each with its angle pattern, the
+            body-frame :math:`U, \Omega` it drives, ``kind`` and ``axis``; ``label`` is
+            the branch name (``"A_T"``, ..., ``"kappa/k_F"``) for a rotation drive and
+            ``None`` for a torque drive (:func:`~nflag.model.modes.cell_modes`).
+
+        Raises
+        ------
+        ParameterError
+            If the cell has no drive.
+        """
         from nflag.model import linear, modes
 
         if self.M0 is not None:
@@ -160,7 +225,27 @@ class PolygonCell:
     # the analytic polygon (nflag.polygon)
 
     def reduced_matrices(self, *, couplings: bool = True) -> dict[str, np.ndarray]:
-        """The three 2x2 axis blocks (:func:`nflag.polygon.symmetry.reduced_matrices`)."""
+        r"""The three 2x2 axis blocks (:func:`nflag.polygon.symmetry.reduced_matrices`).
+
+        Parameters
+        ----------
+        couplings : bool, optional
+            Keep the translation-rotation couplings :math:`C_{C1}, C_{C2}, C_{C3}`
+            (default); ``False`` drops them, as eq:75 does.
+
+        Returns
+        -------
+        dict of str to numpy.ndarray
+            For each axis ``"x"``, ``"y"``, ``"z"`` the matrix :math:`J_j`, shape
+            (2, 2), of :math:`d(\tilde\theta_j, \tilde\phi_j)/dt = J_j(\tilde\theta_j,
+            \tilde\phi_j)` (rates in the inverse time unit of :math:`\kappa` and
+            :math:`\omega_0`).
+
+        Raises
+        ------
+        ParameterError
+            Without a rotation drive ``omega0``.
+        """
         from nflag.polygon.symmetry import reduced_matrices
 
         return reduced_matrices(self.N, self.flagellum, self.kappa,
@@ -168,35 +253,104 @@ class PolygonCell:
                                 couplings=couplings)
 
     def labelled_spectrum(self) -> list[tuple[complex, str, str | None]]:
-        """The O(N) spectrum with branch names
-        (:func:`nflag.polygon.symmetry.labelled_spectrum`)."""
+        r"""The O(N) spectrum with branch names
+        (:func:`nflag.polygon.symmetry.labelled_spectrum`).
+
+        Returns
+        -------
+        list of tuple of (complex, str, str or None)
+            The :math:`2N` eigenvalues as ``(eigenvalue, name, axis)``, by decreasing
+            real part (then imaginary part): six (four for N = 2) from the axis blocks
+            of :meth:`reduced_matrices`, named ``A_T``, ``A_R3``, ``A_T3`` or ``A_R``
+            with their axis ``"x"``, ``"y"`` or ``"z"``, the others
+            :math:`\kappa/k_F`, named ``"kappa/k_F"`` with axis ``None``.
+
+        Raises
+        ------
+        ParameterError
+            Without a rotation drive ``omega0``.
+        """
         from nflag.polygon.symmetry import labelled_spectrum
 
         return labelled_spectrum(self.N, self.flagellum, self.kappa,
                                  self._rate("the structured spectrum"), self.body)
 
     def growth_rates(self) -> dict[str, np.ndarray]:
-        """The paper's growth rates (:func:`nflag.polygon.closed_form.growth_rates`)."""
+        r"""The paper's growth rates (:func:`nflag.polygon.closed_form.growth_rates`).
+
+        Returns
+        -------
+        dict of str to numpy.float64
+            The closed forms at this cell's :math:`\omega_0` (no :math:`C_{Cj}`, no
+            :math:`k_D`): the rates ``A_T``, ``A_R3``, ``A_T3``, ``A_R``, the couplings
+            ``A_TR3`` and ``A_RT3``, and the determinants ``Delta_T``, ``Delta_R3``,
+            ``Delta_T3``, ``Delta_R``; scalars, rates in the inverse time unit of
+            :math:`\kappa` and :math:`\omega_0`.
+
+        Raises
+        ------
+        ParameterError
+            Without a rotation drive ``omega0``.
+        """
         from nflag.polygon.closed_form import growth_rates
 
         return growth_rates(self.N, self.flagellum, self.kappa,
                             self._rate("the growth rates"), self.body)
 
     def critical_rates(self, *, model: Literal["paper", "exact"] = "paper") -> dict[str, Any]:
-        """The four critical rotation rates (:func:`nflag.polygon.closed_form.critical_rates`);
-        the drive, if any, is not used."""
+        r"""The four critical rotation rates (:func:`nflag.polygon.closed_form.critical_rates`);
+        the drive, if any, is not used.
+
+        Parameters
+        ----------
+        model : {"paper", "exact"}, optional
+            The paper's closed forms eq:153a, eq:153b (default) or the crossings of the
+            first-principles blocks.
+
+        Returns
+        -------
+        dict of str to numpy scalar or 0-d numpy.ndarray
+            ``omega0T``, ``omega0T3``, ``omega0R``, ``omega0R3``: the signed critical
+            :math:`\omega_0` of each branch (nondimensional, the time unit of
+            :math:`\kappa`); real for ``"paper"``, possibly complex for ``"exact"``.
+
+        Raises
+        ------
+        ParameterError
+            If ``model`` is unknown or a result is not finite.
+        """
         from nflag.polygon.closed_form import critical_rates
 
         return critical_rates(self.N, self.flagellum, self.kappa, self.body, model=model)
 
     def onset_rates(self) -> dict[str, np.ndarray]:
-        """Each axis block's onset (:func:`nflag.polygon.closed_form.onset_rates`)."""
+        r"""Each axis block's onset (:func:`nflag.polygon.closed_form.onset_rates`).
+
+        Returns
+        -------
+        dict of str to numpy scalar or 0-d numpy.ndarray
+            ``in_plane`` and ``normal``: the signed rate :math:`\omega_0` at which that
+            block of the first-principles model first loses stability (``inf`` if it
+            never does, 0 if it is unstable without a drive); ``in_plane_oscillatory``
+            and ``normal_oscillatory``: booleans, whether through a complex pair.  The
+            drive, if any, is not used.
+        """
         from nflag.polygon.closed_form import onset_rates
 
         return onset_rates(self.N, self.flagellum, self.kappa, self.body)
 
     def first_onset(self) -> Onset:
-        """The first onset for omega0 > 0 (:func:`nflag.polygon.onset.first_onset`)."""
+        r"""The first onset for omega0 > 0 (:func:`nflag.polygon.onset.first_onset`).
+
+        Returns
+        -------
+        Onset
+            The smallest :math:`\omega_0 > 0` at which an eigenvalue of the
+            first-principles linearisation enters :math:`\operatorname{Re}\lambda > 0`
+            (``None`` if there is none), with its kind (``"real"`` or
+            ``"oscillatory"``), frequency, block and branch
+            (:class:`~nflag.polygon.onset.Onset`).  The drive, if any, is not used.
+        """
         from nflag.polygon.onset import first_onset
 
         return first_onset(self.N, self.flagellum, self.kappa, self.body)

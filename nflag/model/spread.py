@@ -280,10 +280,23 @@ def save_branches(path: str | Path, branches: dict[str, Branch], **meta) -> None
 def load_branches(path: str | Path = BRANCH_DATA) -> tuple[dict, dict[str, Branch]]:
     """Read branches written by :func:`save_branches`: (meta, branches).
 
+    Parameters
+    ----------
+    path : str or pathlib.Path, optional
+        A file written by :func:`save_branches`; default :data:`BRANCH_DATA`, the
+        branches shipped for the chapter "Unequal flagella".
+
     Returns
     -------
     meta : dict
+        The keywords stored with the branches (for the shipped file: ``N``, ``cell``,
+        ``command``, ``max_turn``, ``reach``, ``spreads``, ``steps``).
     branches : dict of str to Branch
+        The branches by their stored keys (the shipped file's are ``"N:kind:spread"``,
+        e.g. ``"4:length:0.05"``), every field a float array, shape (n,).  In ``top``
+        the stand-in -1e300 that :func:`save_branches` writes for a non-finite value
+        (and anything below it) is read as ``-inf``; the other fields are read as
+        stored, so a non-finite value saved there comes back as -1e300.
     """
     record = json.loads(Path(path).read_text(encoding="utf-8"))
     branches = {}

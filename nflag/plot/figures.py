@@ -187,6 +187,21 @@ def figsize(width: float = 1.0, aspect: float = 0.75) -> tuple[float, float]:
     A figure wider than two columns would be shrunk on the page below the text size
     :data:`MIN_TEXT_PT` promises; split it into two figures instead.
 
+    Parameters
+    ----------
+    width : float, optional
+        Width in columns of :data:`COLUMN_WIDTH` (3.4 in), in ``(0, MAX_COLUMNS]``
+        (default 1, one column).  A Python ``int`` or ``float`` (``numpy.float64`` is
+        one; a numpy integer is refused).
+    aspect : float, optional
+        Height over width, positive and finite (default 0.75).
+
+    Returns
+    -------
+    tuple of (float, float)
+        ``(width * COLUMN_WIDTH, aspect * width * COLUMN_WIDTH)``, width and height in
+        inches, as ``matplotlib`` takes them (``plt.subplots(figsize=...)``).
+
     Raises
     ------
     ParameterError
@@ -570,6 +585,21 @@ def attach_data(saved: SavedFigure, data: Mapping[str, Any]) -> None:
     become JSON lists and numbers.  JSON keeps 17 significant digits, so the values read
     back exactly, and the sidecar stays deterministic (sorted keys).  The figure files
     themselves and the hashes the sidecar holds of them are untouched.
+
+    Parameters
+    ----------
+    saved : SavedFigure
+        What :func:`save` returned for the figure; its ``sidecar`` file is rewritten.
+    data : mapping of str to object
+        The plotted numbers by name: numbers, strings, booleans, ``None``, lists and
+        dicts of them, numpy arrays and scalars (anything JSON or ``tolist`` can
+        write).
+
+    Returns
+    -------
+    None
+        The sidecar JSON gains the key ``"data"`` (written with two-space indents and
+        sorted keys, as :func:`save` writes it); ``saved`` itself is unchanged.
 
     Raises
     ------

@@ -92,12 +92,27 @@ class Chapter:
         numpy scalars are converted to Python numbers first: their text form in numpy 2
         (``np.float64(0.5)``) cannot be formatted by myst-nb.
 
+        Parameters
+        ----------
+        key : str
+            The glue key: letters, digits, ``-`` and ``_``, starting with a letter or a
+            digit, used once in the chapter (by any of the glue methods).
+        value : real number
+            A finite Python or numpy number; an integer is glued as an ``int`` (any
+            format spec of the page applies to it), anything else as a ``float``.
+
+        Returns
+        -------
+        None
+            The number is glued under ``key`` (not displayed), and ``key`` is taken.
+
         Raises
         ------
         TypeError
             If ``value`` is not a real number (booleans included: they are a bug here).
         ValueError
-            If ``value`` is NaN or infinite: a page must not print those.
+            If ``value`` is NaN or infinite: a page must not print those; or if ``key``
+            is malformed or already used in this chapter.
         """
         from myst_nb import glue
 
@@ -115,15 +130,60 @@ class Chapter:
         ``{glue:md}`key:myst```.  The glued value's plain-text form is the number itself,
         so snapshots and tests still read it.
 
+        Parameters
+        ----------
+        key : str
+            The glue key, as for :meth:`number`.
+        value : real number
+            Finite; an integer (Python or numpy) prints all its digits, in fixed
+            notation whatever its size (:func:`~nflag.plot.numbers.number_text`).
+        digits : int, optional
+            Significant digits of a non-integer, trailing zeros kept (default 3).
+        unit : str, optional
+            The unit in its code spelling (``"1/s"``, ``"um"``, ``"Hz"``), written in SI
+            symbols after a thin no-break space (:func:`~nflag.plot.numbers.unit_text`);
+            default none.
+
+        Returns
+        -------
+        None
+            Glued under ``key`` (not displayed): the text of
+            :func:`~nflag.plot.numbers.number_text` as markdown (true minus sign,
+            ``m × 10ⁿ`` with a superscript exponent), with ``float(value)`` as its
+            plain-text form; ``key`` is taken.
+
         Raises
         ------
         TypeError, ValueError
-            For a value that is not a finite real number, or ``digits < 1``.
+            For a value that is not a finite real number, or ``digits < 1``; a
+            ValueError also for a malformed or already used ``key``.
         """
         self._glue_formatted(key, value, number_text(value, digits, unit))
 
     def scientific(self, key: str, value: Any, digits: int = 2) -> None:
-        """Glue ``value`` as :meth:`quantity` does, with ``digits`` significant digits."""
+        r"""Glue ``value`` as :meth:`quantity` does, with ``digits`` significant digits.
+
+        Parameters
+        ----------
+        key : str
+            The glue key, as for :meth:`number`.
+        value : real number
+            Finite; an integer prints all its digits.
+        digits : int, optional
+            Significant digits of a non-integer, trailing zeros kept (default 2).
+
+        Returns
+        -------
+        None
+            Glued under ``key`` as :meth:`quantity` glues, without a unit.  The rule is
+            the book's one, not always scientific notation: :math:`m\times10^n` only
+            outside :math:`10^{-3} \le |x| < 10^4` (``1.2e-3`` prints ``0.0012``).
+
+        Raises
+        ------
+        TypeError, ValueError
+            As :meth:`quantity`.
+        """
         self._glue_formatted(key, value, number_text(value, digits))
 
     def _glue_formatted(self, key: str, value: Any, text: str) -> None:
@@ -132,7 +192,29 @@ class Chapter:
         glue(self._claim(key), _Formatted(float(value), text), display=False)
 
     def markdown(self, key: str, text: str) -> None:
-        """Glue MyST markdown (inline via ``{glue:md}`key:myst```, or the block directive)."""
+        """Glue MyST markdown (inline via ``{glue:md}`key:myst```, or the block directive).
+
+        Parameters
+        ----------
+        key : str
+            The glue key, as for :meth:`number`.
+        text : str
+            MyST markdown: an inline fragment (math, a link, a word) or blocks (a
+            table, a list, display math).
+
+        Returns
+        -------
+        None
+            ``text`` is glued under ``key`` as :class:`IPython.display.Markdown` (not
+            displayed), and ``key`` is taken.
+
+        Raises
+        ------
+        TypeError
+            If ``text`` is not a string.
+        ValueError
+            If ``key`` is malformed or already used in this chapter.
+        """
         from IPython.display import Markdown
         from myst_nb import glue
 
@@ -187,7 +269,23 @@ class Chapter:
             the caption then ends "Reproduces the paper's Fig. 4." and the sidecar
             records it.
 
-        The saved record is ``self.saved[-1]``.
+        Returns
+        -------
+        None
+            The figure's files and sidecar are written, ``label`` and
+            ``<label>-caption`` are glued and taken as keys, the figure is closed, and
+            its :class:`~nflag.plot.figures.SavedFigure` is appended to ``self.saved``
+            (``self.saved[-1]``).
+
+        Raises
+        ------
+        ValueError
+            If ``reproduces`` is not a figure of the paper, or a glue key is
+            malformed or already used.
+        TypeError, ValueError, ParameterError
+            From :func:`nflag.plot.figures.save` and
+            :func:`nflag.plot.figures.attach_data`: for a malformed figure, label,
+            caption, title or alt text, and for data without a finite JSON form.
         """
         import matplotlib.pyplot as plt
         from IPython.display import Markdown
@@ -319,5 +417,29 @@ class _Formatted:
 
 
 def latex_number(x: float, digits: int = 2) -> str:
-    """``x`` to ``digits`` significant digits as LaTeX (:func:`nflag.plot.numbers.number_latex`)."""
+    r"""``x`` to ``digits`` significant digits as LaTeX (:func:`nflag.plot.numbers.number_latex`).
+
+    Parameters
+    ----------
+    x : real number
+        Finite.  It is converted to ``float`` first, so an integer is rounded like any
+        number (``12345`` gives ``1.2\times10^{4}``, ``1`` gives ``1.0``), unlike
+        :func:`~nflag.plot.numbers.number_latex`, which prints integers whole (and a
+        ``bool`` passes as 0.0 or 1.0).
+    digits : int, optional
+        Significant digits, trailing zeros kept (an integer :math:`\ge 1`; default 2).
+
+    Returns
+    -------
+    str
+        LaTeX for math mode, without ``$`` delimiters: fixed notation for
+        :math:`10^{-3} \le |x| < 10^{4}` (after rounding), else ``m\times10^{n}``;
+        zero is ``"0"``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        For an ``x`` that ``float`` cannot take, NaN or infinity, or ``digits`` not
+        an integer :math:`\ge 1`.
+    """
     return number_latex(float(x), digits)

@@ -159,7 +159,26 @@ def _counts(records: Sequence[Record]) -> collections.Counter[str]:
 
 
 def overview(records: Sequence[Record]) -> str:
-    """The table of the parts: entries, verdicts and a link to each page."""
+    """The table of the parts: entries, verdicts and a link to each page.
+
+    Parameters
+    ----------
+    records : sequence of Record
+        Every record of the ledger (:func:`nflag.paper.ledger.snapshot.load`).
+
+    Returns
+    -------
+    str
+        A MyST markdown table, one row per page of :data:`PARTS` in the paper's
+        order: a ``{doc}`` link to the page, titled by its part of the paper, then
+        the numbers of its entries, of those verified, verified under an
+        approximation and differing.
+
+    Raises
+    ------
+    ValueError
+        If a record's ledger section has no page (:func:`check_sections`).
+    """
     check_sections(records)
     rows = ["| part of the paper | entries | verified | with an approximation | differ |",
             "|:---|---:|---:|---:|---:|"]
@@ -172,7 +191,32 @@ def overview(records: Sequence[Record]) -> str:
 
 
 def part_summary(chapter: str, records: Sequence[Record]) -> str:
-    """What was verified in this part, before the detail: counts, and what differs."""
+    """What was verified in this part, before the detail: counts, and what differs.
+
+    Parameters
+    ----------
+    chapter : str
+        The part's page, a ``chapter`` of :data:`PARTS` (e.g.
+        ``"90_verification_a"``; a page passes its own ``ch.id``).
+    records : sequence of Record
+        Every record of the ledger; those of the part's ledger sections are shown.
+
+    Returns
+    -------
+    str
+        MyST markdown: a sentence with the numbers of entries, of those verified,
+        verified under an approximation and differing, and of those decided
+        symbolically and by mpmath; then, if any differ, the list "Differing as
+        printed" (each entry's link, :func:`ref`, its title and links to its errata);
+        then, if any are verified only under an approximation, a line naming each
+        approximation used (a link to ``ledger-approximations``) with its number of
+        entries.
+
+    Raises
+    ------
+    ValueError
+        If ``chapter`` is not a page of :data:`PARTS`.
+    """
     rs = _in(part(chapter), records)
     c = _counts(rs)
     methods = collections.Counter(r.method for r in rs)
@@ -195,7 +239,32 @@ def part_summary(chapter: str, records: Sequence[Record]) -> str:
 
 
 def part_table(chapter: str, records: Sequence[Record]) -> str:
-    """The entries of this part, by printed number: a narrow table (verdict and links)."""
+    """The entries of this part, by printed number: a narrow table (verdict and links).
+
+    Parameters
+    ----------
+    chapter : str
+        The part's page, a ``chapter`` of :data:`PARTS`.
+    records : sequence of Record
+        Every record of the ledger; those of the part's ledger sections are shown,
+        section by section in the order of :attr:`Part.sections`, each in the
+        records' own order.
+
+    Returns
+    -------
+    str
+        A MyST markdown table with the columns equation (the link of :func:`ref`),
+        quantity (the entry's title, equation labels as printed numbers, made safe
+        for a table cell) and verdict ("verified", "verified under an
+        approximation" or "**differs**"; then, for an entry with an approximation
+        whose verdict is not "verified", a link to the approximation, and links to
+        its errata).
+
+    Raises
+    ------
+    ValueError
+        If ``chapter`` is not a page of :data:`PARTS`.
+    """
     rows = ["| equation | quantity | verdict |", "|:---|:---|:---|"]
     for r in _in(part(chapter), records):
         verdict = _VERDICT[r.verdict]
@@ -324,12 +393,50 @@ def _block(r: Record, width: int) -> str:
 
 def part_forms(section: str, records: Sequence[Record], width: int = 70) -> str:
     """Printed and derived forms of every entry of one ledger ``section`` (the page sets
-    the heading: glued markdown cannot hold one)."""
+    the heading: glued markdown cannot hold one).
+
+    Parameters
+    ----------
+    section : str
+        A ledger section, the first item of a pair of :attr:`Part.sections` (``"2C"``,
+        ``"3A"``, ``"B"``, ...).
+    records : sequence of Record
+        Every record of the ledger; those of ``section`` are shown, in their order.
+    width : int, optional
+        Characters of LaTeX above which a display is set one entry a line
+        (:func:`wrap`; default 70, the pages pass their parameter ``wrap_width``).
+
+    Returns
+    -------
+    str
+        MyST markdown, one block per entry, separated by blank lines: the anchor
+        ``(ledger-KEY)=``; a paragraph with the entry's name, title, verdict and how it
+        was decided, its model and, where it has them, its approximation, errata,
+        reading of the print and note; then the displayed forms, printed and derived
+        ("Obligations" for a claim).  A differing entry adds its corrected form and,
+        folded (not for a claim), derived minus printed; an agreeing one that needs an
+        approximation adds, folded, what the approximation drops.  Empty if no record
+        is of ``section``.
+    """
     return "\n\n".join(_block(r, width) for r in records if r.section == section)
 
 
 def approximations(records: Sequence[Record]) -> str:
-    """The approximations beyond the sections' models, with the entries that need them."""
+    """The approximations beyond the sections' models, with the entries that need them.
+
+    Parameters
+    ----------
+    records : sequence of Record
+        Every record of the ledger.
+
+    Returns
+    -------
+    str
+        A MyST markdown list, one item per approximation of
+        :data:`nflag.paper.ledger.entries.APPROXIMATIONS` in its order: the key in
+        bold, the statement, where the paper states it, and links (:func:`ref`) to the
+        records whose ``approximation`` is that key, in their order.
+    """
     lines = []
     for a in APPROXIMATIONS.values():
         users = [r for r in records if r.approximation == a.key]

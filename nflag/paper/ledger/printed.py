@@ -409,7 +409,17 @@ def eq79a() -> sp.Matrix:
 
 
 def eq96() -> dict[str, sp.Expr]:
-    """eq:96b, eq:96d (N >= 3)."""
+    r"""eq:96b, eq:96d (N >= 3).
+
+    Returns
+    -------
+    dict of str to sympy.Expr
+        ``"C_D1"``, ``"C_D2"``, ``"C_D3"`` (eq:96b) and ``"C_R1"``, ``"C_R2"``,
+        ``"C_R3"`` (eq:96d) as printed: :math:`C_{D1} = C_{D2} = C_D + \frac N2(K_C +
+        k_C)`, :math:`C_{D3} = C_D + Nk_C`, :math:`C_{R1} = C_{R2} = C_R + \frac N2(k_C
+        + 2k_T + k_F + K_F)`, :math:`C_{R3} = C_R + N(k_C + 2k_T + k_F)`, in the symbols
+        of :mod:`nflag.paper.ledger.symbolic` (:math:`N` a positive integer symbol).
+    """
     return {
         "C_D1": C_D + N / 2 * (K_C + k_C), "C_D2": C_D + N / 2 * (K_C + k_C),
         "C_D3": C_D + N * k_C,
@@ -646,7 +656,15 @@ Omega_vec = sp.Matrix(OMEGA_SYMBOLS)
 
 def eqT07() -> sp.Matrix:
     r""":math:`Q_0\cdot K_{FT}^{(0)}\cdot R_i^{-1}\cdot U \simeq K_F(\cos\Theta_iU_x +
-    \sin\Theta_iU_y)e_z`."""
+    \sin\Theta_iU_y)e_z`.
+
+    Returns
+    -------
+    sympy.Matrix, shape (3, 1)
+        :math:`(0, 0, K_F(\cos\Theta_iU_x + \sin\Theta_iU_y))` for a generic flagellum
+        (:data:`Theta`), with :math:`K_F` as printed; the derivation has :math:`K_T`
+        (the ledger's corrected form substitutes it).
+    """
     return sp.Matrix([0, 0, K_F * (_cos * U_SYMBOLS[0] + _sin * U_SYMBOLS[1])])
 
 
@@ -672,7 +690,24 @@ def motor_bending_axis() -> sp.Matrix:
 
 
 def eqT10a1(*, sign: int = 1) -> Block:
-    r"""As printed with ``sign=1`` (:math:`+M_0\theta_+`)."""
+    r"""As printed with ``sign=1`` (:math:`+M_0\theta_+`).
+
+    Parameters
+    ----------
+    sign : int, optional
+        Factor of the motor term :math:`M_0\theta_+` of the hook row: 1 (default) as
+        printed, -1 as derived (eq:T05 with the motor bending of model (ii),
+        :func:`motor_bending_normal`).
+
+    Returns
+    -------
+    Block
+        The matrix :math:`[[C_D', k_T], [2k_T, k_F]]` on the unknowns
+        :math:`(U_z, \dot\phi_+)`, the right-hand side
+        :math:`(-\omega_0K_T\phi_+,\ \kappa\phi_+ + \mathrm{sign}\,M_0\theta_+)` and the
+        angles :math:`(\phi_+, \theta_+)`; :math:`C_D'` is the named symbol of
+        :func:`two_flagella_definitions`.
+    """
     pp, tp = _pm("phi", "+"), _pm("theta", "+")
     return _block([[Cp_D, k_T], [2 * k_T, k_F]],
                   [-omega0 * K_T * pp, kappa * pp + sign * M0 * tp],
@@ -681,7 +716,24 @@ def eqT10a1(*, sign: int = 1) -> Block:
 
 def eqT10a2(*, printed: bool = True) -> Block:
     r"""As printed, or (``printed=False``) with the propulsion of eq:81d04 and
-    :math:`+M_0\phi_+`."""
+    :math:`+M_0\phi_+`.
+
+    Parameters
+    ----------
+    printed : bool, optional
+        True (default): the right-hand side as printed, :math:`(-\omega_0K_T\phi_+ -
+        \omega_0K_F\theta_+,\ \kappa\theta_+ - M_0\phi_+)`; False: as derived,
+        :math:`(-\omega_0K_T\theta_+ - \omega_0K_F\phi_+,\ \kappa\theta_+ +
+        M_0\phi_+)` (the torque row of eq:81d04, the motor sign of eq:T05).
+
+    Returns
+    -------
+    Block
+        The matrix :math:`[[C_R', k_T+k_F], [2(k_T+k_F), k_F]]` on the unknowns
+        :math:`(\Omega_z, \dot\theta_+)`, that right-hand side and the angles
+        :math:`(\theta_+, \phi_+)`; :math:`C_R'` is the named symbol of
+        :func:`two_flagella_definitions`.
+    """
     tp, pp = _pm("theta", "+"), _pm("phi", "+")
     if printed:
         rhs = [-omega0 * K_T * pp - omega0 * K_F * tp, kappa * tp - M0 * pp]
@@ -692,6 +744,23 @@ def eqT10a2(*, printed: bool = True) -> Block:
 
 
 def eqT10b1(*, sign: int = -1) -> Block:
+    r"""eq:T10b1, the system in :math:`(U_y, \dot\theta_-)`.
+
+    Parameters
+    ----------
+    sign : int, optional
+        Factor of the motor term :math:`M_0\phi_-` of the hook row: -1 (default) as
+        printed, 1 as derived (eq:T05 with the motor bending of model (ii),
+        :func:`motor_bending_normal`).
+
+    Returns
+    -------
+    Block
+        The matrix :math:`[[C_D', k_T], [2k_T, k_F]]` on the unknowns
+        :math:`(U_y, \dot\theta_-)`, the right-hand side
+        :math:`(-\omega_0K_T\theta_-,\ \kappa\theta_- + \mathrm{sign}\,M_0\phi_-)` and
+        the angles :math:`(\theta_-, \phi_-)`.
+    """
     tm, pm = _pm("theta", "-"), _pm("phi", "-")
     return _block([[Cp_D, k_T], [2 * k_T, k_F]],
                   [-omega0 * K_T * tm, kappa * tm + sign * M0 * pm],
@@ -699,6 +768,23 @@ def eqT10b1(*, sign: int = -1) -> Block:
 
 
 def eqT10b2(*, sign: int = 1) -> Block:
+    r"""eq:T10b2, the system in :math:`(\Omega_y, \dot\phi_-)`.
+
+    Parameters
+    ----------
+    sign : int, optional
+        Factor of the motor term :math:`M_0\theta_-` of the hook row: 1 (default) as
+        printed, -1 as derived (eq:T05 with the motor bending of model (ii),
+        :func:`motor_bending_normal`).
+
+    Returns
+    -------
+    Block
+        The matrix :math:`[[C_R', -(k_T+k_F)], [-2(k_T+k_F), k_F]]` on the unknowns
+        :math:`(\Omega_y, \dot\phi_-)`, the right-hand side
+        :math:`(\omega_0K_T\phi_- - \omega_0K_F\theta_-,\ \kappa\phi_- +
+        \mathrm{sign}\,M_0\theta_-)` and the angles :math:`(\phi_-, \theta_-)`.
+    """
     pm, tm = _pm("phi", "-"), _pm("theta", "-")
     return _block([[Cp_R, -kf], [-2 * kf, k_F]],
                   [omega0 * K_T * pm - omega0 * K_F * tm, kappa * pm + sign * M0 * tm],
@@ -864,6 +950,26 @@ def numeric(form: str, **options: Any) -> Numeric:
     :class:`~nflag.paper.ledger.symbolic.Block` gives the tuple ``(M, G)`` of
     :func:`block_arrays` (``order=`` or ``angles=`` choose the columns of ``G``).  The
     absolute values of the print are evaluated as ``abs``, as printed.
+
+    Parameters
+    ----------
+    form : str
+        The name of a printed form: a function of this module (``"eq82b"``,
+        ``"eqT10a1"``) or a key of :data:`DERIVED` (``"sec4_reduced"``).
+    **options
+        Keywords of the form (``sign=-1``, ``corrected=True``, ``printed=False``); for
+        a Block also ``order`` (a tuple of indices into ``block.angles``) or ``angles``
+        (a tuple of SymPy symbols), which :func:`block_arrays` takes.  They must be
+        hashable: the result is cached per form and options.
+
+    Returns
+    -------
+    Numeric
+        The compiled form (:class:`Numeric`): called with the values of its symbols as
+        keywords (``names``, sorted by symbol name; ``C'_D`` is spelt ``Cp_D``), it
+        gives float arrays broadcast over those values, a dict for a dict form (same
+        keys), the tuple ``(M, G)`` for a Block, an array of shape
+        ``shape + (rows, cols)`` for a matrix form.
     """
     obj = _build(form, tuple(sorted(options.items())))
     if isinstance(obj, dict):
@@ -892,6 +998,31 @@ def latex(form: str, *, part: Any = None, lhs: str | None = None, **options: Any
     (``"matrix"``, ``"rhs"``, ``"unknowns"``, ...); ``lhs`` (LaTeX) is prefixed as
     ``lhs = ...``.  A whole dict form gives ``name = value`` lines joined by ``\\``, a
     Block its matrix equation :math:`M x = b`, an ODE :math:`\dot q = Jq`.
+
+    Parameters
+    ----------
+    form : str
+        The name of a printed form: a function of this module (``"eq96"``,
+        ``"eqT13a"``) or a key of :data:`DERIVED`.
+    part : object, optional
+        One part of the form: a key of a dict form (``"C_D1"``), an index of a matrix
+        form (``0``, or ``(i, j)``), or the name of a field of a Block or ODE.  Default:
+        the whole form.
+    lhs : str, optional
+        LaTeX set before the form, as ``lhs = ...`` (default: none).
+    **options
+        Keywords of the form's function (``corrected=True``, ``sign=-1``, ``S=...``),
+        passed to it unchanged: unlike :func:`numeric`, no ``order`` or ``angles``.
+
+    Returns
+    -------
+    str
+        LaTeX for math mode, without ``$`` delimiters: :func:`sympy.latex` of the form
+        or its part, the absolute values as printed bars; a Block as
+        :math:`M x = b` (matrix, column of unknowns, right-hand side), an ODE as
+        :math:`\frac{d}{dt} q = J q`, a dict as ``name = value`` joined by ``\\`` (a
+        quantity of :data:`NAMED` in the paper's symbol, any other key, such as
+        ``"omega0T"``, in typewriter text); with ``lhs``, that and ``" = "`` first.
     """
     obj = DERIVED[form](**options) if form in DERIVED else globals()[form](**options)
     if part is not None:

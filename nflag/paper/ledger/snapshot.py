@@ -42,13 +42,46 @@ def write(path: Path = PATH, recs: list[Record] | None = None) -> list[Record]:
 
 
 def load(path: Path = PATH) -> list[Record]:
-    """The stored records, in the ledger's order."""
+    """The stored records, in the ledger's order.
+
+    Parameters
+    ----------
+    path : pathlib.Path, optional
+        A file written by :func:`write` (the JSON of :func:`dumps`); default
+        :data:`PATH`, the ``snapshot.json`` shipped beside this module.  A
+        :class:`~pathlib.Path` (its ``read_text`` is used), not a ``str``.
+
+    Returns
+    -------
+    list of Record
+        One :class:`~nflag.paper.ledger.render.Record` per ledger entry, in the order
+        stored (the ledger's, which is the paper's), ``errata`` and ``used_in`` as
+        tuples.  The SymPy version the file records is not compared with the running
+        one.
+    """
     doc = json.loads(path.read_text(encoding="utf-8"))
     return [Record.from_dict(d) for d in doc["entries"]]
 
 
 def matches(a: Record, b: Record, rel: float = 1e-9) -> bool:
-    """Whether two records agree (residuals to ``rel``; everything else exactly)."""
+    """Whether two records agree (residuals to ``rel``; everything else exactly).
+
+    Parameters
+    ----------
+    a, b : Record
+        Two records of one entry, e.g. a fresh one
+        (:func:`~nflag.paper.ledger.render.record`) and the stored one (:func:`load`).
+    rel : float, optional
+        Relative tolerance on the ``residual`` fields (:func:`math.isclose`, with an
+        absolute tolerance of 1e-300; default 1e-9).
+
+    Returns
+    -------
+    bool
+        True if both residuals are ``None`` or both are numbers equal to within
+        ``rel``, and every other field is equal (a list and a tuple of the same items count as
+        equal, as JSON stores tuples as lists).
+    """
     da, db = a.as_dict(), b.as_dict()
     ra, rb = da.pop("residual"), db.pop("residual")
     if (ra is None) != (rb is None):
