@@ -887,7 +887,10 @@ def _join_numeric_values(argv: Sequence[str]) -> list[str]:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run ``nflag``; returns the exit status (0 success, 2 bad input).
+    """Run ``nflag``; returns its exit status: 0, 2 (bad input) or 141 (broken pipe).
+
+    Arguments that :mod:`argparse` rejects itself raise ``SystemExit(2)`` instead of
+    returning (see Raises).
 
     Parameters
     ----------

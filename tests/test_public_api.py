@@ -95,21 +95,11 @@ _OURS = ("nflag", "nflag_book")
 #: every public method of these classes is checked, called in a chapter or not, since a
 #: chapter can reach one through a name the parse does not follow.
 _HELD = ("nflag_book.chapter.Chapter", "nflag.polygon_cell.PolygonCell")
-#: Gaps in files outside the change that extended this test: ``nflag/plot/drawing.py``
-#: (called by chapters as ``dr.draw_body(...)``) and ``all_entries`` (a cached function,
-#: which the test once skipped).  They may only go: an entry that is no longer a gap
-#: fails the test until it is removed here.
-_KNOWN_GAPS = {
-    "nflag.paper.ledger.entries.all_entries": ("Returns",),
-    "nflag.plot.drawing.angle_arc": ("Returns",),
-    "nflag.plot.drawing.annotate_polygon": ("Returns",),
-    "nflag.plot.drawing.draw_body": ("Returns",),
-    "nflag.plot.drawing.draw_curve": ("Returns",),
-    "nflag.plot.drawing.draw_triad": ("Returns",),
-    "nflag.plot.drawing.draw_vector": ("Returns",),
-    "nflag.plot.drawing.finish": ("Returns",),
-    "nflag.plot.drawing.label": ("Returns",),
-}
+#: Functions a chapter calls that may lack sections for now: ``{"module.qualname":
+#: (missing sections, ...)}``.  Empty: the last gaps (``nflag/plot/drawing.py`` and
+#: ``all_entries``) are written.  An entry may only go: one that is no longer a gap, or
+#: that no chapter calls, fails the test until it is removed here.
+_KNOWN_GAPS: dict[str, tuple[str, ...]] = {}
 
 
 def _ours(obj: object) -> bool:

@@ -134,7 +134,8 @@ class Branch:
         :math:`|U_z|` and :math:`(U_x^2 + U_y^2)^{1/2}`: swimming along the normal of
         the polygon and in its plane.
     top : numpy.ndarray, shape (n,)
-        The largest real part of the eigenvalues there (negative: stable).
+        The largest real part of the eigenvalues there (negative: stable); ``-inf`` at
+        the rest state (the first), where :func:`steady_branch` computes none.
     tilt : numpy.ndarray, shape (n,)
         The largest out-of-plane component of a flagellar axis.
     """
@@ -254,20 +255,29 @@ def _first_rise(omega0: np.ndarray, y: np.ndarray, rises: np.ndarray) -> float:
 
 
 def save_branches(path: str | Path, branches: dict[str, Branch], **meta) -> None:
-    """Write followed branches as deterministic JSON (17 significant digits, sorted keys).
+    """Write followed branches as deterministic JSON (shortest round-trip floats, sorted keys).
+
+    Each float is written as Python's ``repr`` writes it: the shortest decimal that reads
+    back as the same double, so the file loads bit for bit.  Every non-finite value of
+    every field (NaN, +inf, -inf) is written as the stand-in -1e300; :func:`load_branches`
+    turns it back into ``-inf`` only in ``top``.
 
     Parameters
     ----------
     path : str or pathlib.Path
-        The file (overwritten).
+        The file (overwritten), UTF-8, ending in a newline.
     branches : dict of str to Branch
-        Keyed e.g. ``"length:0.2"``.
+        Keyed as the caller chooses; ``scripts/unequal_branches.py`` uses
+        ``"N:kind:spread"``, e.g. ``"4:length:0.05"``.
     **meta
-        Stored alongside (the cell, the command that made it).
+        Stored alongside under ``"meta"`` as given (the cell, the command that made it);
+        it must be JSON-serialisable.
 
     Returns
     -------
     None
+        ``path`` holds ``{"branches": {key: {field: [float, ...]}}, "meta": meta}``,
+        indented by one space, keys sorted at every level.
     """
     record = {"meta": meta,
               "branches": {k: {f: np.where(np.isfinite(v), v, -1e300).tolist()
@@ -295,8 +305,9 @@ def load_branches(path: str | Path = BRANCH_DATA) -> tuple[dict, dict[str, Branc
         The branches by their stored keys (the shipped file's are ``"N:kind:spread"``,
         e.g. ``"4:length:0.05"``), every field a float array, shape (n,).  In ``top``
         the stand-in -1e300 that :func:`save_branches` writes for a non-finite value
-        (and anything below it) is read as ``-inf``; the other fields are read as
-        stored, so a non-finite value saved there comes back as -1e300.
+        (and anything below it) is read as ``-inf``, so a NaN or ``+inf`` saved there
+        also comes back as ``-inf``; the other fields are read as stored, so a
+        non-finite value saved there comes back as -1e300.
     """
     record = json.loads(Path(path).read_text(encoding="utf-8"))
     branches = {}

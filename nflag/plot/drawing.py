@@ -442,6 +442,13 @@ def label(ax: Any, point: Any, text: str, view: View, **kw: Any) -> None:
     **kw
         Passed to :meth:`matplotlib.axes.Axes.text` (defaults: centred, above the
         drawing, the style's ``font.size``).
+
+    Returns
+    -------
+    None
+        Adds one :class:`matplotlib.text.Text` to ``ax`` at the projected point, and
+        adds that point (not the text's extent) to the axes' data limits, so that
+        :func:`finish` keeps it in view.
     """
     _text_at(ax, view.project(point), text, **kw)
 
@@ -507,6 +514,14 @@ def draw_body(
         Outline and equator colour (default dark grey).
     equator : bool, optional
         Draw the front half of the equator :math:`z = 0` (default ``True``).
+
+    Returns
+    -------
+    None
+        Adds to ``ax`` the outlined disc of ``radius`` about the origin and two white,
+        translucent discs towards its upper left (the highlight), and with ``equator``
+        the visible part of the equator (:func:`draw_curve`, hidden part omitted); the
+        square :math:`[-r, r]^2` is added to the data limits.
     """
     from matplotlib.patches import Circle
 
@@ -556,6 +571,15 @@ def draw_curve(
         Drawing layer.
     **kw
         Passed to :meth:`matplotlib.axes.Axes.plot`.
+
+    Returns
+    -------
+    None
+        Adds to ``ax`` one line: the whole polyline (``"show"``) or its visible
+        vertices, with gaps where vertices are hidden; with ``"dotted"`` and a hidden
+        vertex, a second, dotted and fainter line (0.6 of the alpha) through the hidden
+        vertices and one neighbour on each side.  The data limits include every
+        vertex, hidden ones too.
     """
     p = np.asarray(points, dtype=float)
     uv = view.project(p)
@@ -629,6 +653,14 @@ def draw_vector(
         Drawing layer.
     fontsize : float or None, optional
         Font size of the label, points (default: the style's ``font.size``).
+
+    Returns
+    -------
+    None
+        Adds to ``ax`` the shaft (a line) and the head (a filled triangle), or, for a
+        vector seen end-on, the ring and dot or the cross (markers); with ``text``, the
+        label ``text_offset`` beyond the tip (:func:`label`).  Both ends are added to
+        the data limits.
     """
     o, v = np.asarray(origin, dtype=float), np.asarray(vector, dtype=float)
     a, b = view.project(o), view.project(o + v)
@@ -710,6 +742,13 @@ def draw_rotation(
         Drawing layer.
     fontsize : float or None, optional
         Font size of the label, points (default: the style's ``font.size``).
+
+    Returns
+    -------
+    None
+        Adds to ``ax`` (unless ``omega = 0`` or ``ring <= 0``) the axis line with
+        ``axis_line``, the ring's arc (0.8 of a turn) and its filled head, and the label
+        with ``text``; the arc's points are added to the data limits.
     """
     c, w = np.asarray(center, dtype=float), np.asarray(omega, dtype=float)
     n = float(np.linalg.norm(w))
@@ -771,6 +810,12 @@ def draw_triad(
         Line width.
     fontsize : float or None, optional
         Font size of the label, points (default: the style's ``font.size``).
+
+    Returns
+    -------
+    None
+        Adds to ``ax`` three labelled arrows (:func:`draw_vector`), one per column of
+        ``frame``, each ``length`` long.
     """
     frame = np.asarray(frame, dtype=float)
     for k in range(3):
@@ -822,6 +867,13 @@ def angle_arc(
         An arrowhead at ``end`` showing the sense of the angle (default ``True``).
     fontsize : float or None, optional
         Font size of the label, points (default: the style's ``font.size``).
+
+    Returns
+    -------
+    None
+        Adds to ``ax`` the arc (a line), with ``arrow`` its filled head, and with
+        ``text`` the label (:func:`label`) at ``text_radius`` on the bisector; the arc's
+        points are added to the data limits.  Nothing is added for parallel directions.
     """
     c = np.asarray(center, dtype=float)
     u = np.asarray(start, dtype=float)
@@ -976,6 +1028,14 @@ def annotate_polygon(
         Radial step between arcs (default 0.3).
     fontsize : float or None, optional
         Font size of the label, points (default: the style's ``font.size``).
+
+    Returns
+    -------
+    None
+        Adds to ``ax``, when ``which`` is not empty, the dotted reference line along
+        :math:`+x` and an arc labelled :math:`\Theta_i` (:func:`angle_arc`) for each
+        flagellum of ``which`` except one at :math:`\Theta_i = 0`; with ``numbers``, the
+        number of each flagellum at distance ``length + 0.42`` along its axis.
     """
     if which is None:
         which = [1] if g.N > 1 else []
@@ -1243,6 +1303,14 @@ def finish(
         Added on each side of the autoscaled limits, data units (default 0.15).
     limits : tuple of 4 float or None, optional
         Explicit ``(x0, x1, y0, y1)``; ``None`` (default) autoscales.
+
+    Returns
+    -------
+    None
+        ``ax`` is changed in place: equal aspect, axes off, and its x and y limits set
+        to ``limits`` or to the autoscaled ones (the data limits, which the drawing
+        functions extend, with matplotlib's own axes margins) widened by ``margin`` on
+        each side.
     """
     ax.set_aspect("equal")
     ax.set_axis_off()

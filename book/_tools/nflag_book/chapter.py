@@ -7,7 +7,7 @@ Usage in a chapter (after the ``parameters`` cell)::
     ch = Chapter("01_rft", params=dict(n_per_panel=n_per_panel, L_min=L_min))
     ch.number("kC-rod", kC)              # prose:  {glue:text}`kC-rod:.3g`
     ch.quantity("rate", 12.3, unit="1/s")  # prose: {glue:md}`rate:myst`  ->  12.3 s⁻¹
-    ch.scientific("ratio", 1.2e-3)       # prose:  {glue:md}`ratio:myst`  ->  1.2 x 10^-3
+    ch.scientific("ratio", 1.2e-4)       # prose:  {glue:md}`ratio:myst`  ->  1.2 × 10⁻⁴
     ch.markdown("table", md_table)       # block:  ```{glue:md} table  /  :format: myst
     ch.figure(fig, "rft-scaling", caption="...", reproduces="fig_mostunst")  # Chapter.figure
 
