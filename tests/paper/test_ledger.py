@@ -410,6 +410,28 @@ def test_latex_of_a_printed_form():
     assert P.latex("eq81d2_determinants", part=0, corrected=True) == r"C'_{D} k_{F} - 2 k_{T}^{2}"
     assert P.latex("eq81d01").startswith(r"\left[\begin{matrix}C'_{D} & k_{T}")
     assert r"\frac{d}{dt}" in P.latex("eq81d")
+
+
+def test_a_display_of_printed_forms_aligns_them_one_row_a_line():
+    from nflag.paper.ledger import printed as P
+
+    rows = [P.latex("eq81d2_determinants", part=i, lhs=lhs)
+            for i, lhs in enumerate((r"\Delta_D", r"\Delta_R"))]
+    shown = P.display(rows, align=True)
+    assert shown.splitlines() == ["$$", r"\begin{aligned}", rows[0].replace(" = ", " &= ", 1)
+                                  + r" \\", rows[1].replace(" = ", " &= ", 1),
+                                  r"\end{aligned}", "$$"]
+    assert P.display(["a = b"]) == "$$\n\\begin{aligned}\na = b\n\\end{aligned}\n$$"
+
+
+def test_the_corrected_spin_term_is_the_printed_one_with_K_T():
+    """eq:T07's corrected form (K_T for K_F), which chapter 06 shows, is the one the
+    ledger decides the entry with, and differs from the print."""
+    from nflag.paper.ledger import printed as P
+
+    entry = next(e for e in all_entries() if "eqT07-KF-for-KT" in e.errata)
+    assert P.eqT07(corrected=True) == entry.corrected()
+    assert P.eqT07(corrected=True) != P.eqT07()
     assert P.latex("eq132a", part="matrix") == (
         r"\left[\begin{matrix}C_{D3} & - k_{T}\\- k_{T} & k_{F}\end{matrix}\right]")
 

@@ -1040,7 +1040,7 @@ def _appendix_b() -> list[Entry]:
         Entry("eq:T07", "", r"$\mathsf{Q}_0\cdot\mathsf{K}^{(0)}_{FT}\cdot\mathsf{R}^{-1}_i\cdot"
               r"\bm{U}$", "B", FULL, printed=P.eqT07,
               derived=_same(lambda: sp.Matrix([0, 0, (rot.T_U[2, :] * P.U_vec)[0]])),
-              corrected=lambda: P.eqT07().subs(K_F, K_T), errata=("eqT07-KF-for-KT",)),
+              corrected=lambda: P.eqT07(corrected=True), errata=("eqT07-KF-for-KT",)),
         Entry("eq:T07", "rotation term", r"$\mathsf{Q}_0\cdot\mathsf{R}^{-1}_i\cdot"
               r"\mathsf{K}^{(i)}_{FR}\cdot\bm{\Omega}$ (after eq:T07)", "B", FULL,
               printed=P.eqT07_rotation_term,
@@ -1155,7 +1155,22 @@ def _with_approximation_erratum(e: Entry) -> tuple[str, ...]:
 
 @cache
 def all_entries() -> tuple[Entry, ...]:
-    """Every entry of the ledger, in the paper's order (keys unique)."""
+    """Every entry of the ledger, in the paper's order (keys unique).
+
+    Returns
+    -------
+    tuple of Entry
+        The entries of every section, in the paper's order, each with the chapters of
+        :data:`USED_IN` for its label appended to its own ``used_in`` and, for an entry
+        verified under an approximation, that approximation's erratum
+        (:data:`APPROXIMATIONS`) appended to its ``errata`` (both without repeats).
+        Built once and cached: every call returns the same tuple.
+
+    Raises
+    ------
+    ValueError
+        If two entries have the same :attr:`Entry.key`.
+    """
     out = [*_section_2c(), *_matrices(), *_two_flagella(), *_rods(), *_general_sums(),
            *_three_flagella(), *_four_flagella(), *_general_n(), *_theorems(), *_chirality(),
            *_appendix_a(), *_appendix_b()]

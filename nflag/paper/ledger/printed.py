@@ -20,7 +20,7 @@ shared with the derivation.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from functools import cache
 from typing import Any
@@ -68,6 +68,7 @@ __all__ = [
     "Theta",
     "ab",
     "block_arrays",
+    "display",
     "latex",
     "named",
     "numeric",
@@ -654,18 +655,25 @@ U_vec = sp.Matrix(U_SYMBOLS)
 Omega_vec = sp.Matrix(OMEGA_SYMBOLS)
 
 
-def eqT07() -> sp.Matrix:
+def eqT07(*, corrected: bool = False) -> sp.Matrix:
     r""":math:`Q_0\cdot K_{FT}^{(0)}\cdot R_i^{-1}\cdot U \simeq K_F(\cos\Theta_iU_x +
     \sin\Theta_iU_y)e_z`.
+
+    Parameters
+    ----------
+    corrected : bool, optional
+        ``False`` (default): as printed, with :math:`K_F`; ``True``: with :math:`K_T`,
+        what the axial row :math:`(0, 0, K_T)` of :math:`K_{FT}^{(0)}` gives (the
+        erratum ``eqT07-KF-for-KT``).
 
     Returns
     -------
     sympy.Matrix, shape (3, 1)
-        :math:`(0, 0, K_F(\cos\Theta_iU_x + \sin\Theta_iU_y))` for a generic flagellum
-        (:data:`Theta`), with :math:`K_F` as printed; the derivation has :math:`K_T`
-        (the ledger's corrected form substitutes it).
+        :math:`(0, 0, K(\cos\Theta_iU_x + \sin\Theta_iU_y))` for a generic flagellum
+        (:data:`Theta`), :math:`K = K_F` as printed or :math:`K_T` corrected.
     """
-    return sp.Matrix([0, 0, K_F * (_cos * U_SYMBOLS[0] + _sin * U_SYMBOLS[1])])
+    K = K_T if corrected else K_F
+    return sp.Matrix([0, 0, K * (_cos * U_SYMBOLS[0] + _sin * U_SYMBOLS[1])])
 
 
 def eqT07_rotation_term() -> sp.Matrix:
@@ -993,7 +1001,7 @@ def numeric(form: str, **options: Any) -> Numeric:
 def latex(form: str, *, part: Any = None, lhs: str | None = None, **options: Any) -> str:
     r"""The LaTeX of a printed form: :func:`sympy.latex` of it.
 
-    ``form`` and ``options`` as for :func:`numeric`; ``part`` selects a key of a dict
+    ``form`` as for :func:`numeric`; ``part`` selects a key of a dict
     form, an entry of a matrix form (an index), or a field of a Block or ODE
     (``"matrix"``, ``"rhs"``, ``"unknowns"``, ...); ``lhs`` (LaTeX) is prefixed as
     ``lhs = ...``.  A whole dict form gives ``name = value`` lines joined by ``\\``, a
@@ -1040,3 +1048,25 @@ def latex(form: str, *, part: Any = None, lhs: str | None = None, **options: Any
     else:
         text = sp.latex(obj)
     return text if lhs is None else f"{lhs} = {text}"
+
+
+
+def display(rows: Iterable[str], *, align: bool = False) -> str:
+    r"""A display of several printed forms for a page: one MyST math block, a row a line.
+
+    Parameters
+    ----------
+    rows : iterable of str
+        The LaTeX of each row (math mode, e.g. :func:`latex` with ``lhs``).
+    align : bool, optional
+        Align the rows at their first ``" = "`` (default ``False``: the rows carry their
+        own ``&``, or none).
+
+    Returns
+    -------
+    str
+        ``$$``, ``\begin{aligned}``, the rows joined by ``\\``, ``\end{aligned}``,
+        ``$$``, each on a line of its own (a phone's width needs the rows short).
+    """
+    rows = [row.replace(" = ", " &= ", 1) if align else row for row in rows]
+    return "$$\n\\begin{aligned}\n" + " \\\\\n".join(rows) + "\n\\end{aligned}\n$$"
