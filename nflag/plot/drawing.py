@@ -841,7 +841,7 @@ def angle_arc(
     """The arc of ``radius`` about ``center`` from direction ``start`` to ``end``.
 
     The arc lies in the plane of the two directions and is the shorter one; nothing is
-    drawn if they are parallel.
+    drawn if they are parallel, and opposite directions (no plane) are refused.
 
     Parameters
     ----------
@@ -874,14 +874,25 @@ def angle_arc(
         Adds to ``ax`` the arc (a line), with ``arrow`` its filled head, and with
         ``text`` the label (:func:`label`) at ``text_radius`` on the bisector; the arc's
         points are added to the data limits.  Nothing is added for parallel directions.
+
+    Raises
+    ------
+    ParameterError
+        If ``start`` or ``end`` is not a finite nonzero 3-vector, or they are opposite.
     """
     c = np.asarray(center, dtype=float)
     u = np.asarray(start, dtype=float)
     v = np.asarray(end, dtype=float)
+    for name, d in (("start", u), ("end", v)):
+        if d.shape != (3,) or not np.all(np.isfinite(d)) or not np.any(d):
+            raise ParameterError(f"angle_arc: {name} must be a finite nonzero 3-vector, got {d!r}")
     u, v = u / np.linalg.norm(u), v / np.linalg.norm(v)
     ang = math.acos(float(np.clip(u @ v, -1.0, 1.0)))
     if ang < 1e-9:
         return
+    if ang > math.pi - 1e-9:
+        # No plane holds the arc of a straight angle (its normal would be 0/0).
+        raise ParameterError("angle_arc: start and end are opposite; the arc's plane is undefined")
     w = v - (u @ v) * u
     w /= np.linalg.norm(w)
     t = np.linspace(0.0, ang, 60)

@@ -114,6 +114,22 @@ def test_angle_arc_joins_the_two_directions():
     np.testing.assert_allclose(arc[-1], dr.FRONT.project(0.5 * v / np.linalg.norm(v)), atol=1e-14)
 
 
+@pytest.mark.parametrize(("start", "end", "message"), [
+    ([1, 0, 0], [-2, 0, 0], "opposite"),
+    ([0, 0, 0], [0, 1, 0], "start must be a finite nonzero 3-vector"),
+    ([1, 0, 0], [0, np.nan, 0], "end must be"),
+    ([1, 0], [0, 1], "start must be"),
+])
+def test_angle_arc_refuses_an_arc_without_a_plane(start, end, message):
+    """Opposite or zero directions have no arc plane: a clear error, not a NaN line."""
+    _, ax = plt.subplots()
+    with pytest.raises(ParameterError, match=message):
+        dr.angle_arc(ax, np.zeros(3), start, end, dr.FRONT)
+    assert not ax.lines
+    dr.angle_arc(ax, np.zeros(3), [1, 0, 0], [3, 0, 0], dr.FRONT)  # parallel: nothing drawn
+    assert not ax.lines
+
+
 def test_draw_mode_shows_the_motion_it_is_given():
     """A mirror-symmetric tilt out of the plane with U along z (the U_z translation mode of
     Section 3) is drawn tilted and with a translation arrow but no rotation; a pure
