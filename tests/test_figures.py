@@ -21,6 +21,7 @@ import pytest
 from PIL import Image
 
 from nflag.plot import figures
+from nflag.validation import ParameterError
 
 PARAMS = {"n_per_panel": 32, "pitch": 2.22, "shapes": ["rod", "helix"]}
 
@@ -221,6 +222,13 @@ def test_figsize_is_in_columns():
     assert figures.figsize(2, 0.5)[0] == 2 * figures.COLUMN_WIDTH
     with pytest.raises(ValueError):
         figures.figsize(0)
+    # numpy numbers are numbers (a chapter's parameters arrive as them); booleans are not.
+    import numpy as np
+
+    assert figures.figsize(np.int64(2), np.float64(0.5)) == figures.figsize(2, 0.5)
+    for bad in ({"width": True}, {"aspect": float("inf")}, {"width": "1"}):
+        with pytest.raises(ParameterError, match=next(iter(bad))):
+            figures.figsize(**{"width": 1, "aspect": 0.5, **bad})
 
 
 def test_figures_module_never_imports_book_tooling():

@@ -20,7 +20,6 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 import os
 import re
 import subprocess
@@ -32,7 +31,7 @@ from typing import Any
 
 import matplotlib as mpl
 
-from nflag.validation import ParameterError
+from nflag.validation import ParameterError, require_positive_scalar
 
 __all__ = [
     "COLUMN_WIDTH",
@@ -208,9 +207,9 @@ def figsize(width: float = 1.0, aspect: float = 0.75) -> tuple[float, float]:
         If ``width`` is not in ``(0, MAX_COLUMNS]`` or ``aspect`` is not a positive
         finite number.
     """
-    for name, value in (("width", width), ("aspect", aspect)):
-        if not (isinstance(value, int | float) and math.isfinite(value) and value > 0):
-            raise ParameterError(f"figsize: {name} must be a positive number, got {value!r}")
+    # The package's rule for a positive scalar: numpy numbers are numbers, booleans not.
+    width = require_positive_scalar("width", width)
+    aspect = require_positive_scalar("aspect", aspect)
     if width > MAX_COLUMNS:
         raise ParameterError(
             f"figsize: width must be in (0, {MAX_COLUMNS}] columns, got {width!r}; a wider "
