@@ -72,6 +72,7 @@ import numpy as np
 
 from nflag._derived import computed_from
 from nflag._docs import shared_parameters
+from nflag.compare import is_real
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.polygon.symmetry import (
     AXES,
@@ -371,9 +372,9 @@ def first_order(
             dV[:, i] = (W[k] @ J1 @ V[:, i]) / (lam[i] - lam[k]) * V[:, k]
         motion = X0 @ V
         motion_slopes = X1 @ V + X0 @ dV
-        # Real eigenpairs stay real (the complex arithmetic leaves ~1e-30 imaginary dust).
-        scale = max(float(np.abs(lam).max()), 1e-300)
-        real = bool(np.abs(lam.imag).max() <= 1e-12 * scale and np.abs(V.imag).max() <= 1e-12)
+        # Real eigenpairs stay real (the complex arithmetic leaves ~1e-30 imaginary dust);
+        # the eigenvectors are unit vectors, so their tolerance is absolute.
+        real = bool(np.all(is_real(lam)) and np.abs(V.imag).max() <= 1e-12)
         cast = (lambda a: np.real(a)) if real else (lambda a: a)
         out[axis] = FirstOrder(axis, BRANCHES[axis], cast(lam), cast(slopes), cast(curvatures),
                                cast(V),
