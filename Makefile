@@ -99,19 +99,19 @@ book: env
 	@$(PY) -m nflag_book build --profile full --jobs $(JOBS)
 
 # Five steps on two job slots, each started as soon as a slot is free and what it reads
-# exists, so that neither core idles while work remains: the quick build of every
-# chapter and the first half of the package tests; then the second half with the tests
-# of the book's tooling that need no book (manifest, prose, interruption, file-system
-# errors, make env), and, once the quick tree is built, the browser checks of its site
-# followed by the cache tests (which compare a clean build of real chapters with that
-# tree, byte for byte).  Measured here, the two slots then end within seconds of each
-# other.  Make starts a ready step that comes later in this list before one that
-# waited for the quick tree, so only steps that read the tree follow it.  -k runs every
-# step even when another fails, so one run shows every problem, except the two that
-# read the quick tree when its build failed (that failure names the chapter and cell);
-# the target still fails.  pytest's exit status 5 ("no tests collected") is reported
-# and fails rather than passing unnoticed.  --output-sync prints each step's output
-# whole, as it finishes.
+# exists, so that neither core idles while work remains.  The slots start with the quick
+# build of every chapter and the first half of the package tests; the first to finish
+# takes the second half, with the tests of the book's tooling that need no book (all of
+# tests/book but the cache tests); once the quick tree is built, the next free slot
+# takes the browser checks of its site and the one after the cache tests (which compare
+# a clean build of real chapters with that tree, byte for byte).  Measured here, the two
+# slots end within seconds of each other.  Make starts a ready step that comes later in
+# this list before one that waited for the quick tree, so only steps that read the tree
+# come after it.  -k runs every step even when another fails, so one run shows every
+# problem, except the two that read the quick tree when its build failed (that failure
+# names the chapter and cell); the target still fails.  pytest's exit status 5 ("no tests
+# collected") is reported and fails rather than passing unnoticed.  --output-sync prints
+# each step's output whole, as it finishes.
 test: env
 	@$(MAKE) -k -j2 --output-sync=target _test-all
 

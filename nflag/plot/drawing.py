@@ -838,10 +838,12 @@ def angle_arc(
     arrow: bool = True,
     fontsize: float | None = None,
 ) -> None:
-    """The arc of ``radius`` about ``center`` from direction ``start`` to ``end``.
+    r"""The arc of ``radius`` about ``center`` from direction ``start`` to ``end``.
 
     The arc lies in the plane of the two directions and is the shorter one; nothing is
-    drawn if they are parallel, and opposite directions (no plane) are refused.
+    drawn if they are parallel.  Opposite directions (within 1e-9) span no plane: their
+    half-turn is drawn counter-clockwise about :math:`z` (about :math:`x` if they lie
+    along :math:`z`), so an angle :math:`\Theta = \pi` of the polygon runs as the others do.
 
     Parameters
     ----------
@@ -878,7 +880,7 @@ def angle_arc(
     Raises
     ------
     ParameterError
-        If ``start`` or ``end`` is not a finite nonzero 3-vector, or they are opposite.
+        If ``start`` or ``end`` is not a finite nonzero 3-vector.
     """
     c = np.asarray(center, dtype=float)
     u = np.asarray(start, dtype=float)
@@ -890,10 +892,14 @@ def angle_arc(
     ang = math.acos(float(np.clip(u @ v, -1.0, 1.0)))
     if ang < 1e-9:
         return
-    if ang > math.pi - 1e-9:
-        # No plane holds the arc of a straight angle (its normal would be 0/0).
-        raise ParameterError("angle_arc: start and end are opposite; the arc's plane is undefined")
     w = v - (u @ v) * u
+    if np.linalg.norm(w) < 1e-9:
+        # Opposite directions span no plane, and the round-off left in w would pick one
+        # at random: take the half-turn about z (counter-clockwise seen from +z, as the
+        # polygon's angles run), about x if the directions lie along z.
+        w = np.cross([0.0, 0.0, 1.0], u)
+        if np.linalg.norm(w) < 1e-9:
+            w = np.cross([1.0, 0.0, 0.0], u)
     w /= np.linalg.norm(w)
     t = np.linspace(0.0, ang, 60)
     pts = c + radius * (np.cos(t)[:, None] * u + np.sin(t)[:, None] * w)

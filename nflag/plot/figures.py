@@ -190,8 +190,7 @@ def figsize(width: float = 1.0, aspect: float = 0.75) -> tuple[float, float]:
     ----------
     width : float, optional
         Width in columns of :data:`COLUMN_WIDTH` (3.4 in), in ``(0, MAX_COLUMNS]``
-        (default 1, one column).  A Python ``int`` or ``float`` (``numpy.float64`` is
-        one; a numpy integer is refused).
+        (default 1, one column).  Any real number, numpy's included; not a boolean.
     aspect : float, optional
         Height over width, positive and finite (default 0.75).
 

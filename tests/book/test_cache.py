@@ -308,7 +308,7 @@ def test_a_clean_build_of_the_real_chapters_is_identical_to_the_quick_tree(tmp_p
     """Executed notebooks and every figure file: byte-identical across clean builds.
 
     One build is the project's own quick tree, ``book/_build/quick``: ``make test``
-    makes it before the package tests (here it is only checked, every chapter
+    makes it before this test runs (here it is only checked, every chapter
     reused), and this test makes it when it is missing or stale.  The other is a
     clean build of a copy of the project, recording the same git commit (figures
     carry it in their metadata), of a few real chapters that between them glue

@@ -410,6 +410,8 @@ def test_latex_of_a_printed_form():
     assert P.latex("eq81d2_determinants", part=0, corrected=True) == r"C'_{D} k_{F} - 2 k_{T}^{2}"
     assert P.latex("eq81d01").startswith(r"\left[\begin{matrix}C'_{D} & k_{T}")
     assert r"\frac{d}{dt}" in P.latex("eq81d")
+    assert P.latex("eq132a", part="matrix") == (
+        r"\left[\begin{matrix}C_{D3} & - k_{T}\\- k_{T} & k_{F}\end{matrix}\right]")
 
 
 def test_a_display_of_printed_forms_aligns_them_one_row_a_line():
@@ -429,11 +431,11 @@ def test_the_corrected_spin_term_is_the_printed_one_with_K_T():
     ledger decides the entry with, and differs from the print."""
     from nflag.paper.ledger import printed as P
 
+    printed = P.eqT07()
+    K = {s.name: s for s in printed.free_symbols | P.eqT07(corrected=True).free_symbols}
+    assert P.eqT07(corrected=True) == printed.subs(K["K_F"], K["K_T"]) != printed
     entry = next(e for e in all_entries() if "eqT07-KF-for-KT" in e.errata)
-    assert P.eqT07(corrected=True) == entry.corrected()
-    assert P.eqT07(corrected=True) != P.eqT07()
-    assert P.latex("eq132a", part="matrix") == (
-        r"\left[\begin{matrix}C_{D3} & - k_{T}\\- k_{T} & k_{F}\end{matrix}\right]")
+    assert entry.corrected() == P.eqT07(corrected=True)
 
 
 def test_signed_is_the_sign_convention():

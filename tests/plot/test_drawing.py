@@ -115,19 +115,34 @@ def test_angle_arc_joins_the_two_directions():
 
 
 @pytest.mark.parametrize(("start", "end", "message"), [
-    ([1, 0, 0], [-2, 0, 0], "opposite"),
     ([0, 0, 0], [0, 1, 0], "start must be a finite nonzero 3-vector"),
     ([1, 0, 0], [0, np.nan, 0], "end must be"),
     ([1, 0], [0, 1], "start must be"),
 ])
-def test_angle_arc_refuses_an_arc_without_a_plane(start, end, message):
-    """Opposite or zero directions have no arc plane: a clear error, not a NaN line."""
+def test_angle_arc_refuses_a_direction_that_is_none(start, end, message):
+    """A zero or non-finite direction is a clear error, not a line of NaN points."""
     _, ax = plt.subplots()
     with pytest.raises(ParameterError, match=message):
         dr.angle_arc(ax, np.zeros(3), start, end, dr.FRONT)
     assert not ax.lines
     dr.angle_arc(ax, np.zeros(3), [1, 0, 0], [3, 0, 0], dr.FRONT)  # parallel: nothing drawn
     assert not ax.lines
+
+
+def test_a_half_turn_runs_counter_clockwise_whatever_the_round_off():
+    """Theta = pi of a polygon (cos, sin rounded: the rest axis is (-1, +-1e-16, 0)) and an
+    exactly opposite pair all draw the same semicircle, through +y, without a warning;
+    annotate_polygon marks the angle of N = 2's second flagellum with it."""
+    arcs = []
+    for end in ([-1.0, 1.2e-16, 0.0], [-1.0, -1.2e-16, 0.0], [-2.0, 0.0, 0.0]):
+        _, ax = plt.subplots()
+        dr.angle_arc(ax, np.zeros(3), [1, 0, 0], end, dr.TOP, radius=1.0, arrow=False)
+        arcs.append(ax.lines[-1].get_xydata())
+    for arc in arcs:
+        np.testing.assert_allclose(arc, arcs[0], atol=1e-12)
+    assert np.all(np.isfinite(arcs[0])) and arcs[0][30, 1] > 0.99
+    _, ax = plt.subplots()
+    dr.annotate_polygon(ax, dr.polygon_geometry(2), dr.TOP)  # which=[1]: Theta = pi
 
 
 def test_draw_mode_shows_the_motion_it_is_given():
