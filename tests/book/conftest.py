@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import shutil
+
 import pytest
 
 from tests.book.support import copy_project, run_cli, tiny_chapter, write_manifest
@@ -18,6 +20,14 @@ def tiny_project(tmp_path_factory):
     first = run_cli(root)
     assert first.returncode == 0, first.stdout + first.stderr
     return root, first
+
+
+@pytest.fixture
+def tiny_copy(tiny_project, tmp_path):
+    """A copy of :func:`tiny_project`, built, for a test to change (its root)."""
+    root = tmp_path / "p"
+    shutil.copytree(tiny_project[0], root)
+    return root
 
 
 @pytest.fixture

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import html as html_lib
 import re
-import shutil
 import textwrap
 import time
 from pathlib import Path
@@ -46,10 +45,8 @@ def test_build_executes_then_reuses(tiny_project):
 
 
 @pytest.mark.slow
-def test_a_damaged_site_is_detected_and_rebuilt(tiny_project, tmp_path):
-    src_root, _ = tiny_project
-    root = tmp_path / "p"
-    shutil.copytree(src_root, root)
+def test_a_damaged_site_is_detected_and_rebuilt(tiny_copy):
+    root = tiny_copy
     html = quick_html(root)
     page = html / "chapters" / "t1.html"
     originals = {p: p.read_bytes() for p in (page, html / "index.html", html / "genindex.html")}
@@ -215,12 +212,10 @@ def test_changes_re_execute_with_the_reason_and_only_what_they_touch(tmp_path):
 
 
 @pytest.mark.slow
-def test_a_run_record_of_the_old_format_is_stale_once(tiny_project, tmp_path):
+def test_a_run_record_of_the_old_format_is_stale_once(tiny_copy):
     import json
 
-    src_root, _ = tiny_project
-    root = tmp_path / "p"
-    shutil.copytree(src_root, root)
+    root = tiny_copy
     record_path = Project(root).tree("quick").record("t1")
     record = json.loads(record_path.read_text())
     key = record["cache_key"]
@@ -238,10 +233,8 @@ def test_a_run_record_of_the_old_format_is_stale_once(tiny_project, tmp_path):
 
 
 @pytest.mark.slow
-def test_failing_chapter_reports_cell_and_leaves_site_untouched(tiny_project, tmp_path):
-    src_root, _ = tiny_project
-    root = tmp_path / "p"
-    shutil.copytree(src_root, root)
+def test_failing_chapter_reports_cell_and_leaves_site_untouched(tiny_copy):
+    root = tiny_copy
     html = quick_html(root)
     before = tree_digest(html)
     before_figs = tree_digest(root / "book" / "_build" / "quick" / "src" / "figures")
@@ -265,10 +258,8 @@ def test_failing_chapter_reports_cell_and_leaves_site_untouched(tiny_project, tm
 
 
 @pytest.mark.slow
-def test_sphinx_warning_fails_the_build_and_keeps_the_site(tiny_project, tmp_path):
-    src_root, _ = tiny_project
-    root = tmp_path / "p"
-    shutil.copytree(src_root, root)
+def test_sphinx_warning_fails_the_build_and_keeps_the_site(tiny_copy):
+    root = tiny_copy
     before = tree_digest(quick_html(root))
     index = root / "book" / "index.md"
     index.write_text(index.read_text() + "\nSee {doc}`no-such-page`.\n")
@@ -372,15 +363,13 @@ def test_a_clean_build_of_the_real_chapters_is_identical_to_the_quick_tree(tmp_p
 
 
 
-def test_another_blas_kernel_setting_runs_the_chapter_again(tiny_project, tmp_path):
+def test_another_blas_kernel_setting_runs_the_chapter_again(tiny_copy):
     """Chapter outputs agree across OpenBLAS kernels only to round-off, so a run recorded
     under another OPENBLAS_CORETYPE is not reused.  (The variable is never set here: the
     record is edited to say it ran under another setting.)"""
     import json
 
-    src_root, _ = tiny_project
-    root = tmp_path / "p"
-    shutil.copytree(src_root, root)
+    root = tiny_copy
     record = Project(root).tree("quick").record("t1")
     data = json.loads(record.read_text())
     assert "blas" in data["cache_key"]["components"]
