@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from nflag.paper.errata import Erratum, Evidence, reader_text
-from nflag.paper.ledger.page import ref
+from nflag.paper.ledger.page import display_math, ref
 from nflag.paper.ledger.render import Record, for_mathjax, table_cell
 from nflag.paper.numbering import cite
 from nflag.plot.numbers import number_text
@@ -129,13 +129,9 @@ def evidence_table(evidence: Evidence, digits: int) -> str:
     return "\n".join(rows)
 
 
-def _display(latex: str) -> str:
-    return f"$$\n{for_mathjax(cite(latex))}\n$$" if latex else ""
-
-
 def _form(s: str) -> str:
     """A printed or corrected form: display math if it is LaTeX, else registry prose."""
-    return _display(s) if "\\" in s or "_" in s or "^" in s else text(s)
+    return display_math(s) if "\\" in s or "_" in s or "^" in s else text(s)
 
 
 def _ledger_lines(key: str, records: Sequence[Record]) -> list[str]:

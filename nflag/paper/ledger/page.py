@@ -24,8 +24,8 @@ from nflag.paper.ledger.render import Record, for_mathjax, table_cell
 from nflag.paper.numbering import cite
 from nflag.paper.numbering import name as numbering_name
 
-__all__ = ["PARTS", "Part", "approximations", "name", "overview", "part", "part_forms",
-           "part_summary", "part_table", "ref", "wrap"]
+__all__ = ["PARTS", "Part", "approximations", "display_math", "name", "overview", "part",
+           "part_forms", "part_summary", "part_table", "ref", "wrap"]
 
 
 @dataclass(frozen=True)
@@ -357,8 +357,26 @@ def wrap(latex: str, width: int = 70) -> str:
     return latex
 
 
-def _display(latex: str, width: int) -> str:
-    return f"$$\n{for_mathjax(cite(wrap(latex, width)))}\n$$" if latex else ""
+def display_math(latex: str, width: int | None = None) -> str:
+    """``latex`` as a display-math block of a page, its labels cited by the paper's
+    numbers; with ``width``, set within a text column first (:func:`wrap`).
+
+    Parameters
+    ----------
+    latex : str
+        LaTeX for math mode (a ledger record's form, an erratum's printed form).
+    width : int or None, optional
+        Characters of LaTeX beyond which the form is broken into lines (default: none).
+
+    Returns
+    -------
+    str
+        ``$$``, the LaTeX (MathJax-safe, :func:`~nflag.paper.ledger.render.for_mathjax`)
+        and ``$$`` on lines of their own; empty for empty ``latex``.
+    """
+    if not latex:
+        return ""
+    return f"$$\n{for_mathjax(cite(latex if width is None else wrap(latex, width)))}\n$$"
 
 
 def _block(r: Record, width: int) -> str:
@@ -377,17 +395,19 @@ def _block(r: Record, width: int) -> str:
     claim = r.kind == "claim"
     derived = "Obligations" if claim else "Derived"
     if r.verdict == "differs":
-        out += ["Printed:", "", _display(r.printed, width), "", f"{derived}:", "",
-                _display(r.derived, width), "", "Corrected:", "", _display(r.corrected, width), ""]
+        out += ["Printed:", "", display_math(r.printed, width), "", f"{derived}:", "",
+                display_math(r.derived, width), "", "Corrected:", "",
+                display_math(r.corrected, width), ""]
         if r.difference and not claim:
-            out += [":::{dropdown} Derived minus printed", _display(r.difference, width), ":::", ""]
+            out += [":::{dropdown} Derived minus printed", display_math(r.difference, width),
+                    ":::", ""]
     else:
-        out += ["Printed:", "", _display(r.printed, width), ""]
+        out += ["Printed:", "", display_math(r.printed, width), ""]
         if r.derived:
-            out += [f"{derived}:", "", _display(r.derived, width), ""]
+            out += [f"{derived}:", "", display_math(r.derived, width), ""]
         if r.exact_difference:
             out += [":::{dropdown} What the approximation drops (exact minus printed)",
-                    _display(r.exact_difference, width), ":::", ""]
+                    display_math(r.exact_difference, width), ":::", ""]
     return "\n".join(out)
 
 
