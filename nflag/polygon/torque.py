@@ -106,10 +106,6 @@ MODELS = TORQUE_MODELS
 Flagellum = FlagellumConstants | Mapping[str, Any]
 
 
-def _check_model(model: str) -> None:
-    require_torque_model(model)
-
-
 def torque_flagellum(flagellum: Flagellum) -> dict[str, np.ndarray]:
     """The constants of ``flagellum`` as arrays, refusing :math:`K_F = 0` (a torque drive
     sets the spin :math:`M_0/|K_F|`, eq:T09)."""
@@ -158,7 +154,7 @@ def torque_blocks(
         the spin :math:`M_0/|K_F|` overflows, ``kappa`` is not positive, an argument is
         out of range, the arguments do not broadcast, or a result is not finite.
     """
-    _check_model(model)
+    require_torque_model(model)
     f = torque_flagellum(flagellum)
     M0 = require_real("M0", M0)
     require_broadcast(M0=M0, **f)
@@ -350,7 +346,7 @@ def critical_torque(
     N = require_integer("N", N, 2)
     flagellum = require_flagellum(flagellum)
     require_positive_scalar("kappa", kappa)
-    _check_model(model)
+    require_torque_model(model)
     if direction not in ("push", "pull"):
         raise ParameterError(f"direction must be 'push' or 'pull', got {direction!r}")
     M_max = require_positive_scalar("M_max", M_max)
