@@ -165,6 +165,12 @@ ParameterError
     The preset's name for the quantity (``"R"``, ``"mu"``, ``"kappa"``, ``"C_D"``,
     ``"C_R"``, a flagellum constant such as ``"k_F"``, ...).""",
     # Drawings of a cell (nflag.plot.drawing).
+    "ax:drawn": r"""ax : matplotlib.axes.Axes
+    The axes to draw on.""",
+    "zorder:drawn": r"""zorder : float, optional
+    Drawing layer.""",
+    "fontsize:label": r"""fontsize : float or None, optional
+    Font size of the label, points (default: the style's ``font.size``).""",
     "view": r"""view : View, optional
     The camera (default :data:`OBLIQUE`).""",
     "length:drawn": r"""length : float, optional

@@ -426,13 +426,13 @@ def _hidden(points: np.ndarray, view: View, radius: float = 1.0, tol: float = 1e
     return (rho2 < radius**2 * (1 - tol)) & (view.depth(points) < front - tol)
 
 
+@shared_parameters("ax:drawn")
 def label(ax: Any, point: Any, text: str, view: View, **kw: Any) -> None:
     """Text centred at a 3-D point.
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     point : array_like, shape (3,)
         Where, body frame.
     text : str
@@ -489,6 +489,7 @@ def segment(a: Any, b: Any, n: int = 64) -> np.ndarray:
     return (1.0 - t) * a + t * b
 
 
+@shared_parameters("ax:drawn")
 def draw_body(
     ax: Any,
     view: View,
@@ -502,8 +503,7 @@ def draw_body(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     view : View
         The camera (:data:`TOP`, :data:`SIDE`, :data:`FRONT`, :data:`OBLIQUE` or any).
     radius : float, optional
@@ -539,6 +539,7 @@ def draw_body(
     ax.update_datalim([(-radius, -radius), (radius, radius)])
 
 
+@shared_parameters("ax:drawn", "zorder:drawn")
 def draw_curve(
     ax: Any,
     points: Any,
@@ -557,8 +558,7 @@ def draw_curve(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     points : array_like, shape (n, 3)
         The vertices, body frame.
     view : View
@@ -567,8 +567,7 @@ def draw_curve(
         What to do with hidden vertices (default ``"omit"``).
     radius : float, optional
         Radius of the opaque sphere (default 1).
-    zorder : float, optional
-        Drawing layer.
+    %(zorder:drawn)s
     **kw
         Passed to :meth:`matplotlib.axes.Axes.plot`.
 
@@ -612,6 +611,7 @@ def _head(
     ax.fill(tri[:, 0], tri[:, 1], color=color, lw=0, zorder=zorder)
 
 
+@shared_parameters("ax:drawn", "zorder:drawn", "fontsize:label")
 def draw_vector(
     ax: Any,
     origin: Any,
@@ -633,8 +633,7 @@ def draw_vector(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     origin, vector : array_like, shape (3,)
         Start and displacement, body frame.
     view : View
@@ -649,10 +648,8 @@ def draw_vector(
         Label beyond the tip.
     text_offset : float, optional
         Distance of the label from the tip, data units (default 0.25).
-    zorder : float, optional
-        Drawing layer.
-    fontsize : float or None, optional
-        Font size of the label, points (default: the style's ``font.size``).
+    %(zorder:drawn)s
+    %(fontsize:label)s
 
     Returns
     -------
@@ -695,6 +692,7 @@ def _perpendicular_basis(axis: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return p, np.cross(a, p)
 
 
+@shared_parameters("ax:drawn", "zorder:drawn", "fontsize:label")
 def draw_rotation(
     ax: Any,
     center: Any,
@@ -720,8 +718,7 @@ def draw_rotation(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     center, omega : array_like, shape (3,)
         Centre and angular velocity (only its direction is used), body frame.
     view : View
@@ -738,10 +735,8 @@ def draw_rotation(
         Label beyond the ring.
     axis_line : bool, optional
         Draw the axis (default ``True``).
-    zorder : float, optional
-        Drawing layer.
-    fontsize : float or None, optional
-        Font size of the label, points (default: the style's ``font.size``).
+    %(zorder:drawn)s
+    %(fontsize:label)s
 
     Returns
     -------
@@ -776,6 +771,7 @@ def draw_rotation(
         label(ax, hub + (ring + 0.4) * a, text, view, color=color, fontsize=fontsize)
 
 
+@shared_parameters("ax:drawn", "fontsize:label")
 def draw_triad(
     ax: Any,
     origin: Any,
@@ -792,8 +788,7 @@ def draw_triad(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     origin : array_like, shape (3,)
         Where the axes start, body frame.
     frame : array_like, shape (3, 3)
@@ -808,8 +803,7 @@ def draw_triad(
         Colours of the columns.
     lw : float, optional
         Line width.
-    fontsize : float or None, optional
-        Font size of the label, points (default: the style's ``font.size``).
+    %(fontsize:label)s
 
     Returns
     -------
@@ -823,6 +817,7 @@ def draw_triad(
                     text=labels[k], text_offset=0.16, zorder=_Z_MOTION - 0.5, fontsize=fontsize)
 
 
+@shared_parameters("ax:drawn", "fontsize:label")
 def angle_arc(
     ax: Any,
     center: Any,
@@ -847,8 +842,7 @@ def angle_arc(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     center : array_like, shape (3,)
         Vertex of the angle, body frame.
     start, end : array_like, shape (3,)
@@ -867,8 +861,7 @@ def angle_arc(
         Line width.
     arrow : bool, optional
         An arrowhead at ``end`` showing the sense of the angle (default ``True``).
-    fontsize : float or None, optional
-        Font size of the label, points (default: the style's ``font.size``).
+    %(fontsize:label)s
 
     Returns
     -------
@@ -928,7 +921,7 @@ def _colours(N: int, colors: str | Sequence[str] | None) -> list[str]:
     return colors
 
 
-@shared_parameters("view", "length:drawn", "shape:drawn", "colors:drawn")
+@shared_parameters("view", "length:drawn", "shape:drawn", "colors:drawn", "ax:drawn")
 def draw_cell(
     ax: Any,
     N: int,
@@ -951,8 +944,7 @@ def draw_cell(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     N : int
         Number of flagella, :math:`N \ge 2`.
     theta : float or array_like of shape (N,), optional
@@ -1007,6 +999,7 @@ def draw_cell(
     return g
 
 
+@shared_parameters("ax:drawn", "fontsize:label")
 def annotate_polygon(
     ax: Any,
     g: CellGeometry,
@@ -1027,8 +1020,7 @@ def annotate_polygon(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     g : CellGeometry
         The geometry drawn (e.g. returned by :func:`draw_cell`).
     view : View
@@ -1043,8 +1035,7 @@ def annotate_polygon(
         Radius of the first arc (default 1.45).
     step : float, optional
         Radial step between arcs (default 0.3).
-    fontsize : float or None, optional
-        Font size of the label, points (default: the style's ``font.size``).
+    %(fontsize:label)s
 
     Returns
     -------
@@ -1091,6 +1082,7 @@ def _motion_lengths(U: np.ndarray, Omega: np.ndarray, scale: float | Literal["sh
     return motion_length * fu, motion_length * fo
 
 
+@shared_parameters("ax:drawn")
 def draw_motion(
     ax: Any,
     U: Any,
@@ -1118,8 +1110,7 @@ def draw_motion(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     U, Omega : array_like, shape (3,)
         Body velocity and angular velocity, body frame (the real part is drawn).
     view : View
@@ -1189,7 +1180,7 @@ def _real_oriented(q, U, Omega, orient: bool) -> tuple[np.ndarray, np.ndarray, n
     return q, U, Omega
 
 
-@shared_parameters("view", "length:drawn", "shape:drawn", "colors:drawn")
+@shared_parameters("view", "length:drawn", "shape:drawn", "colors:drawn", "ax:drawn")
 def draw_mode(
     ax: Any,
     N: int,
@@ -1222,8 +1213,7 @@ def draw_mode(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     N : int
         Number of flagella, :math:`N \ge 2`.
     q : array_like, shape (2N,)
@@ -1307,6 +1297,7 @@ def figure(nrows: int = 1, ncols: int = 1, *, figsize: tuple[float, float] | Non
     return fig, axes
 
 
+@shared_parameters("ax:drawn")
 def finish(
     ax: Any, *, margin: float = 0.15, limits: tuple[float, float, float, float] | None = None
 ) -> None:
@@ -1314,8 +1305,7 @@ def finish(
 
     Parameters
     ----------
-    ax : matplotlib.axes.Axes
-        The axes to draw on.
+    %(ax:drawn)s
     margin : float, optional
         Added on each side of the autoscaled limits, data units (default 0.15).
     limits : tuple of 4 float or None, optional
