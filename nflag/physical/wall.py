@@ -355,11 +355,14 @@ if __doc__:  # the module docstring's near-wall forms, from the same table
         __doc__ = __doc__.replace(f"@{_name}@", _lubrication_tex(_name))
 
 
-def _parallel_factor(name: str, summary: str, far: str, returns: str) -> Callable[[F], F]:
-    """Give the parallel factor ``name`` its docstring, the near-wall constants read from
-    :data:`COEFFICIENTS` (so that they are typed once)."""
-    def decorate(func: F) -> F:
-        func.__doc__ = f"""{summary}
+def _parallel_factor(name: str, summary: str, far: str, returns: str) -> Callable:
+    """The parallel factor ``name`` as a function of the gap, with its docstring; the
+    near-wall constants are read from :data:`COEFFICIENTS` (so that they are typed once)."""
+    def factor(gap: Any, model: Model = "matched") -> np.ndarray:
+        return _parallel(name, gap, model)
+
+    factor.__name__ = factor.__qualname__ = name
+    factor.__doc__ = f"""{summary}
 
 Parameters
 ----------
@@ -374,35 +377,24 @@ Returns
 numpy.ndarray
     {returns}
 """
-        return func
-
-    return decorate
+    return shared_parameters("gap")(factor)
 
 
-@shared_parameters("gap")
-@_parallel_factor(
+parallel_translation = _parallel_factor(
     "parallel_translation",
     r"The factor :math:`f_\parallel` of the drag on a sphere translating parallel to the "
     "wall.\n\nThe sphere does not rotate.",
     "Faxén's series",
     r":math:`f_\parallel`, diverging logarithmically at contact.")
-def parallel_translation(gap: Any, model: Model = "matched") -> np.ndarray:
-    return _parallel("parallel_translation", gap, model)
 
-
-@shared_parameters("gap")
-@_parallel_factor(
+parallel_rotation = _parallel_factor(
     "parallel_rotation",
     r"The factor :math:`g_\parallel` of the torque on a sphere rotating parallel to the "
     "wall.\n\nThe axis of rotation is parallel to the wall; the sphere does not translate.",
     r":math:`[1 - \tfrac5{16}x^3]^{-1}`",
     r":math:`g_\parallel`, diverging logarithmically at contact.")
-def parallel_rotation(gap: Any, model: Model = "matched") -> np.ndarray:
-    return _parallel("parallel_rotation", gap, model)
 
-
-@shared_parameters("gap")
-@_parallel_factor(
+rotation_coupling = _parallel_factor(
     "rotation_coupling",
     r"The coupling :math:`c` of translation parallel to the wall and rotation." "\n\n"
     r"The torque :math:`8\pi\mu R^2 c\,U` on a sphere translating parallel to the wall at "
@@ -412,8 +404,6 @@ def parallel_rotation(gap: Any, model: Model = "matched") -> np.ndarray:
     "that sense.",
     r":math:`\tfrac3{32}x^4`",
     r":math:`c` (positive: the rolling sense), zero in the bulk.")
-def rotation_coupling(gap: Any, model: Model = "matched") -> np.ndarray:
-    return _parallel("rotation_coupling", gap, model)
 
 
 def wall_body(gap: float, *, coupling: bool = True) -> BodyDrag:
