@@ -13,9 +13,12 @@ a rotation rate :math:`\omega_0` (Sections 2-5) or a motor torque :math:`M_0`
   :meth:`~PolygonCell.critical_rates`, :meth:`~PolygonCell.onset_rates`,
   :meth:`~PolygonCell.first_onset`.
 
-The functions of those modules keep their signatures ``(N, flagellum, kappa, omega0,
-body)``; the methods call them, so the two spellings give the same numbers (the tests
-check it).  The routes are imported on first use: this module depends only on
+The functions of those modules that broadcast over grids keep their signatures
+``(N, flagellum, kappa, omega0, body)``; the methods call them, so the two spellings
+give the same numbers (the tests check it).  The questions that are asked of one cell
+at a time take a :class:`PolygonCell` itself: the chirality expansion
+(:func:`nflag.polygon.perturbation.first_order`) and the dense check of the torque
+onset (:func:`nflag.polygon.torque.critical_torque`).  The routes are imported on first use: this module depends only on
 :mod:`nflag.constants` and :mod:`nflag.validation`, as the routes do.
 """
 

@@ -30,6 +30,7 @@ from nflag.polygon import (
     symmetry,
     torque,
 )
+from nflag.polygon_cell import PolygonCell
 from nflag.validation import ParameterError
 
 #: A valid flagellum with propulsion, chirality off and axial rotational drag.
@@ -140,8 +141,12 @@ CASES = [
          dict(N=4, f=F, kappa=-1.0, omega0=1.0), "kappa", "> 0"),
     case("printed-blocks-kappa", two.printed_blocks, dict(flagellum=F, kappa=0.0, omega0=1.0),
          "kappa", "> 0"),
-    case("first-order-kappa", perturbation.first_order, {**POLY, "kappa": -2.0},
-         "kappa", "> 0"),
+    case("first-order-not-a-cell", perturbation.first_order, dict(polygon=POLY),
+         "polygon", "PolygonCell"),
+    case("first-order-no-drive", perturbation.first_order,
+         dict(polygon=PolygonCell(4, F, 5.0)), "omega0", "rotation drive"),
+    case("critical-torque-m-max", torque.critical_torque,
+         dict(polygon=PolygonCell(4, F, 5.0), M_max=0.0), "M_max", "> 0"),
     case("polygon-kappa", Cell.polygon, dict(N=3, flagellum=F, kappa=np.nan, omega0=1.0),
          "kappa", "finite"),
     # --- constants given as a mapping: the rules of FlagellumConstants, entrywise ---

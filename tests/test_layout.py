@@ -28,8 +28,7 @@ BORROWED = {
     "nflag.polygon": {
         "nflag.model.frames",   # the polygon angles
         "nflag.model.rft",      # RFT of a helix (the sampled helices), C_n = -4 pi c, c of a rod
-        "nflag.model.cell",     # the dense checks of the torque drive (critical_torque)
-        "nflag.model.linear",
+        "nflag.model.linear",   # the dense check of the torque drive (critical_torque)
         "nflag.paper.ledger",   # Appendix B as printed (eq:T10a1-...), the one SymPy source
     },
 }

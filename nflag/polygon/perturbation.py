@@ -290,31 +290,18 @@ class FirstOrder:
         return np.abs(m[..., 0, :]) / np.abs(m[..., 1, :])
 
 
-@shared_parameters("N:scalar", "kappa:scalar", "omega0:scalar", "body")
-def first_order(
-    N: int,
-    flagellum: Flagellum,
-    kappa: float,
-    omega0: float,
-    body: BodyDrag | None = None,
-    *,
-    kt_couplings: bool = True,
-) -> dict[str, FirstOrder]:
+def first_order(polygon: PolygonCell, *, kt_couplings: bool = True) -> dict[str, FirstOrder]:
     r"""Eigenvalues, eigenvectors and their first :math:`\delta`-derivatives, per axis.
 
-    The base point is the flagellum with :math:`k_D = 0` (its own :math:`k_D` is
-    ignored); the formulas are those of the module docstring.  For ``N = 2`` the
-    :math:`x` block is absent (its combinations vanish, Section 3).
+    The base point is the cell's flagellum with :math:`k_D = 0` (its own :math:`k_D` is
+    ignored) and :math:`\delta = k_D/k_F` is varied about it; the formulas are those of
+    the module docstring.  For ``N = 2`` the :math:`x` block is absent (its
+    combinations vanish, Section 3).
 
     Parameters
     ----------
-    %(N:scalar)s
-    flagellum : FlagellumConstants or mapping of str to float
-        The constants of one flagellum (scalars; nondimensional, :math:`R = \mu = 1`);
-        :math:`k_D` is set to 0 and :math:`\delta = k_D/k_F` varied about it.
-    %(kappa:scalar)s
-    %(omega0:scalar)s
-    %(body)s
+    polygon : PolygonCell
+        The cell, with a rotation drive :math:`\omega_0`.
     kt_couplings : bool, optional
         ``False`` removes the :math:`K_T` parts of :math:`C_{C1}, C_{C2}` (what eq:75
         and the expansion after eq:5.9 presuppose) but keeps every :math:`k_D` term
@@ -332,15 +319,16 @@ def first_order(
     Raises
     ------
     ParameterError
-        If the constants are arrays, an argument is out of range, or a block has a
-        double eigenvalue at :math:`\delta = 0` (first-order theory fails).
+        If the cell has no rotation drive, or a block has a double eigenvalue at
+        :math:`\delta = 0` (first-order theory fails).
     """
-    f = _base(flagellum)
-    if any(np.ndim(v) for v in f.values()):
-        raise ParameterError("first_order takes one set of constants, not arrays")
-    p = PolygonCell(N, flagellum, kappa, omega0=omega0, body=body)
-    N, kappa, omega0 = p.N, p.kappa, p.omega0
-    blocks = chiral_blocks(N, f, kappa, omega0, 0.0, body, kt_couplings=kt_couplings)
+    if not isinstance(polygon, PolygonCell):
+        raise ParameterError(f"polygon must be a PolygonCell, got {type(polygon).__name__}")
+    if polygon.omega0 is None:
+        raise ParameterError("first_order needs a rotation drive: give the cell omega0")
+    N, f = polygon.N, _base(polygon.flagellum)
+    blocks = chiral_blocks(N, f, polygon.kappa, polygon.omega0, 0.0, polygon.body,
+                           kt_couplings=kt_couplings)
     derivs = chirality_derivative(N)
     kF = float(f["k_F"])
     out: dict[str, FirstOrder] = {}

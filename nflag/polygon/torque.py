@@ -63,7 +63,6 @@ from nflag.constants import (
     TorqueModel,
     require_torque_model,
 )
-from nflag.model.cell import Cell
 from nflag.polygon.affine import affine_onset, scale_onset
 from nflag.polygon.closed_form import critical_rates
 from nflag.polygon.symmetry import (
@@ -82,7 +81,6 @@ from nflag.validation import (
     ParameterError,
     require_broadcast,
     require_finite_result,
-    require_flagellum,
     require_integer,
     require_positive,
     require_positive_scalar,
@@ -315,27 +313,49 @@ def onset_torques(
 
 
 def critical_torque(
-    N: int,
-    flagellum: FlagellumConstants,
-    kappa: float,
-    body: BodyDrag | None = None,
+    polygon: PolygonCell,
     *,
-    model: Model = "axis",
     M_max: float,
     n_scan: int = 64,
     direction: Literal["push", "pull"] = "push",
     growth: Callable[[float], complex] | None = None,
 ) -> tuple[float, complex]:
-    """Onset torque by root finding on the largest real part of the dense spectrum.
+    r"""Onset torque by root finding on the largest real part of the dense spectrum.
 
     The independent check of :func:`onset_torques`: the spectrum comes from
-    :func:`nflag.model.linear.jacobian` of the torque-driven :class:`~nflag.model.cell.Cell` (the
-    nonlinear balance, spin rates included).  Scans :math:`|M_0|` on ``n_scan`` points
-    of :math:`(0, M_{max}]` and refines the first sign change with Brent's method.
-    Returns ``(M0*, eigenvalue)`` (signed torque and the critical eigenvalue, whose
-    imaginary part tells a real crossing from an oscillatory one), or
-    ``(inf, nan)`` if the scan finds no instability.  ``growth`` overrides the
-    eigenvalue of largest real part as a function of the signed torque (for tests).
+    :func:`nflag.model.linear.jacobian` of the torque-driven
+    :class:`~nflag.model.cell.Cell` (the nonlinear balance, spin rates included).
+    Scans :math:`|M_0|` on ``n_scan`` points of :math:`(0, M_{max}]` and refines the
+    first sign change with Brent's method (:func:`scipy.optimize.brentq`).
+
+    Parameters
+    ----------
+    polygon : PolygonCell
+        The cell; its drive, if any, is ignored, and its ``torque_model`` is the
+        direction of the motor torque (models (i) and (ii) of Appendix B).
+    M_max : float
+        Largest :math:`|M_0|` scanned, :math:`> 0` (nondimensional).
+    n_scan : int, optional
+        Number of scan points, :math:`\ge 1` (default 64).
+    direction : {"push", "pull"}, optional
+        The sense of the torque: pushing flagella have :math:`M_0 K_T < 0` (default
+        ``"push"``).
+    growth : callable or None, optional
+        Replaces the eigenvalue of largest real part as a function of the signed
+        torque (for tests).
+
+    Returns
+    -------
+    M0 : float
+        The signed onset torque, or ``inf`` if the scan finds no instability.
+    eigenvalue : complex
+        The critical eigenvalue (its imaginary part tells a real crossing from an
+        oscillatory one), or ``nan``.
+
+    Raises
+    ------
+    ParameterError
+        For a parameter out of range, or if the cell is unstable without a torque.
     """
     # Imported here: scipy.optimize costs about a second to import, and only this
     # independent check needs it.
@@ -343,21 +363,18 @@ def critical_torque(
 
     from nflag.model.linear import jacobian
 
-    N = require_integer("N", N, 2)
-    flagellum = require_flagellum(flagellum)
-    require_positive_scalar("kappa", kappa)
-    require_torque_model(model)
+    if not isinstance(polygon, PolygonCell):
+        raise ParameterError(f"polygon must be a PolygonCell, got {type(polygon).__name__}")
     if direction not in ("push", "pull"):
         raise ParameterError(f"direction must be 'push' or 'pull', got {direction!r}")
     M_max = require_positive_scalar("M_max", M_max)
     n_scan = require_integer("n_scan", n_scan, 1)
-    sign = -np.sign(flagellum.K_T) * (1.0 if direction == "push" else -1.0)
+    sign = -np.sign(polygon.flagellum.K_T) * (1.0 if direction == "push" else -1.0)
 
     def top(M: float) -> complex:
         if growth is not None:
             return growth(M)
-        cell = Cell.polygon(N, flagellum, kappa, M0=M, torque_model=model, body=body)
-        ev = np.linalg.eigvals(jacobian(cell))
+        ev = np.linalg.eigvals(jacobian(polygon.with_drive(M0=M).cell()))
         return complex(ev[np.argmax(ev.real)])
 
     grid = np.linspace(M_max / n_scan, M_max, n_scan)

@@ -21,6 +21,7 @@ from nflag.polygon.perturbation import (
     track,
 )
 from nflag.polygon.symmetry import block_systems
+from nflag.polygon_cell import PolygonCell
 
 ND = presets.get("ecoli-rft").nondimensional()
 F, KAPPA, BODY = ND.flagellum, ND.kappa, ND.body
@@ -75,7 +76,7 @@ def test_first_order_error_falls_as_delta_squared(kt_couplings):
     (the expansion after eq:5.9), while the shift itself is first order."""
     N = 6
     omega0 = omega_half(N)
-    fo = first_order(N, F, KAPPA, omega0, BODY, kt_couplings=kt_couplings)
+    fo = first_order(PolygonCell(N, F, KAPPA, omega0=omega0, body=BODY), kt_couplings=kt_couplings)
     deltas = -np.geomspace(1e-5, 1e-2, 16)
     exact = chiral_spectrum(N, F, KAPPA, omega0, deltas, BODY, kt_couplings=kt_couplings)
     for axis in "xz":
@@ -89,7 +90,7 @@ def test_first_order_error_falls_as_delta_squared(kt_couplings):
 def test_first_order_slopes_equal_finite_differences():
     N, h = 4, 1e-6
     omega0 = omega_half(N)
-    fo = first_order(N, F, KAPPA, omega0, BODY)
+    fo = first_order(PolygonCell(N, F, KAPPA, omega0=omega0, body=BODY))
     plus = chiral_spectrum(N, F, KAPPA, omega0, h, BODY)
     minus = chiral_spectrum(N, F, KAPPA, omega0, -h, BODY)
     for axis in "xyz":
@@ -109,7 +110,7 @@ def test_first_order_slopes_equal_finite_differences():
 @pytest.mark.parametrize("N", [2, 4, 7])
 def test_normal_block_closed_form_equals_general_formula(N):
     omega0 = omega_half(N)
-    fo = first_order(N, F, KAPPA, omega0, BODY)["z"]
+    fo = first_order(PolygonCell(N, F, KAPPA, omega0=omega0, body=BODY))["z"]
     cf = normal_block_first_order(N, F, KAPPA, omega0, BODY)
     assert fo.names == ("A_R", "A_T3")
     np.testing.assert_allclose(fo.eigenvalues, [cf["A_R"], cf["A_T3"]], rtol=1e-12)
@@ -142,8 +143,8 @@ def test_translation_per_rotation_against_dense_modes():
     of the K_T couplings of Eq:ch02 (eq75-drops-KT-couplings)."""
     N = 6
     omega0 = omega_half(N)
-    fo = first_order(N, F, KAPPA, omega0, BODY)
-    paper = first_order(N, F, KAPPA, omega0, BODY, kt_couplings=False)
+    fo = first_order(PolygonCell(N, F, KAPPA, omega0=omega0, body=BODY))
+    paper = first_order(PolygonCell(N, F, KAPPA, omega0=omega0, body=BODY), kt_couplings=False)
     for delta in (0.0, 1e-4, 1e-3):
         f = F.replace(k_D=delta * F.k_F)
         ms = cell_modes(Cell.polygon(N, f, KAPPA, omega0=omega0, body=BODY))
@@ -210,4 +211,4 @@ def test_a_block_with_a_double_eigenvalue_is_refused_before_any_division(monkeyp
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         with pytest.raises(ParameterError, match="double eigenvalue"):
-            first_order(3, F.replace(k_D=0.0), KAPPA, omega_half(3), BODY)
+            first_order(PolygonCell(3, F.replace(k_D=0.0), KAPPA, omega0=omega_half(3), body=BODY))

@@ -28,6 +28,7 @@ from nflag.polygon.torque import (
     onset_torques,
     torque_spectrum,
 )
+from nflag.polygon_cell import PolygonCell
 
 ND = presets.get("ecoli-rft").nondimensional()
 ECOLI, KAPPA = ND.flagellum, ND.kappa
@@ -136,7 +137,8 @@ def test_onset_closed_form_equals_root_finding():
     for N, f, model in ((2, ECOLI.replace(k_D=0.0), "normal"), (2, FAT.replace(k_D=0.0), "normal"),
                         (2, FAT, "normal"), (3, ECOLI, "axis"), (4, FAT, "normal")):
         on = onset_torques(N, f, KAPPA, model=model)
-        M_star, ev = critical_torque(N, f, KAPPA, model=model, M_max=2.0 * abs(float(on["onset"])))
+        M_star, ev = critical_torque(PolygonCell(N, f, KAPPA, torque_model=model),
+                                     M_max=2.0 * abs(float(on["onset"])))
         assert M_star == pytest.approx(float(on["onset"]), rel=1e-9)
         assert bool(on["oscillatory"]) == (abs(ev.imag) > 1e-6 * abs(ev))
 

@@ -29,6 +29,7 @@ from nflag.polygon.closed_form import critical_rates
 from nflag.polygon.helices import sample_helices
 from nflag.polygon.perturbation import chiral_blocks, first_order
 from nflag.polygon.torque import model_i_critical_rates, onset_torques
+from nflag.polygon_cell import PolygonCell
 
 __all__ = ["ERRATA"]
 
@@ -54,7 +55,7 @@ def _expansion_evidence() -> Evidence:
     N = 6
     omega0 = _omega_half(N, f, kappa, body)
     delta = f.k_D / f.k_F
-    fo = first_order(N, f, kappa, omega0, body)["x"]
+    fo = first_order(PolygonCell(N, f, kappa, omega0=omega0, body=body))["x"]
     where = r"($N = 6$, $\omega_0$ half the lowest critical rate)"
     return (
         Evidence()
