@@ -18,8 +18,9 @@ The functions of those modules that broadcast over grids keep their signatures
 give the same numbers (the tests check it).  The questions that are asked of one cell
 at a time take a :class:`PolygonCell` itself: the chirality expansion
 (:func:`nflag.polygon.perturbation.first_order`) and the dense check of the torque
-onset (:func:`nflag.polygon.torque.critical_torque`).  The routes are imported on first use: this module depends only on
-:mod:`nflag.constants` and :mod:`nflag.validation`, as the routes do.
+onset (:func:`nflag.polygon.torque.critical_torque`).  The routes are imported on
+first use: this module depends only on :mod:`nflag.constants` and
+:mod:`nflag.validation`, as the routes do.
 """
 
 from __future__ import annotations

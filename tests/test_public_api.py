@@ -311,7 +311,8 @@ def test_the_chapter_parse_follows_modules_classes_and_held_objects():
         "import nflag.plot.figures as figs\n"
         "from nflag.paper.ledger import page\n"
         "from nflag.model.cell import Cell\n"
-        "from nflag_book.chapter import Chapter, latex_number as latex\n"
+        "from nflag_book.chapter import Chapter\n"
+        "from nflag.plot.numbers import number_latex as latex\n"
         "from nflag import PolygonCell\n"
         "ch = Chapter('x', params={})\n"
         "p = PolygonCell(3, f, 1.0).with_drive(omega0=1.0)\n"
@@ -324,7 +325,7 @@ def test_the_chapter_parse_follows_modules_classes_and_held_objects():
     assert names == {
         "nflag.plot.figures.figsize", "nflag.paper.ledger.page.overview",
         "nflag.model.cell.Cell.polygon", "nflag.polygon.closed_form.onset_rates",
-        "nflag_book.chapter.Chapter.number", "nflag_book.chapter.latex_number",
+        "nflag_book.chapter.Chapter.number", "nflag.plot.numbers.number_latex",
         "nflag.polygon_cell.PolygonCell.with_drive", "nflag.polygon_cell.PolygonCell.first_onset",
     }
     calls = _chapter_calls()

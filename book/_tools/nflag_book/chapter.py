@@ -32,7 +32,7 @@ from typing import Any
 
 from nflag.paper import numbering
 from nflag.plot import figures
-from nflag.plot.numbers import number_latex, number_text
+from nflag.plot.numbers import number_text
 from nflag_book.pages import first_sentence
 from nflag_book.project import FIGURES_DIR
 
@@ -414,32 +414,3 @@ class _Formatted:
 
     def __repr__(self) -> str:
         return repr(self.value)
-
-
-def latex_number(x: float, digits: int = 2) -> str:
-    r"""``x`` to ``digits`` significant digits as LaTeX (:func:`nflag.plot.numbers.number_latex`).
-
-    Parameters
-    ----------
-    x : real number
-        Finite.  It is converted to ``float`` first, so an integer is rounded like any
-        number (``12345`` gives ``1.2\times10^{4}``, ``1`` gives ``1.0``), unlike
-        :func:`~nflag.plot.numbers.number_latex`, which prints integers whole (and a
-        ``bool`` passes as 0.0 or 1.0).
-    digits : int, optional
-        Significant digits, trailing zeros kept (an integer :math:`\ge 1`; default 2).
-
-    Returns
-    -------
-    str
-        LaTeX for math mode, without ``$`` delimiters: fixed notation for
-        :math:`10^{-3} \le |x| < 10^{4}` (after rounding), else ``m\times10^{n}``;
-        zero is ``"0"``.
-
-    Raises
-    ------
-    TypeError, ValueError
-        For an ``x`` that ``float`` cannot take, NaN or infinity, or ``digits`` not
-        an integer :math:`\ge 1`.
-    """
-    return number_latex(float(x), digits)
