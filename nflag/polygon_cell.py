@@ -146,7 +146,24 @@ class PolygonCell:
                                  "(torque drive)")
         return replace(self, omega0=omega0, M0=M0)
 
-    def _rate(self, what: str) -> float:
+    def rotation_rate(self, what: str) -> float:
+        r"""The rotation drive :math:`\omega_0`, for a question that needs one.
+
+        Parameters
+        ----------
+        what : str
+            What needs the rate, for the message (e.g. ``"the growth rates"``).
+
+        Returns
+        -------
+        float
+            The signed rotation rate :math:`\omega_0`.
+
+        Raises
+        ------
+        ParameterError
+            If the cell has no rotation drive (none, or a torque drive ``M0``).
+        """
         if self.omega0 is None:
             raise ParameterError(f"{what} needs a rotation drive: give omega0 (a real rate)"
                                  + (", not M0" if self.M0 is not None else ""))
@@ -253,7 +270,7 @@ class PolygonCell:
         from nflag.polygon.symmetry import reduced_matrices
 
         return reduced_matrices(self.N, self.flagellum, self.kappa,
-                                self._rate("the reduced matrices"), self.body,
+                                self.rotation_rate("the reduced matrices"), self.body,
                                 couplings=couplings)
 
     def labelled_spectrum(self) -> list[tuple[complex, str, str | None]]:
@@ -277,7 +294,7 @@ class PolygonCell:
         from nflag.polygon.symmetry import labelled_spectrum
 
         return labelled_spectrum(self.N, self.flagellum, self.kappa,
-                                 self._rate("the structured spectrum"), self.body)
+                                 self.rotation_rate("the structured spectrum"), self.body)
 
     def growth_rates(self) -> dict[str, np.ndarray]:
         r"""The paper's growth rates (:func:`nflag.polygon.closed_form.growth_rates`).
@@ -299,7 +316,7 @@ class PolygonCell:
         from nflag.polygon.closed_form import growth_rates
 
         return growth_rates(self.N, self.flagellum, self.kappa,
-                            self._rate("the growth rates"), self.body)
+                            self.rotation_rate("the growth rates"), self.body)
 
     def critical_rates(self, *, model: Literal["paper", "exact"] = "paper") -> dict[str, Any]:
         r"""The four critical rotation rates (:func:`nflag.polygon.closed_form.critical_rates`);

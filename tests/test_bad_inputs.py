@@ -145,6 +145,8 @@ CASES = [
          "polygon", "PolygonCell"),
     case("first-order-no-drive", perturbation.first_order,
          dict(polygon=PolygonCell(4, F, 5.0)), "omega0", "rotation drive"),
+    case("first-order-torque-drive", perturbation.first_order,
+         dict(polygon=PolygonCell(4, F, 5.0, M0=1.0)), "omega0", "not M0"),
     case("critical-torque-m-max", torque.critical_torque,
          dict(polygon=PolygonCell(4, F, 5.0), M_max=0.0), "M_max", "> 0"),
     case("polygon-kappa", Cell.polygon, dict(N=3, flagellum=F, kappa=np.nan, omega0=1.0),

@@ -86,7 +86,7 @@ import math
 from collections.abc import Callable
 from fractions import Fraction
 from functools import cache
-from typing import Any, Literal, TypeVar
+from typing import Any, Literal
 
 import numpy as np
 
@@ -120,7 +120,6 @@ COEFFICIENTS = {
 #: terms, which decay geometrically, fall below this fraction of the sum).
 _SERIES_TOL = 1e-15
 
-F = TypeVar("F", bound=Callable[..., Any])
 
 Model = Literal["exact", "lubrication", "reflections", "matched"]
 
@@ -355,13 +354,16 @@ if __doc__:  # the module docstring's near-wall forms, from the same table
         __doc__ = __doc__.replace(f"@{_name}@", _lubrication_tex(_name))
 
 
-def _parallel_factor(name: str, summary: str, far: str, returns: str) -> Callable:
+def _parallel_factor(name: str, summary: str, far: str, returns: str,
+                     ) -> Callable[..., np.ndarray]:
     """The parallel factor ``name`` as a function of the gap, with its docstring; the
     near-wall constants are read from :data:`COEFFICIENTS` (so that they are typed once)."""
     def factor(gap: Any, model: Model = "matched") -> np.ndarray:
         return _parallel(name, gap, model)
 
     factor.__name__ = factor.__qualname__ = name
+    # Tracebacks and profiles name the factor, not the factory's inner function.
+    factor.__code__ = factor.__code__.replace(co_name=name, co_qualname=name)
     factor.__doc__ = f"""{summary}
 
 Parameters

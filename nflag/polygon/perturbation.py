@@ -319,15 +319,14 @@ def first_order(polygon: PolygonCell, *, kt_couplings: bool = True) -> dict[str,
     Raises
     ------
     ParameterError
-        If the cell has no rotation drive, or a block has a double eigenvalue at
-        :math:`\delta = 0` (first-order theory fails).
+        If ``polygon`` is not a :class:`PolygonCell` or has no rotation drive, or a
+        block has a double eigenvalue at :math:`\delta = 0` (first-order theory fails).
     """
     if not isinstance(polygon, PolygonCell):
         raise ParameterError(f"polygon must be a PolygonCell, got {type(polygon).__name__}")
-    if polygon.omega0 is None:
-        raise ParameterError("first_order needs a rotation drive: give the cell omega0")
+    omega0 = polygon.rotation_rate("the first-order chirality expansion")
     N, f = polygon.N, _base(polygon.flagellum)
-    blocks = chiral_blocks(N, f, polygon.kappa, polygon.omega0, 0.0, polygon.body,
+    blocks = chiral_blocks(N, f, polygon.kappa, omega0, 0.0, polygon.body,
                            kt_couplings=kt_couplings)
     derivs = chirality_derivative(N)
     kF = float(f["k_F"])

@@ -350,12 +350,14 @@ def critical_torque(
         The signed onset torque, or ``inf`` if the scan finds no instability.
     eigenvalue : complex
         The critical eigenvalue (its imaginary part tells a real crossing from an
-        oscillatory one), or ``nan``.
+        oscillatory one); ``nan`` with ``M0 = inf``.
 
     Raises
     ------
     ParameterError
-        For a parameter out of range, or if the cell is unstable without a torque.
+        If ``polygon`` is not a :class:`PolygonCell`, its flagellum has
+        :math:`K_F = 0` (no spin rate for a torque, eq:T09), a parameter is out of
+        range, or the cell is unstable without a torque.
     """
     # Imported here: scipy.optimize costs about a second to import, and only this
     # independent check needs it.

@@ -7,6 +7,7 @@ import numpy as np
 import pytest
 from scipy.optimize import linear_sum_assignment
 
+from nflag.constants import BodyDrag
 from nflag.model.balance import solve
 from nflag.model.cell import Cell
 from nflag.model.linear import angle_frames, jacobian, linearise
@@ -141,6 +142,24 @@ def test_onset_closed_form_equals_root_finding():
                                      M_max=2.0 * abs(float(on["onset"])))
         assert M_star == pytest.approx(float(on["onset"]), rel=1e-9)
         assert bool(on["oscillatory"]) == (abs(ev.imag) > 1e-6 * abs(ev))
+
+
+def test_root_finding_takes_the_body_and_sense_and_ignores_the_cell_s_drive():
+    """The dense check reads the body, model and sense from its cell: a heavier body
+    moves the onset, a rotation drive the cell carries is replaced by each torque, and
+    pulling flagella (stable at every torque, as the closed forms say) find none."""
+    body = BodyDrag(C_D=-20.0, C_R=-30.0)
+    on = onset_torques(3, ECOLI, KAPPA, body, model="normal")
+    bare = onset_torques(3, ECOLI, KAPPA, model="normal")
+    assert abs(float(on["onset"]) / float(bare["onset"]) - 1) > 1e-3
+    cell = PolygonCell(3, ECOLI, KAPPA, omega0=3.0, body=body, torque_model="normal")
+    M_max = 2.0 * abs(float(on["onset"]))
+    M_star, _ = critical_torque(cell, M_max=M_max)
+    assert M_star == pytest.approx(float(on["onset"]), rel=1e-9)
+    assert np.isneginf(onset_torques(3, ECOLI, KAPPA, body, model="normal",
+                                     direction="pull")["onset"])
+    M_pull, ev = critical_torque(cell, M_max=M_max, direction="pull")
+    assert M_pull == float("inf") and np.isnan(ev)
 
 
 def test_E_coli_onset_real_short_thick_helix_oscillatory():
