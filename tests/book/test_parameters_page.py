@@ -14,7 +14,7 @@ from nflag_book.project import Project
 
 from nflag.physical import presets
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")

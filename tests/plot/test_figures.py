@@ -250,7 +250,7 @@ def test_git_commit_marks_a_dirty_tree(monkeypatch):
 
 def test_git_info_is_the_one_git_lookup(tmp_path):
     """The book's runner asks git through nflag.plot.figures, not a copy of its own."""
-    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "book" / "_tools"))
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "book" / "_tools"))
     from nflag_book import runner
 
     assert runner.git_info is figures.git_info
