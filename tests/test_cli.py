@@ -199,7 +199,7 @@ def test_critical_json_schema_and_paper_values() -> None:
     assert out["model"] == "paper" and out["most_unstable"] == "omega0T3"
     assert out["printed_frequencies_Hz"] == dict(presets.PRINTED_FREQUENCIES)
     for name, printed in presets.PRINTED_FREQUENCIES.items():
-        assert round(out[name], 2) == printed
+        assert round(out[name], presets.PRINTED_DECIMALS) == printed
         assert out[name] == pytest.approx(out["omega" + name[2:]] / (2 * math.pi))
     # Nondimensional input: the same numbers, no frequencies.
     f = presets.get("ecoli-paper").nondimensional().flagellum

@@ -85,6 +85,7 @@ from nflag.validation import ParameterError, require_integer, require_real_scala
 __all__ = [
     "FLAGELLUM_SYMBOLS",
     "K_C_REGULARISATION",
+    "PRINTED_DECIMALS",
     "PRINTED_FREQUENCIES",
     "Nondimensional",
     "Preset",
@@ -578,3 +579,7 @@ def get(name: str) -> Preset:
 #: The frequencies printed in the Discussion (Hz), for N = 4 (the ``ecoli-paper`` preset).
 PRINTED_FREQUENCIES: Mapping[str, float] = MappingProxyType(
     dict(next(e for e in _data()["preset"] if e["name"] == "ecoli-paper")["printed"]))
+
+#: The decimals the Discussion prints them with (0.36, 0.29, 1.33 and 1.34 Hz): a
+#: frequency "reproduces" a printed one when it rounds to it at this many decimals.
+PRINTED_DECIMALS = 2

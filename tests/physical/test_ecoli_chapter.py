@@ -25,7 +25,8 @@ def test_paper_assumptions_reproduce_the_printed_frequencies():
     p = presets.get("ecoli-paper")
     nu = p.critical_frequencies("paper")
     for k in NU:
-        assert round(nu[k], 2) == pytest.approx(presets.PRINTED_FREQUENCIES[k], abs=1e-12), k
+        assert round(nu[k], presets.PRINTED_DECIMALS) == pytest.approx(
+            presets.PRINTED_FREQUENCIES[k], abs=1e-12), k
 
 
 def test_axial_drag_moves_only_nu0T():
@@ -35,7 +36,7 @@ def test_axial_drag_moves_only_nu0T():
     for k in ("nu0T3", "nu0R", "nu0R3"):
         assert b[k] == pytest.approx(a[k], rel=1e-12)
     # The printed value is incompatible with the axial drag of a rod.
-    assert round(b["nu0T"], 2) != presets.PRINTED_FREQUENCIES["nu0T"]
+    assert round(b["nu0T"], presets.PRINTED_DECIMALS) != presets.PRINTED_FREQUENCIES["nu0T"]
 
 
 def test_ladder_ends_at_the_presets():
@@ -157,7 +158,7 @@ def test_spheroid_body_tends_to_the_sphere():
 def test_errata_of_the_chapter_are_registered_and_established():
     entries = {e.key: e for e in registry()}
     ev = entries["ecoli-nu0T-needs-KC0"].evidence()
-    assert round(ev["nu0t-kc0"], 2) == ev["printed-nu0t"]
+    assert round(ev["nu0t-kc0"], presets.PRINTED_DECIMALS) == ev["printed-nu0t"]
     assert ev["nu0t-kc-gamma"] > 1.4 * ev["printed-nu0t"]
     assert ev["others-unchanged"] is True
     ev = entries["spheroid-drag-ratio"].evidence()
