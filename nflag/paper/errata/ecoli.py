@@ -110,8 +110,8 @@ ERRATA = [
         printed=rf"\nu_{{0T}} \approx {number_latex(_PRINTED_NU0T, 2)}\ \mathrm{{Hz}}",
         corrected=r"K_C = \gamma k_C\ (\gamma = C_t/C_n = 0.7):\ \nu_{0T}\ "
         r"\text{larger (evidence)}",
-        consequence=r"Only $\nu_{0T}$ moves (evidence: presets ecoli-paper and "
-        r"ecoli-complete); $\nu_{0T3} < \nu_{0T}$ and the conclusion (translation normal to "
+        consequence=r"Only $\nu_{0T}$ moves (evidence: the Discussion's cell and the cell "
+        r"with its physics complete); $\nu_{0T3} < \nu_{0T}$ and the conclusion (translation normal to "
         "the plane has the lowest threshold) are unchanged.",
         evidence=_kc_evidence,
     ),

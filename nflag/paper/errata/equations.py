@@ -77,7 +77,7 @@ def _appendix_b_chirality_evidence() -> Evidence:
         .add("differing-with-kd0", sum(r.verdict == "differs" for r in appendix_b),
              r"of these, differing as printed, whose corrected forms hold with $k_D = 0$")
     )
-    helices = {"ecoli": ("E. coli helix (ecoli-rft)", ecoli_helix().flagellum),
+    helices = {"ecoli": ("E. coli helix (every constant from RFT)", ecoli_helix().flagellum),
                "fat": ("short thick helix", short_thick_helix())}
     for short, (name, f) in helices.items():
         achiral = f.replace(k_D=0.0)

@@ -123,8 +123,8 @@ ERRATA = [
         consequence=r"With the printed form $\Delta_D$ is negative for long flagella "
         r"($L$ of a few body radii $R$ and more, E. coli included), which would make the "
         r"translation mode unstable at rest and stable above $\omega_{0T}$; with the corrected "
-        r"form $A_T$ is the eigenvalue of the first-principles Jacobian (evidence: preset "
-        r"ecoli-complete with $k_D = 0$, $N = 2$) and the critical rate eq:81e1, which has "
+        r"form $A_T$ is the eigenvalue of the first-principles Jacobian (evidence: the cell "
+        r"with its physics complete, $k_D = 0$, $N = 2$) and the critical rate eq:81e1, which has "
         r"only the numerator, is unchanged.",
         evidence=_determinant_evidence,
     ),
