@@ -180,7 +180,8 @@ class Preset:
 
     ``values`` must contain ``R``, ``mu``, ``kappa``, ``C_D``, ``C_R`` and the seven
     constants of eq. (25) (label eq:90a1); other entries document how those were obtained.
-    ``printed`` holds the frequencies the paper prints for this parameter set, if any.
+    ``printed`` holds the frequencies the paper prints for this parameter set, if any;
+    ``title`` is what the book's prose calls the cell (a variant's names its preset).
     """
 
     name: str
@@ -189,6 +190,8 @@ class Preset:
     values: tuple[Value, ...]
     assumptions: tuple[str, ...]
     printed: Mapping[str, float] = field(default_factory=dict)
+    #: What the book calls the cell in prose, plain text (it may be a link's text).
+    title: str = ""
 
     def __post_init__(self) -> None:
         require_integer("N", self.N, 2)
@@ -499,6 +502,7 @@ def _build(entry: Mapping[str, Any], overrides: Mapping[str, float] | None = Non
                              f"override; it has {', '.join(i['symbol'] for i in entry['values'])}")
     varied = name is not None
     return Preset(name=name or entry["name"], description=entry["description"], N=entry["N"],
+                  title=f"a variant of {entry['title']}" if varied else entry["title"],
                   values=tuple(values),
                   assumptions=tuple(_text(a) for a in entry["assumptions"]),
                   # A variant is not the cell whose frequencies the paper prints.

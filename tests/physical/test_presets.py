@@ -221,3 +221,11 @@ def test_variant_refuses_bad_overrides(kwargs, match):
 
     with pytest.raises(ParameterError, match=match):
         presets.variant("ecoli-complete", **kwargs)
+
+
+def test_every_preset_has_its_own_plain_title():
+    """The prose and the links name cells by their titles: one each, plain text."""
+    titles = [presets.get(n).title for n in presets.names()]
+    assert all(titles) and len(set(titles)) == len(titles)
+    assert not any(c in t for t in titles for c in "*_$`")
+    assert presets.variant("ecoli-paper", K_C=-1.0).title.startswith("a variant of ")

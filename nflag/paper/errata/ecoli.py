@@ -111,8 +111,8 @@ ERRATA = [
         corrected=r"K_C = \gamma k_C\ (\gamma = C_t/C_n = 0.7):\ \nu_{0T}\ "
         r"\text{larger (evidence)}",
         consequence=r"Only $\nu_{0T}$ moves (evidence: the Discussion's cell and the cell "
-        r"with its physics complete); $\nu_{0T3} < \nu_{0T}$ and the conclusion (translation normal to "
-        "the plane has the lowest threshold) are unchanged.",
+        r"with its physics complete); $\nu_{0T3} < \nu_{0T}$ and the conclusion "
+        "(translation normal to the plane has the lowest threshold) are unchanged.",
         evidence=_kc_evidence,
     ),
     Erratum(

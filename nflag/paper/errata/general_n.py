@@ -269,10 +269,11 @@ def _rotation_thresholds_evidence() -> Evidence:
         f = p.flagellum.replace(k_D=0.0)
         paper = critical_rates(4, f, p.kappa, p.body)
         exact = critical_rates(4, f, p.kappa, p.body, model="exact")
+        cell = presets.get(name).title
         ev.add(f"{name}-gap-n4", float(paper["omega0R3"] / paper["omega0R"] - 1),
-               rf"{name}, $N = 4$: $\omega_{{0R3}}/\omega_{{0R}} - 1$ of eq:153b")
+               rf"{cell}, $N = 4$: $\omega_{{0R3}}/\omega_{{0R}} - 1$ of eq:153b")
         ev.add(f"{name}-coupling-shift-n4", float(exact["omega0R3"] / paper["omega0R3"] - 1),
-               rf"{name}, $N = 4$: relative shift of $\omega_{{0R3}}$ by the $K_T$ couplings")
+               rf"{cell}, $N = 4$: relative shift of $\omega_{{0R3}}$ by the $K_T$ couplings")
         ev.add(f"{name}-first-flipped-n", first_flipped_N(name),
                rf"{name}: first $N$ with $\omega_{{0R3}} < \omega_{{0R}}$, first principles")
     return ev
