@@ -48,6 +48,7 @@ __all__ = [
     "flagellum_constants",
     "flagellum_tensors",
     "helix",
+    "helix_angle",
     "normal_drag",
     "rod",
     "rod_constants",
@@ -595,6 +596,34 @@ def rod_constants(length: float, drag: DragCoefficients, K_T: float = 0.0) -> Fl
         k_C=drag.C_n * L, K_C=drag.C_t * L, k_T=0.5 * drag.C_n * L**2, K_T=K_T,
         k_D=0.0, k_F=drag.C_n * L**3 / 3.0, K_F=0.0,
     )
+
+
+def helix_angle(pitch: float, radius: float) -> float:
+    r"""The helix angle :math:`\Psi = \arctan(2\pi a/\lambda)` between the centreline's
+    tangent and the helix axis (Section III A, the paper's :math:`\Psi \approx 30°` for
+    *E. coli*), of a helix of pitch :math:`\lambda` and radius :math:`a`.
+
+    Parameters
+    ----------
+    pitch : float
+        The pitch :math:`\lambda > 0`.
+    radius : float
+        The helix radius :math:`a > 0` (the paper's :math:`b/2`), in the unit of ``pitch``.
+
+    Returns
+    -------
+    float
+        :math:`\Psi` in radians, in :math:`(0, \pi/2)`.
+
+    Raises
+    ------
+    ParameterError
+        If ``pitch`` or ``radius`` is not a positive finite number.
+    """
+    pitch = float(require_positive("pitch", pitch))
+    radius = float(require_positive("radius", radius))
+    # math.atan of one float: the same last bit on every machine (numpy's may vectorise).
+    return math.atan(2.0 * math.pi * radius / pitch)
 
 
 def effective_normal_coefficient(C_n: float, gamma: float, helix_angle: float) -> float:

@@ -67,7 +67,7 @@ import numpy as np
 
 from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
-from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.model.rft import DragCoefficients, flagellum_constants, helix, helix_angle
 from nflag.physical.units import (
     DIMENSIONLESS,
     QUANTITIES,
@@ -398,7 +398,7 @@ def _rod(v: Mapping[str, float], symbol: str) -> float:
 
 
 def _helix_angle(v: Mapping[str, float], symbol: str) -> float:
-    return math.atan(2.0 * math.pi * v["helix_radius"] / v["pitch"])
+    return helix_angle(v["pitch"], v["helix_radius"])
 
 
 def _line(v: Mapping[str, float]):

@@ -167,3 +167,18 @@ def test_one_log_law_for_rods_helices_and_fig4():
 def test_bad_input_is_rejected(call):
     with pytest.raises(ParameterError):
         call()
+
+
+def test_helix_angle_is_the_tangent_s_angle_to_the_axis():
+    """Psi from its formula against the sampled centreline's own tangent, and a bad input."""
+    from nflag.model.rft import helix, helix_angle
+    from nflag.validation import ParameterError
+
+    pitch, radius = 2.22, 0.2
+    # The angle of the centreline's own unit tangents to the helix axis (z).
+    _, tangents, _ = helix(10.0, pitch, radius, -1).nodes(8)
+    angles = np.arccos(np.clip(tangents[:, 2], -1.0, 1.0))
+    assert np.allclose(angles, helix_angle(pitch, radius), rtol=1e-9)
+    assert helix_angle(2.22, 0.2) == pytest.approx(math.radians(29.5), abs=math.radians(0.1))
+    with pytest.raises(ParameterError, match="pitch"):
+        helix_angle(0.0, 0.2)
