@@ -23,7 +23,7 @@ Three routes to the Jacobian :math:`J = \partial(\dot\theta, \dot\phi)/\partial(
 * :mod:`nflag.polygon.symmetry`: the O(N) block decomposition (eq:150a, eq:150b).
 
 :func:`linear_system` returns the first-principles :math:`(2N+6)` system
-:math:`\mathcal{A}\Phi = \mathsf{B} q` in the ordering of eq:90c, and
+:math:`\mathcal{A}\Phi = \mathcal{B} q` in the ordering of eq:90c, and
 :func:`printed_matrix` the matrices typed from the paper (eq:75, Eq:ch02).
 """
 
@@ -250,29 +250,29 @@ def jacobian(cell: Cell) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class LinearSystem:
-    r"""The linearised balance :math:`\mathcal{A}\Phi = \mathsf{B}\,q` in the ordering of eq:90c.
+    r"""The linearised balance :math:`\mathcal{A}\Phi = \mathcal{B}\,q` in the ordering of eq:90c.
 
     :math:`\Phi = (U, \Omega, \dot\theta_1..\dot\theta_N, \dot\phi_1..\dot\phi_N)`,
     :math:`q = (\theta_1..\theta_N, \phi_1..\phi_N)`; rows are the force, the torque,
     the in-plane (:math:`\theta`) and out-of-plane (:math:`\phi`) hook balances, so
-    :math:`\mathsf{B}q` is the paper's :math:`b` of eq:90c2 at first order.
+    :math:`\mathcal{B}q` is the paper's :math:`b` of eq:90c2 at first order.
     """
 
     A: np.ndarray
     B: np.ndarray
 
     def jacobian(self) -> np.ndarray:
-        r""":math:`J = S\mathcal{A}^{-1}\mathsf{B}`, with S selecting the angle rates."""
+        r""":math:`J = S\mathcal{A}^{-1}\mathcal{B}`, with S selecting the angle rates."""
         return jacobian_from_system(self.A, self.B)
 
     def rigid_body_response(self) -> np.ndarray:
         r"""The (6, 2N) map from angles to :math:`(U, \Omega)`,
-        :math:`[\mathcal{A}^{-1}\mathsf{B}]_{:6}`."""
+        :math:`[\mathcal{A}^{-1}\mathcal{B}]_{:6}`."""
         return np.linalg.solve(self.A, self.B)[:6]
 
 
 def jacobian_from_system(A: np.ndarray, B: np.ndarray) -> np.ndarray:
-    r"""Angle-rate block of :math:`\mathcal{A}^{-1}\mathsf{B}` for a (2N+6) system."""
+    r"""Angle-rate block of :math:`\mathcal{A}^{-1}\mathcal{B}` for a (2N+6) system."""
     A = require_shape("A", A, (None, None))
     n = A.shape[0]
     if A.shape != (n, n) or n < 10 or n % 2:
@@ -293,7 +293,7 @@ def linear_system(cell: Cell) -> LinearSystem:
     Returns
     -------
     LinearSystem
-        :math:`\mathcal{A}\Phi = \mathsf{B}\,q` (eq:90c at first order): ``A`` of shape
+        :math:`\mathcal{A}\Phi = \mathcal{B}\,q` (eq:90c at first order): ``A`` of shape
         (2N+6, 2N+6) on :math:`\Phi = (U, \Omega, \dot\theta_1..\dot\theta_N,
         \dot\phi_1..\dot\phi_N)` and ``B`` of shape (2N+6, 2N) on
         :math:`q = (\theta_1..\theta_N, \phi_1..\phi_N)`; rows the body force and torque
@@ -402,7 +402,7 @@ def printed_rhs(N: int, flagellum: FlagellumConstants, kappa: float, omega0: flo
     Returns
     -------
     numpy.ndarray, shape (2N+6, 2N)
-        The matrix :math:`\mathsf{B}` with :math:`b = \mathsf{B}q`,
+        The matrix :math:`\mathcal{B}` with :math:`b = \mathcal{B}q`,
         :math:`q = (\theta_1..\theta_N, \phi_1..\phi_N)`: rows :math:`-F_{prop}`,
         :math:`-M_{prop}` (body frame), then :math:`\kappa\theta_i` and
         :math:`\kappa\phi_i` (nondimensional, :math:`R = \mu = 1`).  Of the flagellum

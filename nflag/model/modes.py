@@ -1,7 +1,7 @@
 r"""Eigenmodes of the linearised problem and the rigid-body motion each one carries.
 
 An eigenvector :math:`v` of :math:`J` is a pattern of hook angles; the linearised balance
-maps it to a body velocity :math:`(U, \Omega) = [\mathcal{A}^{-1}\mathsf{B}v]_{1..6}`
+maps it to a body velocity :math:`(U, \Omega) = [\mathcal{A}^{-1}\mathcal{B}v]_{1..6}`
 (eq. (29) (label eq:90c)).  A mode is classified by that motion:
 
 * ``"none"``: no force or torque (the :math:`2N-6` modes at :math:`\kappa/k_F`, Theorem 4.1);

@@ -1,7 +1,7 @@
 r"""How two versions of the linear problem of Section II C differ: where, and what it does
 to the stability.
 
-The linear problem :math:`\mathcal A\boldsymbol\Phi = \mathsf B\boldsymbol q` (eqs. (29)-(30),
+The linear problem :math:`\mathcal A\boldsymbol\Phi = \mathcal B\boldsymbol q` (eqs. (29)-(30),
 labels eq:90c, eq:90c2) has the unknowns :math:`\boldsymbol\Phi = (\boldsymbol U,
 \boldsymbol\Omega, \dot\theta_1, \dots, \dot\theta_N, \dot\phi_1, \dots, \dot\phi_N)` and
 its stability is the spectrum of the Jacobian :math:`J = [\mathcal A^{-1}\mathsf
@@ -44,7 +44,7 @@ def unknown_labels(N: int) -> list[str]:
         then ``r"\theta_{1}"``, ..., ``r"\theta_{N}"``, ``r"\phi_{1}"``, ...,
         ``r"\phi_{N}"``.  Entry ``k`` names row and column ``k`` of :math:`\mathcal A`
         (an angle's name standing for its rate :math:`\dot\theta_i`, :math:`\dot\phi_i`
-        among the unknowns) and, from entry 6 on, column ``k - 6`` of :math:`\mathsf B`.
+        among the unknowns) and, from entry 6 on, column ``k - 6`` of :math:`\mathcal B`.
 
     Raises
     ------
@@ -94,14 +94,14 @@ def differing_entries(M: Any, reference: Any, rtol: float = 1e-9) -> np.ndarray:
 
 
 def spectrum_shift(A: Any, B: Any, A_ref: Any, B_ref: Any) -> float:
-    r"""How far the eigenvalues of :math:`J = [\mathcal A^{-1}\mathsf B]_{\dot q}` move
+    r"""How far the eigenvalues of :math:`J = [\mathcal A^{-1}\mathcal B]_{\dot q}` move
     from those of the reference system: the largest shift of the sorted spectra relative
     to the largest reference eigenvalue (:func:`nflag.compare.relative_error`).
 
     Parameters
     ----------
     A, B, A_ref, B_ref : array_like
-        Two linear problems of one size :math:`2N + 6` (:math:`\mathsf B` with the
+        Two linear problems of one size :math:`2N + 6` (:math:`\mathcal B` with the
         :math:`2N` angle columns).
 
     Returns

@@ -9,7 +9,7 @@ first-principles route applies: the :math:`2N\times 2N` Jacobian of
 :mod:`nflag.model.linear`.
 
 **Thresholds without a search.**  The linearised balance
-:math:`\mathcal A\Phi = \mathsf Bq` has a resistance matrix :math:`\mathcal A` that does
+:math:`\mathcal A\Phi = \mathcal Bq` has a resistance matrix :math:`\mathcal A` that does
 not depend on the spin rate, and a right-hand side affine in it (the hook terms in
 :math:`\kappa_i`, the propulsion terms in :math:`\omega_0 r_i`).  The Jacobian is
 therefore affine, :math:`J(\omega_0) = J_0 + \omega_0 J_1`, and a real eigenvalue

@@ -133,12 +133,12 @@ def adapted_variables(N: int, scheme: Scheme = "eq150") -> np.ndarray:
 
 
 def transform(system: LinearSystem, V: np.ndarray) -> LinearSystem:
-    r"""The system :math:`\mathcal A\Phi = \mathsf B q` in the variables :math:`\tilde q = Wq`.
+    r"""The system :math:`\mathcal A\Phi = \mathcal B q` in the variables :math:`\tilde q = Wq`.
 
     :math:`W = \operatorname{diag}(V, V)`; the unknowns become
     :math:`(U, \Omega, W\dot q)` and the hook rows are combined with the weights of the
     angles, as the paper does: :math:`\tilde{\mathcal A} = P\mathcal A P^{-1}`,
-    :math:`\tilde{\mathsf B} = P\mathsf B W^{-1}` with :math:`P = \operatorname{diag}(1_6, W)`.
+    :math:`\tilde{\mathcal B} = P\mathcal B W^{-1}` with :math:`P = \operatorname{diag}(1_6, W)`.
     """
     if not isinstance(system, LinearSystem):
         raise ParameterError(f"system must be a LinearSystem, got {type(system).__name__}")
@@ -162,7 +162,7 @@ class Pair:
     :math:`\mathsf M (X, \dot{\tilde a}) = \mathsf R (\tilde\theta_k, \tilde\phi_k)`.
 
     ``outside_coupling`` is the largest entry of the pair's two rows outside its own columns (in
-    :math:`\tilde{\mathcal A}` and :math:`\tilde{\mathsf B}`), relative to the largest
+    :math:`\tilde{\mathcal A}` and :math:`\tilde{\mathcal B}`), relative to the largest
     entry of ``M``: zero when the pair is closed, :math:`|C_{C1}|/\max|M|` for the
     first-principles x pairs (Eq:ch03a).
     """

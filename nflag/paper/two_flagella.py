@@ -108,7 +108,7 @@ def _check_two(cell: Cell) -> None:
 
 
 def _transformed(ls: LinearSystem) -> tuple[np.ndarray, np.ndarray]:
-    r""":math:`\mathcal{A}' = T\mathcal{A}T^{-1}`, :math:`\mathsf{B}' = T\mathsf{B}P^{-1}` with
+    r""":math:`\mathcal{A}' = T\mathcal{A}T^{-1}`, :math:`\mathcal{B}' = T\mathcal{B}P^{-1}` with
     :math:`T = \mathrm{diag}(1_6, P)`: unknowns :math:`(U, \Omega, \dot q')`, rows combined
     the same way (hook row of :math:`\theta_+` = row :math:`\theta_1` + row :math:`\theta_2`)."""
     T = np.eye(10)
@@ -134,8 +134,8 @@ def first_principles_blocks(cell: Cell) -> _Blocks:
     (rigid-body velocity, angle rate) and ``G`` the 2 x k right-hand side acting on the
     angles of :data:`BLOCKS` -- the :math:`x` pair ``x_matrix`` (2x2, acting on
     :math:`(U_x, \Omega_x)`) with its right-hand side ``x_rhs`` (2 x 4), and ``leakage``:
-    the largest entry of :math:`\mathcal{A}'` (of :math:`\mathsf{B}'`) outside these
-    blocks relative to the largest entry of :math:`\mathcal{A}'` (of :math:`\mathsf{B}'`),
+    the largest entry of :math:`\mathcal{A}'` (of :math:`\mathcal{B}'`) outside these
+    blocks relative to the largest entry of :math:`\mathcal{A}'` (of :math:`\mathcal{B}'`),
     the larger of the two: zero up to round-off when the decomposition is exact.
 
     Parameters
@@ -163,7 +163,7 @@ def first_principles_blocks(cell: Cell) -> _Blocks:
         * ``x_matrix``: numpy.ndarray, shape ``(2, 2)``: the :math:`x` force and torque
           rows of :math:`\mathcal{A}'` on :math:`(U_x, \Omega_x)`.
         * ``x_rhs``: numpy.ndarray, shape ``(2, 4)``: the same rows of
-          :math:`\mathsf{B}'`, columns :math:`q'` in the order of :data:`PM_NAMES`
+          :math:`\mathcal{B}'`, columns :math:`q'` in the order of :data:`PM_NAMES`
           (zero up to round-off: nothing drives :math:`U_x, \Omega_x`).
         * ``leakage``: float :math:`\ge 0`, the relative size of the entries outside
           the blocks, as above.
