@@ -275,7 +275,7 @@ def _rotation_thresholds_evidence() -> Evidence:
         ev.add(f"{name}-coupling-shift-n4", float(exact["omega0R3"] / paper["omega0R3"] - 1),
                rf"{cell}, $N = 4$: relative shift of $\omega_{{0R3}}$ by the $K_T$ couplings")
         ev.add(f"{name}-first-flipped-n", first_flipped_N(name),
-               rf"{name}: first $N$ with $\omega_{{0R3}} < \omega_{{0R}}$, first principles")
+               rf"{cell}: first $N$ with $\omega_{{0R3}} < \omega_{{0R}}$, first principles")
     return ev
 
 
