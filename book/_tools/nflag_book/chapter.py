@@ -33,7 +33,7 @@ from typing import Any
 from nflag.paper import numbering
 from nflag.plot import figures
 from nflag.plot.numbers import number_text
-from nflag_book.pages import first_sentence
+from nflag_book.pages import first_sentence, plain_text
 from nflag_book.project import FIGURES_DIR
 
 __all__ = ["Chapter"]
@@ -337,70 +337,6 @@ def _file_links(label: str) -> str:
         f"{{download}}`{fmt.upper()} <{_figure_path(label, fmt)}>`" for fmt in ("png", "pdf", "svg")
     )
     return f"Files: {links}."
-
-
-_GREEK = {
-    name: chr(code)
-    for name, code in (
-        ("alpha", 0x3B1), ("beta", 0x3B2), ("gamma", 0x3B3), ("delta", 0x3B4),
-        ("epsilon", 0x3B5), ("varepsilon", 0x3B5), ("zeta", 0x3B6), ("eta", 0x3B7),
-        ("theta", 0x3B8), ("vartheta", 0x3D1), ("kappa", 0x3BA), ("lambda", 0x3BB),
-        ("mu", 0x3BC), ("nu", 0x3BD), ("xi", 0x3BE), ("pi", 0x3C0), ("rho", 0x3C1),
-        ("sigma", 0x3C3), ("tau", 0x3C4), ("phi", 0x3C6), ("varphi", 0x3C6),
-        ("chi", 0x3C7), ("psi", 0x3C8), ("omega", 0x3C9), ("Gamma", 0x393),
-        ("Delta", 0x394), ("Theta", 0x398), ("Lambda", 0x39B), ("Xi", 0x39E),
-        ("Pi", 0x3A0), ("Sigma", 0x3A3), ("Phi", 0x3A6), ("Psi", 0x3A8), ("Omega", 0x3A9),
-    )
-}
-_SYMBOLS = {
-    "times": "×", "cdot": "·", "propto": "∝", "le": "≤", "leq": "≤", "ge": "≥",
-    "geq": "≥", "approx": "≈", "sim": "~", "infty": "∞", "pm": "±", "to": "→",
-    "ll": "≪", "gg": "≫", "ne": "≠", "neq": "≠", "partial": "∂", "ell": "ℓ",
-}
-
-
-_MARKUP = {
-    "mathrm", "mathbf", "mathit", "mathsf", "mathcal", "boldsymbol", "bm", "text",
-    "textrm", "operatorname", "hat", "bar", "tilde", "vec", "dot", "ddot", "overline",
-}
-
-
-def _grouped(part: str) -> str:
-    return part if len(part.strip()) <= 1 else f"({part.strip()})"
-
-
-def _math_text(tex: str) -> str:
-    """TeX math as plain text: Greek and common symbols as Unicode, markup dropped."""
-    tex = re.sub(r"\\(?:left|right|big|Big|bigl|bigr|displaystyle)\b", "", tex)
-    tex = re.sub(r"\\[,;:! ]|\\q?quad\b|~", " ", tex)
-    tex = re.sub(r"\\[dt]?frac\{([^{}]*)\}\{([^{}]*)\}",
-                 lambda m: f"{_grouped(m.group(1))}/{_grouped(m.group(2))}", tex)
-
-    def command(m: re.Match[str]) -> str:
-        word = m.group(1)
-        if word in _SYMBOLS:
-            return f" {_SYMBOLS[word]} "
-        # Font and accent commands go; any other (\max, \log) is read as its name.
-        return _GREEK.get(word) or ("" if word in _MARKUP else word)
-
-    tex = re.sub(r"\\([A-Za-z]+)\s*", command, tex)
-    tex = re.sub(r"_\{([^{}]*)\}|_(.)", lambda m: m.group(1) or m.group(2) or "", tex)
-    tex = tex.replace("{", "").replace("}", "").replace("\\", "")
-    return " ".join(tex.split())
-
-
-def plain_text(markdown: str) -> str:
-    """MyST ``markdown`` (a caption) as plain text, for alt text and titles.
-
-    Math is spelled out (:func:`_math_text`), ``{paper}`` labels become the numbers the
-    paper prints, other roles keep their content, emphasis, code and link markup go.
-    """
-    text = re.sub(r"\{paper\}`([^`]+)`", lambda m: numbering.name(m.group(1)), markdown)
-    text = re.sub(r"\{[^}]+\}`([^`<]*?)\s*(?:<[^`>]*>)?`", r"\1", text)
-    text = re.sub(r"\$\$?([^$]+)\$\$?", lambda m: _math_text(m.group(1)), text)
-    text = re.sub(r"!?\[([^\]]*)\]\([^)]*\)", r"\1", text)
-    text = re.sub(r"(\*\*|\*|__|`)(.+?)\1", r"\2", text)
-    return " ".join(text.split())
 
 
 class _Formatted:

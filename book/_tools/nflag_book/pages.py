@@ -116,37 +116,60 @@ def first_sentence(caption: str) -> str:
     return caption.strip()
 
 
-# TeX in captions, as a reader would type it in plain text.
-_TEX_SYMBOLS = {
+# TeX in captions, as a reader would type it in plain text: letters and symbols as
+# Unicode, operators with a space either side, font and accent commands dropped.
+_LETTERS = {
     "alpha": "α", "beta": "β", "gamma": "γ", "delta": "δ", "epsilon": "ε",
-    "varepsilon": "ε", "zeta": "ζ", "eta": "η", "theta": "θ", "kappa": "κ",
-    "lambda": "λ", "mu": "μ", "nu": "ν", "xi": "ξ", "pi": "π", "rho": "ρ",
+    "varepsilon": "ε", "zeta": "ζ", "eta": "η", "theta": "θ", "vartheta": "ϑ",
+    "kappa": "κ", "lambda": "λ", "mu": "μ", "nu": "ν", "xi": "ξ", "pi": "π", "rho": "ρ",
     "sigma": "σ", "tau": "τ", "phi": "φ", "varphi": "φ", "chi": "χ", "psi": "ψ",
     "omega": "ω", "Gamma": "Γ", "Delta": "Δ", "Theta": "Θ", "Lambda": "Λ",
     "Xi": "Ξ", "Pi": "Π", "Sigma": "Σ", "Phi": "Φ", "Psi": "Ψ", "Omega": "Ω",
+    "infty": "∞", "partial": "∂", "circ": "°", "ast": "*", "prime": "′", "ell": "ℓ",
+}
+_OPERATORS = {
     "times": "×", "cdot": "·", "pm": "±", "mp": "∓", "le": "≤", "leq": "≤",
     "ge": "≥", "geq": "≥", "ne": "≠", "neq": "≠", "approx": "≈", "sim": "~",
-    "infty": "∞", "to": "→", "rightarrow": "→", "partial": "∂", "circ": "°",
-    "ast": "*", "prime": "′", "ell": "ℓ", "propto": "∝", "quad": " ", "qquad": " ",
+    "to": "→", "rightarrow": "→", "propto": "∝", "ll": "≪", "gg": "≫",
+}
+_MARKUP = {
+    "mathrm", "mathbf", "mathit", "mathsf", "mathcal", "boldsymbol", "bm", "text",
+    "textrm", "operatorname", "hat", "bar", "tilde", "vec", "dot", "ddot", "overline",
 }
 _SUPERSCRIPTS = str.maketrans("0123456789-+", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻⁺")
+
+
+def _grouped(part: str) -> str:
+    """A numerator or denominator, in parentheses when it is a sum or product."""
+    part = part.strip()
+    return f"({part})" if re.search(r"[\s+-]", part) else part
+
+
+def _command(m: re.Match[str]) -> str:
+    word = m.group(1)
+    if word in _OPERATORS:
+        return f" {_OPERATORS[word]} "
+    # Any other command (\max, \log) is read as its name.
+    return _LETTERS.get(word) or ("" if word in _MARKUP else word)
 
 
 def plain_math(tex: str) -> str:
     r"""Inline TeX as plain text: ``\omega_{0T}`` -> ``ω0T``, ``10^{-3}`` -> ``10⁻³``.
 
     Subscripts are run in (plain text has no lowering); digit exponents are raised with
-    Unicode superscripts, other exponents kept after ``^``.  Meant for titles and
-    search snippets, where no TeX may show.
+    Unicode superscripts, a star exponent kept as ``*``, other exponents kept after
+    ``^``.  The one converter for alt text, titles and search snippets, where no TeX
+    may show.
     """
-    text = re.sub(r"\\(?:mathrm|mathbf|mathit|mathcal|mathsf|boldsymbol|bm|text|operatorname)"
-                  r"\s*\{([^{}]*)\}", r"\1", tex)
-    text = re.sub(r"\\frac\s*\{([^{}]*)\}\s*\{([^{}]*)\}", r"\1/\2", text)
-    text = re.sub(r"\\left|\\right|\\[,;:! ]", " ", text)
-    text = re.sub(r"\\([A-Za-z]+)", lambda m: _TEX_SYMBOLS.get(m.group(1), m.group(1)), text)
+    text = re.sub(r"\\(?:left|right|big|Big|bigl|bigr|displaystyle)\b", "", tex)
+    text = re.sub(r"\\[,;:! ]|\\q?quad\b|~", " ", text)
+    text = re.sub(r"\\[dt]?frac\s*\{([^{}]*)\}\s*\{([^{}]*)\}",
+                  lambda m: f"{_grouped(m.group(1))}/{_grouped(m.group(2))}", text)
+    text = re.sub(r"\^\{?(?:\*|\\ast)\}?", "*", text)
+    # A command swallows the space after it, as in TeX (\delta k_F is δkF).
+    text = re.sub(r"\\([A-Za-z]+)\s*", _command, text)
     text = re.sub(r"\^\{?([0-9+-]+)\}?", lambda m: m.group(1).translate(_SUPERSCRIPTS), text)
-    text = re.sub(r"\^\{?\*\}?", "*", text)
-    text = re.sub(r"_\{([^{}]*)\}|_(.)", lambda m: m.group(1) or m.group(2), text)
+    text = re.sub(r"_\{([^{}]*)\}|_(.)", lambda m: m.group(1) or m.group(2) or "", text)
     text = text.replace("{", "").replace("}", "").replace("\\", "")
     return re.sub(r"\s+", " ", text).strip()
 
@@ -156,7 +179,9 @@ _ROLE_RE = re.compile(r"\{([a-z:]+)\}`([^`]*)`")
 
 def plain_text(markdown: str) -> str:
     """MyST caption text as plain text: math via :func:`plain_math`, ``{paper}`` roles
-    as the paper prints them, other roles as their text, emphasis and code marks gone."""
+    as the paper prints them, other roles as their text, links as their text, emphasis
+    and code marks gone (in pairs: a lone ``*``, as in a plain title, stays).  Plain
+    text comes back unchanged, so a title may pass through twice."""
     from nflag.paper import numbering
 
     def role(m: re.Match[str]) -> str:
@@ -174,7 +199,8 @@ def plain_text(markdown: str) -> str:
         if i % 2 == 1:
             out.append(plain_math(part[1:-1]))
         else:
-            out.append(re.sub(r"\*\*|\*|`", "", numbering.cite(part)))
+            part = re.sub(r"!?\[([^\]]*)\]\([^)]*\)", r"\1", numbering.cite(part))
+            out.append(re.sub(r"(\*\*|\*|__|`)(.+?)\1", r"\2", part))
     return re.sub(r"\s+", " ", "".join(out)).strip()
 
 

@@ -139,7 +139,7 @@ ERRATA = [
         summary="'Most unstable' in the paper means 'lowest critical rate' (eq:153c): "
         r"translation normal to the flagellar plane.  At the motor rate of the Discussion "
         r"($\nu_0 = 100$ Hz, far above every threshold) every rigid-body branch is unstable "
-        r"and the linear growth rates are ordered the other way: the pure-rotation branch "
+        r"and the linear growth rates are ordered the other way: the rotation-dominated branch "
         r"$A_R$ grows several times faster than the translation branch $A_{T3}$ (evidence, "
         "the cell with its physics complete).",
         printed=r"\text{the most unstable mode: swimming along one direction with rotation "
