@@ -227,12 +227,31 @@ def test_the_page_checks_can_fail(tmp_path):
         (r"\mathcal{A}", "A"),
         (r"\frac{\kappa}{k_F}", "κ/kF"),
         (r"\omega_0^\ast", "ω0*"),
+        (r"\omega_0^*", "ω0*"),
+        (r"k_D = \delta k_F", "kD = δkF"),
+        (r"[\ln(2L/d) + 1/2]^{-1}", "[ln(2L/d) + 1/2]⁻¹"),
+        (r"\frac{2L - 1}{L}", "(2L - 1)/L"),
+        (r"a \times b", "a × b"),
     ],
 )
 def test_plain_math_leaves_no_tex(tex, plain):
     from nflag_book.pages import plain_math
 
     assert plain_math(tex) == plain
+
+
+@pytest.mark.parametrize("markdown", [
+    r"The onset spin $\omega_0^*$ of model (ii), *E. coli* and **bold**, {paper}`eq:75`.",
+    "A [link](https://example.org) and `code`, a lone * star.",
+])
+def test_plain_text_is_the_same_when_applied_twice(markdown):
+    """Titles are stored as plain text and converted again on the Figures page: a
+    second pass must change nothing (it once dropped the star of omega_0^*)."""
+    from nflag_book.pages import plain_text
+
+    once = plain_text(markdown)
+    assert "$" not in once and "\\" not in once and "**" not in once
+    assert plain_text(once) == once
 
 
 def test_figure_bibtex_has_a_short_plain_title_and_a_url():
