@@ -161,13 +161,13 @@ def test_sidecar_names_the_paper_figure_reproduced(tmp_path):
     [
         (r"Rate $\lambda_{\max}$ against $L/R$.", "Rate λmax against L/R."),
         (r"The constants $k_C \propto L^3$ of eq. {paper}`eq:75`.",
-         "The constants kC ∝ L^3 of eq. (31)."),
+         "The constants kC ∝ L³ of eq. (31)."),
         (r"**Bold**, *emphasis*, `code`, [a link](x.md) and $\frac{1}{2}\,\mathrm{Re}\,z$.",
          "Bold, emphasis, code, a link and 1/2 Re z."),
         (r"See {numref}`fig-x` and $\hat{\mathbf{e}}_z$.", "See fig-x and ez."),
     ],
 )
 def test_captions_read_as_plain_text_for_alt_and_titles(caption, plain):
-    from nflag_book.chapter import plain_text
+    from nflag_book.pages import plain_text
 
     assert plain_text(caption) == plain
