@@ -39,5 +39,12 @@ def test_a_chapter_kernel_reads_no_ipython_profile_of_the_readers(tmp_path):
         "NFLAG_FIGURES_DIR": str(tmp_path / "figures"), "IPYTHONDIR": str(tmp_path / "ipython")})
     work = tmp_path / "work"
     work.mkdir()
-    outcome = execute.run(execute.Job("probe", notebook, {}, work, tmp_path, env))
+    # execute.run replaces the environment of the process it runs in (a worker of its
+    # own in a build); here that is pytest's, which later tests need back as it was.
+    saved = dict(os.environ)
+    try:
+        outcome = execute.run(execute.Job("probe", notebook, {}, work, tmp_path, env))
+    finally:
+        os.environ.clear()
+        os.environ.update(saved)
     assert outcome.ok, outcome.failure

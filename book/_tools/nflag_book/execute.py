@@ -104,7 +104,11 @@ def kernel_environment(base: dict[str, str], extra: dict[str, str]) -> dict[str,
 
 
 def run(job: Job) -> Outcome:
-    """Execute ``job`` and return its outcome (never raises for chapter errors)."""
+    """Execute ``job`` and return its outcome (never raises for chapter errors).
+
+    It replaces the environment of the process it runs in with ``job.env`` (and the
+    kernel's own IPython directory): the runner calls it in a worker process of its own.
+    """
     import jupytext
     import nbformat
     import papermill
