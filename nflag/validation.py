@@ -14,7 +14,7 @@ The helpers come in three groups:
   :class:`~nflag.constants.FlagellumConstants` or as a mapping of arrays, validated
   entrywise with the rules of :class:`~nflag.constants.FlagellumConstants`),
   :func:`require_flagellum` (one set of constants), :func:`require_body`,
-  :func:`require_cell`;
+  :func:`require_cell`, :func:`require_polygon_cell`;
 * results: :func:`require_finite_result`, the last line of a public function whose
   arithmetic can overflow for extreme but valid input.
 """
@@ -42,6 +42,7 @@ __all__ = [
     "require_negative",
     "require_nonpositive",
     "require_nonzero",
+    "require_polygon_cell",
     "require_positive",
     "require_real",
     "require_real_scalar",
@@ -360,6 +361,16 @@ def require_cell(cell: Any, name: str = "cell") -> Any:
     if not isinstance(cell, Cell):
         raise ParameterError(f"{name} must be a Cell, got {type(cell).__name__} {_show(cell)}")
     return cell
+
+
+def require_polygon_cell(polygon: Any, name: str = "polygon") -> Any:
+    """Require a :class:`~nflag.polygon_cell.PolygonCell` (validated at construction)."""
+    from nflag.polygon_cell import PolygonCell
+
+    if not isinstance(polygon, PolygonCell):
+        raise ParameterError(
+            f"{name} must be a PolygonCell, got {type(polygon).__name__} {_show(polygon)}")
+    return polygon
 
 
 def require_broadcast(**arrays: Any) -> tuple[int, ...]:

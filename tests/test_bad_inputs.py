@@ -149,6 +149,13 @@ CASES = [
          dict(polygon=PolygonCell(4, F, 5.0, M0=1.0)), "omega0", "not M0"),
     case("critical-torque-m-max", torque.critical_torque,
          dict(polygon=PolygonCell(4, F, 5.0), M_max=0.0), "M_max", "> 0"),
+    case("critical-torque-not-a-cell", torque.critical_torque,
+         dict(polygon=POLY, M_max=1.0), "polygon", "PolygonCell"),
+    case("critical-torque-direction", torque.critical_torque,
+         dict(polygon=PolygonCell(4, F, 5.0), M_max=1.0, direction="up"), "direction",
+         "'push' or 'pull'"),
+    case("onset-torques-direction", torque.onset_torques,
+         dict(N=4, flagellum=F, kappa=5.0, direction="up"), "direction", "'push' or 'pull'"),
     case("polygon-kappa", Cell.polygon, dict(N=3, flagellum=F, kappa=np.nan, omega0=1.0),
          "kappa", "finite"),
     # --- constants given as a mapping: the rules of FlagellumConstants, entrywise ---

@@ -92,6 +92,7 @@ from nflag.validation import (
     ParameterError,
     require_broadcast,
     require_finite_result,
+    require_polygon_cell,
     require_positive,
     require_real,
 )
@@ -322,8 +323,7 @@ def first_order(polygon: PolygonCell, *, kt_couplings: bool = True) -> dict[str,
         If ``polygon`` is not a :class:`PolygonCell` or has no rotation drive, or a
         block has a double eigenvalue at :math:`\delta = 0` (first-order theory fails).
     """
-    if not isinstance(polygon, PolygonCell):
-        raise ParameterError(f"polygon must be a PolygonCell, got {type(polygon).__name__}")
+    polygon = require_polygon_cell(polygon)
     omega0 = polygon.rotation_rate("the first-order chirality expansion")
     N, f = polygon.N, _base(polygon.flagellum)
     blocks = chiral_blocks(N, f, polygon.kappa, omega0, 0.0, polygon.body,

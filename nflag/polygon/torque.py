@@ -82,6 +82,7 @@ from nflag.validation import (
     require_broadcast,
     require_finite_result,
     require_integer,
+    require_polygon_cell,
     require_positive,
     require_positive_scalar,
     require_real,
@@ -102,6 +103,15 @@ Model = TorqueModel
 #: The two motor models of Appendix B (:data:`nflag.constants.TORQUE_MODELS`).
 MODELS = TORQUE_MODELS
 Flagellum = FlagellumConstants | Mapping[str, Any]
+
+
+def _torque_sign(direction: str, K_T: Any) -> Any:
+    r"""The sign of the motor torque :math:`M_0` for ``direction``: pushing flagella have
+    :math:`M_0K_T < 0` (the spin :math:`\omega_0` has the sign of :math:`M_0`, eq:T09);
+    zero where :math:`K_T = 0`."""
+    if direction not in ("push", "pull"):
+        raise ParameterError(f"direction must be 'push' or 'pull', got {direction!r}")
+    return -np.sign(K_T) * (1.0 if direction == "push" else -1.0)
 
 
 def torque_flagellum(flagellum: Flagellum) -> dict[str, np.ndarray]:
@@ -287,11 +297,9 @@ def onset_torques(
         If ``model`` or ``direction`` is unknown, :math:`K_F = 0` or :math:`K_T = 0`, an
         argument is out of range, or a result is not finite.
     """
-    if direction not in ("push", "pull"):
-        raise ParameterError(f"direction must be 'push' or 'pull', got {direction!r}")
     f = torque_flagellum(flagellum)
     require_positive("kappa", kappa)
-    sign = -np.sign(f["K_T"]) * (1.0 if direction == "push" else -1.0)
+    sign = _torque_sign(direction, f["K_T"])
     if np.any(sign == 0):
         raise ParameterError("K_T must be nonzero: without propulsion nothing pushes or pulls")
     # J(kappa, M0) = kappa J(1, M0/kappa) (the balance is forced by kappa theta and M0):
@@ -365,13 +373,10 @@ def critical_torque(
 
     from nflag.model.linear import jacobian
 
-    if not isinstance(polygon, PolygonCell):
-        raise ParameterError(f"polygon must be a PolygonCell, got {type(polygon).__name__}")
-    if direction not in ("push", "pull"):
-        raise ParameterError(f"direction must be 'push' or 'pull', got {direction!r}")
+    polygon = require_polygon_cell(polygon)
+    sign = _torque_sign(direction, polygon.flagellum.K_T)
     M_max = require_positive_scalar("M_max", M_max)
     n_scan = require_integer("n_scan", n_scan, 1)
-    sign = -np.sign(polygon.flagellum.K_T) * (1.0 if direction == "push" else -1.0)
 
     def top(M: float) -> complex:
         if growth is not None:
