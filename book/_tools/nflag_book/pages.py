@@ -209,8 +209,9 @@ TITLE_LIMIT = 120
 
 def figure_title(fig: dict[str, Any]) -> str:
     """The figure's title in plain text, at most :data:`TITLE_LIMIT` characters: the
-    sidecar's ``title`` when the chapter gave one, else the caption's first sentence."""
-    title = plain_text(str(fig.get("title") or first_sentence(fig["caption"])))
+    sidecar's ``title``, plain text already (:func:`nflag.plot.figures.save`), else the
+    caption's first sentence converted."""
+    title = str(fig.get("title") or plain_text(first_sentence(fig["caption"])))
     return shorten(title.rstrip("."), TITLE_LIMIT)
 
 
