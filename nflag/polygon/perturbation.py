@@ -74,19 +74,8 @@ from nflag._derived import computed_from
 from nflag._docs import shared_parameters
 from nflag.compare import is_real
 from nflag.constants import BodyDrag, FlagellumConstants
-from nflag.polygon.symmetry import (
-    AXES,
-    BRANCHES,
-    as_arrays,
-    axial_weights,
-    block_systems,
-    drag_sums,
-    eig2,
-    flagella_count,
-    polygon_sums,
-    reduce_blocks,
-    remove_axial_coupling,
-)
+from nflag.polygon import symmetry
+from nflag.polygon.symmetry import AXES, BRANCHES
 from nflag.polygon_cell import PolygonCell
 from nflag.validation import (
     ParameterError,
@@ -119,8 +108,8 @@ def chirality_derivative(N: Any) -> dict[str, np.ndarray]:
     of the rigid-body columns.  Unknowns :math:`(U_j, \Omega_j, \dot{\tilde\theta}_j,
     \dot{\tilde\phi}_j)`.  Shapes ``(..., 4, 4)`` for array ``N``.
     """
-    Nf = flagella_count(N)
-    Ss, Sc = polygon_sums(Nf)
+    Nf = symmetry.flagella_count(N)
+    Ss, Sc = symmetry.polygon_sums(Nf)
     one, zero = np.ones_like(Nf), np.zeros_like(Nf)
 
     def mat(rows):
@@ -137,7 +126,7 @@ def chirality_derivative(N: Any) -> dict[str, np.ndarray]:
 
 
 def _base(flagellum: Flagellum) -> dict[str, np.ndarray]:
-    f = dict(as_arrays(flagellum))
+    f = dict(symmetry.as_arrays(flagellum))
     f["k_D"] = np.zeros_like(f["k_F"])
     return f
 
@@ -187,15 +176,7 @@ def chiral_blocks(
     delta = require_real("delta", delta)
     require_broadcast(delta=delta, **f)
     f["k_D"] = delta * f["k_F"]
-    blocks = block_systems(N, f, kappa, omega0, body)
-    if kt_couplings:
-        return blocks
-    weights = axial_weights(N)
-    out = {}
-    for axis, (A, G) in blocks.items():
-        # C_C1 = K_T S_c + k_D S_s, C_C2 = K_T S_s + k_D S_c, C_C3 = N k_D (Eq:ch03a).
-        out[axis] = (remove_axial_coupling(A, weights[axis], f["K_T"]), G)
-    return out
+    return symmetry.block_systems(N, f, kappa, omega0, body, axial=kt_couplings)
 
 
 @computed_from(chiral_blocks)
@@ -208,7 +189,7 @@ def chiral_spectrum(blocks: Any, inputs: Mapping[str, Any]) -> dict[str, np.ndar
         Per axis an array ``(..., 2)`` (complex), unordered; pair them with the
         first-order predictions by :func:`track`.
     """
-    J = reduce_blocks(blocks, kappa=inputs["kappa"], omega0=inputs["omega0"],
+    J = symmetry.reduce_blocks(blocks, kappa=inputs["kappa"], omega0=inputs["omega0"],
                       delta=inputs["delta"])
     return {a: np.linalg.eigvals(m.astype(complex)) for a, m in J.items()}
 
@@ -340,7 +321,7 @@ def first_order(polygon: PolygonCell, *, kt_couplings: bool = True) -> dict[str,
         J1 = X1[2:]
         # d^2X/d(delta)^2 = -2 k_F A0^{-1} A1 X' (differentiate A X' = -k_F A1 X once more).
         J2 = (-2.0 * kF * np.linalg.solve(A0, derivs[axis] @ X1))[2:]
-        first, second = eig2(J0)
+        first, second = symmetry.eig2(J0)
         lam = np.array([complex(first), complex(second)])
         # Before anything divides by the gap: relative to the block's own size (its
         # largest entry bounds the spectral radius up to a factor 2).
@@ -426,7 +407,7 @@ def normal_block_first_order(
     f = _base(flagellum)
     kappa = np.asarray(require_positive("kappa", kappa), dtype=float)
     omega0 = require_real("omega0", omega0)
-    require_broadcast(N=flagella_count(N), kappa=kappa, omega0=omega0, **f)
+    require_broadcast(N=symmetry.flagella_count(N), kappa=kappa, omega0=omega0, **f)
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         out = _normal_block_first_order(N, f, kappa, omega0, body)
     return require_finite_result("the normal-block first-order terms", out,
@@ -434,8 +415,8 @@ def normal_block_first_order(
 
 
 def _normal_block_first_order(N, f, kappa, omega0, body):
-    d = drag_sums(N, f, body)
-    Nf = flagella_count(N)
+    d = symmetry.drag_sums(N, f, body)
+    Nf = symmetry.flagella_count(N)
     kT, kF, KT, KF = f["k_T"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     CD3, CR3 = d["C_D3"], d["C_R3"]

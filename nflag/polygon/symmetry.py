@@ -65,7 +65,6 @@ __all__ = [
     "polygon_sums",
     "reduce_blocks",
     "reduced_matrices",
-    "remove_axial_coupling",
     "structured_spectrum",
 ]
 
@@ -170,32 +169,6 @@ def axial_weights(N: Any) -> dict[str, np.ndarray]:
     return {"x": Sc, "y": Ss, "z": 0.0 * Sc}
 
 
-def remove_axial_coupling(A: np.ndarray, weight: Any, K_T: Any) -> np.ndarray:
-    r"""A copy of the 4x4 block matrices ``A`` with the axial-propulsion part
-    :math:`K_T\,w_j` (``weight`` from :func:`axial_weights`) taken out of the
-    translation-rotation coupling :math:`C_{Cj}` (entries (0, 1) and (1, 0)).
-
-    What eq. (31) (label eq:75) drops, and what a free spin (torque drive, Appendix B)
-    cancels.
-
-    Parameters
-    ----------
-    A : numpy.ndarray, shape (..., 4, 4)
-        Block matrices of :func:`block_systems`.
-    weight, K_T : array_like
-        The axis's weight and the axial propulsion, broadcastable against ``A[..., 0, 0]``.
-
-    Returns
-    -------
-    numpy.ndarray, shape (..., 4, 4)
-        The new matrices (``A`` is not modified).
-    """
-    A = A.copy()
-    A[..., 0, 1] = A[..., 0, 1] - K_T * weight
-    A[..., 1, 0] = A[..., 1, 0] - K_T * weight
-    return A
-
-
 @shared_parameters("N", "flagellum", "body")
 def drag_sums(
     N: Any, flagellum: FlagellumConstants | Mapping[str, Any], body: BodyDrag | None = None
@@ -251,6 +224,7 @@ def block_systems(
     body: BodyDrag | None = None,
     *,
     couplings: bool = True,
+    axial: bool = True,
 ) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     r"""The three :math:`4\times4` systems :math:`(\mathsf{A}_j, \mathsf{G}_j)`, j = x, y, z.
 
@@ -264,6 +238,12 @@ def block_systems(
     couplings : bool, optional
         Keep the translation-rotation couplings :math:`C_{C1}, C_{C2}, C_{C3}` (default);
         ``False`` drops them as eq. (31) (label eq:75) does (the paper's approximation).
+    axial : bool, optional
+        Keep the axial-propulsion part :math:`K_T\,w_j` of :math:`C_{C1}, C_{C2}`
+        (:math:`w_j` from :func:`axial_weights`; default).  ``False`` takes it out: what
+        a spin free to adjust cancels (the torque drive, Appendix B) and what the
+        chirality expansion after eq:5.9 presupposes.  Couplings that ``couplings``
+        drops stay dropped.
 
     Returns
     -------
@@ -276,19 +256,23 @@ def block_systems(
     omega0 = require_real("omega0", omega0)
     require_broadcast(N=flagella_count(N), kappa=kappa, omega0=omega0, **f)
     with np.errstate(over="ignore", invalid="ignore"):
-        blocks = _blocks(N, f, kappa, omega0, body, couplings)
+        blocks = _blocks(N, f, kappa, omega0, body, couplings, axial)
     require_finite_result("the block systems", [m for pair in blocks.values() for m in pair],
                           kappa=kappa, omega0=omega0)
     return blocks
 
 
-def _blocks(N, f, kappa, omega0, body, couplings):
+def _blocks(N, f, kappa, omega0, body, couplings, axial):
     d = drag_sums(N, f, body)
     Nf = flagella_count(N)
     Ss, Sc = polygon_sums(Nf)
     kT, kD, kF, KT, KF = f["k_T"], f["k_D"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     on = 1.0 if couplings else 0.0
+    # C_C1 = K_T S_c + k_D S_s, C_C2 = K_T S_s + k_D S_c (Eq:ch03a): the K_T parts.
+    cut = 0.0 if axial else 1.0
+    C_C1 = d["C_C1"] - cut * KT * Sc
+    C_C2 = d["C_C2"] - cut * KT * Ss
     shape = np.broadcast(*f.values(), *d.values(), kappa, omega0, Nf).shape
     z = np.zeros(shape)
 
@@ -296,13 +280,13 @@ def _blocks(N, f, kappa, omega0, body, couplings):
         return np.stack([np.stack([np.broadcast_to(e, shape) for e in r], -1) for r in rows], -2)
 
     wT, wF = omega0 * KT, omega0 * KF
-    A_x = mat([[d["C_D1"], on * d["C_C1"], -kT, kD],
-               [on * d["C_C1"], d["C_R1"], kD, kf],
+    A_x = mat([[d["C_D1"], on * C_C1, -kT, kD],
+               [on * C_C1, d["C_R1"], kD, kf],
                [-kT * Ss, kD * Ss, kF, z],
                [kD * Ss, kf * Ss, z, kF]])
     G_x = mat([[wT, z], [wF, -wT], [kappa, z], [z, kappa]])
-    A_y = mat([[d["C_D2"], on * d["C_C2"], kT, -kD],
-               [on * d["C_C2"], d["C_R2"], -kD, -kf],
+    A_y = mat([[d["C_D2"], on * C_C2, kT, -kD],
+               [on * C_C2, d["C_R2"], -kD, -kf],
                [kT * Sc, -kD * Sc, kF, z],
                [-kD * Sc, -kf * Sc, z, kF]])
     G_y = mat([[-wT, z], [-wF, wT], [kappa, z], [z, kappa]])

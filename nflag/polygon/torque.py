@@ -63,19 +63,10 @@ from nflag.constants import (
     TorqueModel,
     require_torque_model,
 )
+from nflag.polygon import symmetry
 from nflag.polygon.affine import affine_onset, scale_onset
 from nflag.polygon.closed_form import critical_rates
-from nflag.polygon.symmetry import (
-    AXES,
-    as_arrays,
-    axial_weights,
-    block_systems,
-    drag_sums,
-    flagella_count,
-    polygon_sums,
-    reduce_blocks,
-    remove_axial_coupling,
-)
+from nflag.polygon.symmetry import AXES
 from nflag.polygon_cell import PolygonCell
 from nflag.validation import (
     ParameterError,
@@ -117,7 +108,7 @@ def _torque_sign(direction: str, K_T: Any) -> Any:
 def torque_flagellum(flagellum: Flagellum) -> dict[str, np.ndarray]:
     """The constants of ``flagellum`` as arrays, refusing :math:`K_F = 0` (a torque drive
     sets the spin :math:`M_0/|K_F|`, eq:T09)."""
-    f = as_arrays(flagellum)
+    f = symmetry.as_arrays(flagellum)
     if np.any(f["K_F"] == 0):
         raise ParameterError("a torque drive needs K_F < 0 (the spin rate is M0 / |K_F|, eq:T09)")
     return f
@@ -170,15 +161,14 @@ def torque_blocks(
         omega0 = -M0 / f["K_F"]  # eq:T09
     if not np.all(np.isfinite(omega0)):
         raise ParameterError(f"the spin rate omega0 = M0/|K_F| overflows for M0 = {M0!r}")
-    blocks = block_systems(N, f, kappa, omega0, body)
-    weights = axial_weights(N)
+    # Spin free to adjust: eliminate delta omega_t = -e.(K_T U + K_F Omega)/K_F, which
+    # cancels the axial coupling and shifts the diagonal.
+    blocks = symmetry.block_systems(N, f, kappa, omega0, body, axial=False)
+    weights = symmetry.axial_weights(N)
     out = {}
     for axis, (A, G) in blocks.items():
         S = weights[axis]
-        G = G.copy()
-        # Spin free to adjust: eliminate delta omega_t = -e.(K_T U + K_F Omega)/K_F, which
-        # cancels the axial coupling and shifts the diagonal.
-        A = remove_axial_coupling(A, S, f["K_T"])
+        A, G = A.copy(), G.copy()
         A[..., 0, 0] = A[..., 0, 0] - S * f["K_T"] ** 2 / f["K_F"]
         A[..., 1, 1] = A[..., 1, 1] - S * f["K_F"]
         if model == "normal":
@@ -198,7 +188,7 @@ def torque_reduced_matrices(blocks: Any, inputs: Mapping[str, Any]) -> dict[str,
     dict of str to numpy.ndarray
         For each axis the matrix :math:`J_j`, shape ``(..., 2, 2)``.
     """
-    return reduce_blocks(blocks, kappa=inputs["kappa"], M0=inputs["M0"])
+    return symmetry.reduce_blocks(blocks, kappa=inputs["kappa"], M0=inputs["M0"])
 
 
 @computed_from(torque_reduced_matrices)
@@ -231,7 +221,7 @@ def torque_spectrum(J: Mapping[str, np.ndarray], inputs: Mapping[str, Any]) -> n
     N, flagellum, kappa, M0 = p.N, p.flagellum, p.kappa, p.M0
     values = [np.linalg.eigvals(J[a].astype(complex)) for a in (("y", "z") if N == 2 else AXES)]
     out = list(np.concatenate(values))
-    k_F = float(as_arrays(flagellum)["k_F"])
+    k_F = float(symmetry.as_arrays(flagellum)["k_F"])
     if model == "axis":
         out += [complex(kappa / k_F)] * max(0, 2 * N - 6)
     else:
@@ -443,9 +433,9 @@ def model_i_critical_rates(
     if np.any(f["k_D"] != 0):
         raise ParameterError("model_i_critical_rates is the k_D = 0 closed form")
     rates = critical_rates(N, f, kappa, body, model="paper")
-    Nf = flagella_count(N)
-    Ss, Sc = polygon_sums(Nf)
-    d = drag_sums(N, f, body)
+    Nf = symmetry.flagella_count(N)
+    Ss, Sc = symmetry.polygon_sums(Nf)
+    d = symmetry.drag_sums(N, f, body)
     kT, kf, KT, KF = f["k_T"], f["k_T"] + f["k_F"], f["K_T"], f["K_F"]
     kappa = np.asarray(kappa, dtype=float)
     # In-plane on the y axis (as closed_form): S = S_s there.
