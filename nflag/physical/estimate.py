@@ -11,9 +11,9 @@ presets of :mod:`nflag.physical.presets`; this module adds
 * :func:`ladder`: the steps from the printed numbers to a model with every constant from
   resistive-force theory, each step removing one assumption;
 * :func:`drag_sensitivity`: the frequencies for three choices of RFT coefficients;
-* :func:`growth_rate` and :func:`counter_rotation`: the growth rate of the most unstable
-  mode at the motor's rate, and the body's counter-rotation, for the time-scale argument
-  of Section 2B;
+* :func:`fastest_mode` and :func:`counter_rotation`: the growth rates of the four
+  rigid-body branches at the motor's rate (the largest is the most unstable mode's)
+  and the body's counter-rotation, for the time-scale argument of Section 2B;
 * :func:`ordering`: the drag ratio and the ordering eq. (76) (label eq:153c) for any body, e.g. the
   prolate spheroid of :mod:`nflag.physical.spheroid`.
 
@@ -57,7 +57,6 @@ __all__ = [
     "filament_drag",
     "frequencies",
     "growth_crossover",
-    "growth_rate",
     "helix_geometry",
     "ladder",
     "ordering",
@@ -335,53 +334,6 @@ def drag_sensitivity(kappa: float | None = None) -> list[dict[str, Any]]:
 #: The parameters of a growth rate at a given drive, described once (nflag._docs).
 _RATE_PARAMETERS = ("N:polygon", "flagellum:scalar", "kappa:seconds", "omega0:seconds",
                     "body:sphere")
-
-
-@shared_parameters(*_RATE_PARAMETERS)
-def growth_rate(
-    N: int,
-    flagellum: FlagellumConstants,
-    kappa: float,
-    omega0: Any,
-    body: BodyDrag | None = None,
-    model: Model = "exact",
-) -> np.ndarray:
-    r"""Largest growth rate (real part, 1/time unit) of the 2N modes at rotation rate ``omega0``.
-
-    ``model="paper"``: the largest of :math:`A_T, A_{R3}, A_{T3}, A_R` (eq. (68)-(73),
-    labels eq:151c-eq:152d); ``"exact"``: the largest real eigenvalue part of the
-    first-principles blocks of :func:`nflag.polygon.symmetry.reduced_matrices`.  The
-    :math:`2N-6` hook modes relax at :math:`\kappa/k_F < 0` and never lead.
-
-    Parameters
-    ----------
-    model : {"paper", "exact"}, optional
-        The paper's closed forms or the first-principles model.
-        Default ``"exact"``.
-
-    Returns
-    -------
-    numpy.ndarray
-        The largest growth rate, shape of ``omega0`` (1/s with time unit 1 s).
-
-    Raises
-    ------
-    ParameterError
-        If ``model`` is unknown.
-    """
-    omega0 = np.asarray(omega0, dtype=float)
-    if model == "paper":
-        g = growth_rates(N, flagellum, kappa, omega0, body)
-        return np.max(np.stack([g["A_T"], g["A_R3"], g["A_T3"], g["A_R"]]), axis=0)
-    if model != "exact":
-        raise ParameterError(f"model must be 'paper' or 'exact', got {model!r}")
-    J = reduced_matrices(N, flagellum, kappa, omega0, body)
-    axes = ("y", "z") if N == 2 else ("x", "y", "z")
-    parts = []
-    for axis in axes:
-        for lam in eig2(J[axis]):
-            parts.append(np.real(lam))
-    return np.max(np.stack(parts), axis=0)
 
 
 @shared_parameters(*_RATE_PARAMETERS)

@@ -87,7 +87,8 @@ def test_growth_rates_at_the_motor_rate_match_the_dense_jacobian():
     expected = np.sort([branches["A_R"], branches["A_R3"], branches["A_R3"], branches["A_T3"],
                         branches["A_T"], branches["A_T"]])[::-1]
     assert np.allclose(dense[:6], expected, rtol=1e-9)
-    assert float(estimate.growth_rate(N, f, k, W_MOTOR)) == pytest.approx(dense[0], rel=1e-9)
+    # The hook modes (kappa/k_F < 0) never lead: the largest branch is the spectrum's.
+    assert max(float(v) for v in branches.values()) == pytest.approx(dense[0], rel=1e-9)
     # The fastest-growing mode is the rotation about the normal, not the lowest-threshold
     # translation.
     assert max(branches, key=lambda b: float(branches[b])) == "A_R"
