@@ -156,6 +156,12 @@ CASES = [
          "'push' or 'pull'"),
     case("onset-torques-direction", torque.onset_torques,
          dict(N=4, flagellum=F, kappa=5.0, direction="up"), "direction", "'push' or 'pull'"),
+    # Without propulsion neither sense exists: refused, not a scan of M0 = 0 only.
+    case("critical-torque-no-propulsion", torque.critical_torque,
+         dict(polygon=PolygonCell(4, F.replace(K_T=0.0), 5.0), M_max=1.0), "K_T",
+         "nonzero"),
+    case("onset-torques-no-propulsion", torque.onset_torques,
+         dict(N=4, flagellum=F.replace(K_T=0.0), kappa=5.0), "K_T", "nonzero"),
     case("polygon-kappa", Cell.polygon, dict(N=3, flagellum=F, kappa=np.nan, omega0=1.0),
          "kappa", "finite"),
     # --- constants given as a mapping: the rules of FlagellumConstants, entrywise ---

@@ -98,10 +98,12 @@ Flagellum = FlagellumConstants | Mapping[str, Any]
 
 def _torque_sign(direction: str, K_T: Any) -> Any:
     r"""The sign of the motor torque :math:`M_0` for ``direction``: pushing flagella have
-    :math:`M_0K_T < 0` (the spin :math:`\omega_0` has the sign of :math:`M_0`, eq:T09);
-    zero where :math:`K_T = 0`."""
+    :math:`M_0K_T < 0` (the spin :math:`\omega_0` has the sign of :math:`M_0`, eq:T09).
+    Without propulsion (:math:`K_T = 0`) neither sense exists, so that is refused."""
     if direction not in ("push", "pull"):
         raise ParameterError(f"direction must be 'push' or 'pull', got {direction!r}")
+    if np.any(np.asarray(K_T) == 0):
+        raise ParameterError("K_T must be nonzero: without propulsion nothing pushes or pulls")
     return -np.sign(K_T) * (1.0 if direction == "push" else -1.0)
 
 
@@ -290,8 +292,6 @@ def onset_torques(
     f = torque_flagellum(flagellum)
     require_positive("kappa", kappa)
     sign = _torque_sign(direction, f["K_T"])
-    if np.any(sign == 0):
-        raise ParameterError("K_T must be nonzero: without propulsion nothing pushes or pulls")
     # J(kappa, M0) = kappa J(1, M0/kappa) (the balance is forced by kappa theta and M0):
     # blocks at kappa = 1, onsets scaled, so extreme kappa cannot under- or overflow.
     kappa_arr = np.asarray(kappa, dtype=float)
@@ -354,8 +354,9 @@ def critical_torque(
     ------
     ParameterError
         If ``polygon`` is not a :class:`PolygonCell`, its flagellum has
-        :math:`K_F = 0` (no spin rate for a torque, eq:T09), a parameter is out of
-        range, or the cell is unstable without a torque.
+        :math:`K_F = 0` (no spin rate for a torque, eq:T09) or :math:`K_T = 0` (nothing
+        pushes or pulls), ``direction`` is unknown, a parameter is out of range, or the
+        cell is unstable without a torque.
     """
     # Imported here: scipy.optimize costs about a second to import, and only this
     # independent check needs it.
