@@ -1004,15 +1004,18 @@ def _appendix_b_signs(printed_signs: bool) -> Callable[[bool], Claim]:
         J = torque_ode(a).matrix
         A_R, A_RT, A_TR, A_T = J[0, 0], J[0, 1], J[1, 0], J[1, 1]
         if printed_signs:
-            return Claim(r"A_T,\ A_{RT},\ A_R < 0,\ A_{TR} > 0 \text{ for } M_0 < 0",
+            return Claim(r"A_T,\, A_{RT},\, A_R < 0,\quad A_{TR} > 0 \text{ for } M_0 < 0",
                          positive=(-A_T, -A_RT, -A_R, A_TR),
-                         display=r"-A_T,\ -A_{RT},\ -A_R,\ A_{TR} > 0 \text{ for the "
-                                 r"derived } J \text{ of eq:T11b, } M_0 < 0")
-        return Claim(r"A_T,\ A_R,\ A_{TR} < 0,\ A_{RT} > 0;\ \det J > 0,\ "
+                         display=r"-A_T,\, -A_{RT},\, -A_R,\, A_{TR} > 0\ \text{for the "
+                                 r"derived } J \text{ of eq:T11b at } M_0 < 0")
+        # Within a statement the commas are thin-spaced, between statements \quad: the
+        # page's wrapping breaks a long display at the latter only, one statement a line.
+        return Claim(r"A_T,\, A_R,\, A_{TR} < 0,\quad A_{RT} > 0,\quad \det J > 0,\quad "
                      r"\operatorname{tr}J < 0 \text{ for } M_0 < 0",
                      positive=(-A_T, A_RT, -A_R, -A_TR, J.det(), -(A_R + A_T)),
-                     display=r"-A_T,\ A_{RT},\ -A_R,\ -A_{TR},\ \det J,\ "
-                             r"-\operatorname{tr}J > 0 \text{ for the derived } J, M_0 < 0")
+                     display=r"-A_T,\, A_{RT},\, -A_R,\, -A_{TR},\, \det J,\, "
+                             r"-\operatorname{tr}J > 0\ \text{for the derived } J "
+                             r"\text{ at } M_0 < 0")
     return build
 
 
