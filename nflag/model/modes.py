@@ -9,7 +9,7 @@ maps it to a body velocity :math:`(U, \Omega) = [\mathcal{A}^{-1}\mathcal{B}v]_{
 * ``"translation"``: pure translation (:math:`\Omega = 0`);
 * ``"translation+rotation"``: both (the :math:`A_T` modes with :math:`K_F \ne 0`, and
   every rigid-body mode once :math:`k_D \ne 0`, Section 5, or once the :math:`K_T`
-  couplings :math:`C_{C1}, C_{C2}` of eq. (80) (label Eq:ch03a) are kept).
+  couplings :math:`C_{C1}, C_{C2}` of eqs. (78)-(79) (keys Eq:ch02+1, Eq:ch02+2) are kept).
 
 Magnitudes alone do not say which of the paper's branches a mode belongs to (the
 :math:`A_T` mode of an *E. coli*-like helix rotates more than it translates), so for the

@@ -36,7 +36,8 @@ from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 
-__all__ = ["DATA", "Numbering", "cite", "equation_name", "name", "numbering", "paper_numbering"]
+__all__ = ["DATA", "Numbering", "cite", "equation_name", "name", "numbering", "paper_numbering",
+           "source_name"]
 
 #: The stored table of the paper's numbers.
 DATA = Path(__file__).resolve().parent / "data" / "numbering.json"
@@ -64,6 +65,11 @@ class Numbering:
     unnumbered : dict
         Label of math that has no number of its own -> the number of the equation
         before it (``None`` before the first).
+    unlabelled : dict
+        A numbered equation the source gives no label, under a key made from the label
+        of the numbered equation before it, ``"<label>+k"`` for the k-th after it
+        (``"+k"`` before any) -> its number.  With ``equations`` it covers every number
+        from 1 to ``count``.
     figures, sections, theorems : dict
         Label -> "2", "III A", "IV.1".
     headings : dict
@@ -78,6 +84,7 @@ class Numbering:
 
     equations: dict[str, int] = field(default_factory=dict)
     unnumbered: dict[str, int | None] = field(default_factory=dict)
+    unlabelled: dict[str, int] = field(default_factory=dict)
     figures: dict[str, str] = field(default_factory=dict)
     sections: dict[str, str] = field(default_factory=dict)
     theorems: dict[str, str] = field(default_factory=dict)
@@ -87,7 +94,8 @@ class Numbering:
 
     def as_dict(self) -> dict:
         return {"sha256": self.sha256, "count": self.count, "equations": self.equations,
-                "unnumbered": self.unnumbered, "figures": self.figures,
+                "unnumbered": self.unnumbered, "unlabelled": self.unlabelled,
+                "figures": self.figures,
                 "sections": self.sections, "theorems": self.theorems,
                 "headings": self.headings}
 
@@ -136,12 +144,20 @@ def numbering(source: str) -> Numbering:
     row_suppressed = False
     inline = False
     heading = ""  # the name a starred heading prints, until the next heading
+    # The label of the last labelled numbered equation and the count since it, which
+    # name an unlabelled one: the reader sees its number, code needs a key for it.
+    last_label, since = "", 0
 
     def close_row(env: str) -> None:
-        nonlocal row_labels, row_suppressed
+        nonlocal row_labels, row_suppressed, last_label, since
         numbered = not env.endswith("*") and not row_suppressed
         if numbered:
             n.equation += 1
+            if row_labels:
+                last_label, since = row_labels[-1], 0
+            else:
+                since += 1
+                out.unlabelled[f"{last_label}+{since}"] = n.equation
         for label in row_labels:
             if numbered:
                 out.equations[label] = n.equation
@@ -210,13 +226,16 @@ def numbering(source: str) -> Numbering:
 def paper_numbering() -> Numbering:
     """The stored table of the paper's numbers (``data/numbering.json``)."""
     data = json.loads(DATA.read_text(encoding="utf-8"))
-    return Numbering(**{k: data[k] for k in ("equations", "unnumbered", "figures", "sections",
-                                               "theorems", "headings", "count", "sha256")})
+    return Numbering(**{k: data[k] for k in ("equations", "unnumbered", "unlabelled", "figures",
+                                               "sections", "theorems", "headings", "count",
+                                               "sha256")})
 
 
 def equation_name(label: str) -> str:
     """How the paper names the equation ``label``: ``"(31)"``, or for math without a
-    number of its own, ``"the equation after (10)"``.
+    number of its own, ``"the equation after (10)"``.  A numbered equation without a
+    label is named by its key in :attr:`Numbering.unlabelled` (``"Eq:ch03b+1"``, the
+    first numbered equation after ``Eq:ch03b``: ``"(84)"``).
 
     Raises
     ------
@@ -226,6 +245,8 @@ def equation_name(label: str) -> str:
     table = paper_numbering()
     if label in table.equations:
         return f"({table.equations[label]})"
+    if label in table.unlabelled:
+        return f"({table.unlabelled[label]})"
     if label in table.unnumbered:
         before = table.unnumbered[label]
         return "the first equation" if before is None else f"the equation after ({before})"
@@ -242,7 +263,8 @@ def name(label: str) -> str:
         A ``\label`` of the paper's source, exactly as written there: an equation's
         (``"eq:75"``, ``"Eq:ch02"``, ``"5.9"``), a figure's (``"fig_model"``), a
         section's or appendix heading's (``"sec:generalN"``, ``"Sec:appA"``) or a
-        theorem's (``"T2"``).
+        theorem's (``"T2"``); for a numbered equation the source leaves unlabelled, its
+        key ``"<label>+k"`` (:attr:`Numbering.unlabelled`).
 
     Returns
     -------
@@ -257,7 +279,7 @@ def name(label: str) -> str:
         For a label the paper does not have.
     """
     table = paper_numbering()
-    if label in table.equations or label in table.unnumbered:
+    if label in table.equations or label in table.unlabelled or label in table.unnumbered:
         return equation_name(label)
     if label in table.figures:
         return f"Fig. {table.figures[label]}"
@@ -270,10 +292,27 @@ def name(label: str) -> str:
     raise KeyError(f"the paper has no label {label!r}")
 
 
+_ORDINALS = {1: "first", 2: "second", 3: "third"}
+
+
+def source_name(label: str) -> str:
+    """Where ``label`` stands in the paper's LaTeX source, in words (the hover title of a
+    reference): ``"eq:75 in the paper's LaTeX source"``, or for the key of an unlabelled
+    equation, ``"the first numbered equation after Eq:ch03b in the paper's LaTeX source
+    (it has no label)"``."""
+    if label in paper_numbering().unlabelled:
+        base, _, k = label.rpartition("+")
+        nth = _ORDINALS.get(int(k), f"{k}th")
+        after = f"after {base}" if base else "of the source"
+        return f"the {nth} numbered equation {after} in the paper's LaTeX source (it has no label)"
+    return f"{label} in the paper's LaTeX source"
+
+
 @cache
 def _label_pattern() -> re.Pattern[str]:
     table = paper_numbering()
-    labels = sorted((*table.equations, *table.unnumbered), key=len, reverse=True)
+    labels = sorted((*table.equations, *table.unlabelled, *table.unnumbered), key=len,
+                    reverse=True)
     # Code writes a bare label such as "5.9" as "eq:5.9" (in prose a bare 5.9 is a
     # number; cite takes it for the label only when it is the whole text); a label ends
     # where no longer label could go on ("eq:15" is not "eq:153a"; a full stop after it
@@ -296,8 +335,9 @@ def cite(text: str) -> str:
     ----------
     text : str
         Prose, markdown or LaTeX naming equations by their labels in the paper's
-        source.  The label ``5.9`` is written ``eq:5.9`` (a bare 5.9 in prose is a
-        number), or stands alone as the whole text.  Only equation labels are
+        source (or the key ``"<label>+k"`` of an unlabelled one).  The label ``5.9`` is
+        written ``eq:5.9`` (a bare 5.9 in prose is a number), or stands alone as the
+        whole text.  Only equation labels are
         replaced (sections, figures and theorems: :func:`name`).
 
     Returns
@@ -315,13 +355,14 @@ def cite(text: str) -> str:
     'the matrix (31), (74)–(75)'
     """
     table = paper_numbering()
-    if text in table.equations or text in table.unnumbered:  # a label alone, bare or not
+    known = {**table.equations, **table.unlabelled, **table.unnumbered}
+    if text in known:  # a label alone, bare or not
         return equation_name(text)
     text = _SUFFIX_RANGE.sub(r"\1\2-\1\3", text)
 
     def named(m: re.Match[str]) -> str:
         label = m.group(0)
-        if label not in table.equations and label not in table.unnumbered:
+        if label not in known:
             label = label.removeprefix("eq:")
         return equation_name(label)
 

@@ -31,7 +31,7 @@ weights as the angles.  This module
 
 Rotation drive, chirality neglected as in Sections 3-4 (:math:`k_D = 0`): the
 first-principles x pairs then differ from the printed ones only by the
-translation-rotation coupling :math:`C_{C1} = \sum_i K_T\cos^2\Theta_i` (Eq:ch03a),
+translation-rotation coupling :math:`C_{C1} = \sum_i K_T\cos^2\Theta_i` (Eq:ch02+1),
 which eq:75 drops; :func:`pair` reports it as the pair's ``outside_coupling``.
 """
 
@@ -164,7 +164,7 @@ class Pair:
     ``outside_coupling`` is the largest entry of the pair's two rows outside its own columns (in
     :math:`\tilde{\mathcal A}` and :math:`\tilde{\mathcal B}`), relative to the largest
     entry of ``M``: zero when the pair is closed, :math:`|C_{C1}|/\max|M|` for the
-    first-principles x pairs (Eq:ch03a).
+    first-principles x pairs (Eq:ch02+1).
     """
 
     M: np.ndarray

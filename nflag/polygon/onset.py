@@ -170,7 +170,7 @@ def first_onset(
             rate = float(np.linalg.eigvals(J0[axis]).real.max())
             hint = (f"with K_F = 0 the translation-rotation couplings C_Cj of the axial "
                     f"propulsion K_T = {flagellum.K_T:g} (kept in the first-principles "
-                    "matrix, Eq:ch03a) are not dissipated; reduce |K_T|, give K_F < 0 "
+                    "matrix) are not dissipated; reduce |K_T|, give K_F < 0 "
                     "with K_T^2 < K_C K_F, or use the paper's model (--model paper), "
                     "which drops them"
                     if flagellum.K_F == 0.0 else

@@ -16,11 +16,11 @@ plus :math:`2N-6` combinations orthogonal to :math:`1, \cos\Theta_i, \sin\Theta_
 exert no force or torque and relax at :math:`\kappa/k_F` (Theorems 4.1 and 5.1).  The
 blocks below are derived from the first-principles balance of :mod:`nflag.model.balance`
 (not from eq. (31) (label eq:75)): they keep the translation-rotation couplings
-:math:`C_{C1}, C_{C2}, C_{C3}` of eq. (80) (label Eq:ch03a), which contain :math:`K_T` and which eq.
-(31) drops, and the chiral constant :math:`k_D`.  With :math:`C_{Cj} = k_D = 0` the x and z blocks
-reduce to the paper's pairs eqs. (66)-(67) (labels eq:151a-eq:151b) and eqs. (70)-(71) (labels
-eq:152a-eq:152b).  For ``N = 2`` the x combinations vanish identically and four eigenvalues remain
-(Section 3).
+:math:`C_{C1}, C_{C2}, C_{C3}` of eqs. (78)-(80) (keys Eq:ch02+1 to Eq:ch03a), which eq. (31)
+drops (the first two contain :math:`K_T`), and the chiral constant :math:`k_D`.  With
+:math:`C_{Cj} = k_D = 0` the x and z blocks reduce to the paper's pairs eqs. (66)-(67)
+(labels eq:151a-eq:151b) and eqs. (70)-(71) (labels eq:152a-eq:152b).  For ``N = 2`` the
+x combinations vanish identically and four eigenvalues remain (Section 3).
 
 All functions broadcast over arrays of parameters.
 """
@@ -154,7 +154,7 @@ def axial_weights(N: Any) -> dict[str, np.ndarray]:
 
     The axial direction :math:`e^{(i)} = (\cos\Theta_i, \sin\Theta_i, 0)` lies in the
     plane, so its axial couplings sum to :math:`K_T S_c` in :math:`C_{C1}` and
-    :math:`K_T S_s` in :math:`C_{C2}` (eq. (80), Eq:ch03a) and vanish along z; the
+    :math:`K_T S_s` in :math:`C_{C2}` (eqs. (78)-(79), Eq:ch02+1, Eq:ch02+2) and vanish along z; the
     torque drive and the chirality expansion remove or add exactly these terms.
 
     Parameters
@@ -176,8 +176,8 @@ def drag_sums(
     r"""The summed coefficients of the regular polygon.
 
     :math:`C_{D1..3}` (eq. (32)-(34), labels eq:76a-eq:76b), :math:`C_{R1..3}`
-    (eq. (35)-(37), eq:76c-eq:76d) and :math:`C_{C1..3}` (eq. (80), Eq:ch03a): the body
-    drag plus the flagella's summed contributions, e.g.
+    (eq. (35)-(37), eq:76c-eq:76d) and :math:`C_{C1..3}` (eqs. (78)-(80), Eq:ch02+1 to
+    Eq:ch03a): the body drag plus the flagella's summed contributions, e.g.
     :math:`C_{D2} = C_{D,2} + K_C S_s + k_C S_c`, :math:`C_{D3} = C_{D,3} + N k_C`.
 
     Parameters
@@ -269,7 +269,7 @@ def _blocks(N, f, kappa, omega0, body, couplings, axial):
     kT, kD, kF, KT, KF = f["k_T"], f["k_D"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     on = 1.0 if couplings else 0.0
-    # C_C1 = K_T S_c + k_D S_s, C_C2 = K_T S_s + k_D S_c (Eq:ch03a): the K_T parts.
+    # C_C1 = K_T S_c + k_D S_s, C_C2 = K_T S_s + k_D S_c (Eq:ch02+1, Eq:ch02+2): the K_T parts.
     cut = 0.0 if axial else 1.0
     C_C1 = d["C_C1"] - cut * KT * Sc
     C_C2 = d["C_C2"] - cut * KT * Ss

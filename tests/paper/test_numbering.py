@@ -51,6 +51,17 @@ def test_counting_rules(body, equations, unnumbered):
     assert table.unnumbered == unnumbered
 
 
+def test_unlabelled_equations_are_keyed_by_the_label_before_them():
+    body = (r"\begin{equation} u \end{equation}"
+            r"\begin{equation} a \label{a} \end{equation}"
+            r"\begin{equation} v \end{equation}"
+            r"\begin{align} w \\ x \nonumber \\ y \label{y} \\ z \end{align}")
+    table = numbering(doc(body))
+    assert table.equations == {"a": 2, "y": 5}
+    assert table.unlabelled == {"+1": 1, "a+1": 3, "a+2": 4, "y+1": 6}
+    assert table.count == 6
+
+
 def test_sections_figures_theorems():
     body = (r"\section{One}\label{s1}\section{Two}\subsection{Sub}\label{s2a}"
             r"\begin{theorem}\label{t}x\end{theorem}\section*{Appendix}\label{app}"
@@ -73,6 +84,12 @@ def test_names_the_reader_sees():
     table = paper_numbering()
     assert table.count == 110
     assert sorted(table.equations.values()) == sorted(set(table.equations.values()))
+    # Every number is a labelled equation's or an unlabelled one's, never both.
+    labelled, unlabelled = set(table.equations.values()), list(table.unlabelled.values())
+    assert labelled.isdisjoint(unlabelled) and len(set(unlabelled)) == len(unlabelled)
+    assert labelled | set(unlabelled) == set(range(1, table.count + 1))
+    # The explicit x block of Section V and the sums closing Appendix A have no label.
+    assert equation_name("Eq:ch03b+1") == "(84)" and equation_name("eq:73d+1") == "(93)"
 
 
 @needs_source
@@ -107,6 +124,10 @@ def test_latex_agrees(tmp_path):
     ours = {*table.equations, *table.figures, *table.sections, *table.theorems,
             *table.unnumbered}
     assert set(printed) - {"LastPage", "FirstPage"} == ours
+    # An unlabelled equation's key counts on from LaTeX's number of the label before it.
+    for key, number in table.unlabelled.items():
+        base, _, k = key.rpartition("+")
+        assert int(printed[base] if base else 0) + int(k) == number, key
 
 
 def test_reader_names_of_every_kind():
@@ -130,6 +151,8 @@ def test_cite_replaces_labels_and_ranges_only():
     # A longer label is never cut short, and words that only look like labels stay.
     assert cite("eq:153a") == "(74)" and cite("frequency eq:1530") == "frequency eq:1530"
     assert cite("eq:T07") == "the equation after (99)"
+    # An unlabelled equation's key is one label, not Eq:ch03b followed by "+1".
+    assert cite("the x block Eq:ch03b+1, then Eq:ch03b.") == "the x block (84), then (83)."
     # The one label without "eq:" is a number in prose; alone it is the label.
     assert cite("a ratio of 5.9, then 5.9.") == "a ratio of 5.9, then 5.9."
     assert cite("5.9") == "(85)" == cite("eq:5.9")

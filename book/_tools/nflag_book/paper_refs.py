@@ -14,7 +14,7 @@ from typing import Any
 
 from docutils import nodes
 
-from nflag.paper.numbering import name
+from nflag.paper.numbering import name, source_name
 
 __all__ = ["paper_role", "setup"]
 
@@ -30,7 +30,7 @@ def paper_role(role: str, rawtext: str, text: str, lineno: int, inliner: Any,
             f"{{paper}}: the paper has no label {label!r} (see nflag/paper/data/numbering.json)",
             line=lineno)
         return [inliner.problematic(rawtext, rawtext, msg)], [msg]
-    node = nodes.abbreviation(shown, shown, explanation=f"{label} in the paper's LaTeX source")
+    node = nodes.abbreviation(shown, shown, explanation=source_name(label))
     node["classes"].append("paper-ref")
     return [node], []
 

@@ -291,7 +291,7 @@ ERRATA = [
     ),
     Erratum(
         key="sec5-x-block-hook-rows",
-        where=r"Section V, the explicit $4\times4$ system after Eq:ch03b",
+        where=r"Section V, the explicit $4\times4$ system Eq:ch03b+1",
         kind="typo",
         summary=r"The explicit $x$ block is printed symmetric, with the same entries "
         r"$C_{TF1}, D_{TF1}, D_{TR1}, C_{TR1}$ in the hook rows as in the force and torque "
