@@ -120,8 +120,9 @@ ERRATA = [
         where=r"Eq:ch02, the $4\times4$ system Eq:ch03b+1",
         kind="typo",
         summary=r"The chiral matrix uses vectors $\bm{D}_{TRj}$ and $\bm{C}_{TRj}$ that are "
-        r"never defined; Eq:ch03a+1-Eq:ch03b define $\bm{D}_{RFj}$ and eq:75 $\bm{C}_{RFj}$, "
-        "and with that reading Eq:ch02 is the first-principles matrix entry by entry.",
+        r"never defined; Eq:ch03a+1-Eq:ch03b define $\bm{D}_{RFj}$ and eq:76d+1-eq:76d+3 "
+        r"$\bm{C}_{RFj}$, and with that reading Eq:ch02 is the first-principles matrix "
+        "entry by entry.",
         printed=r"\bm{D}_{TRj},\ \bm{C}_{TRj}",
         corrected=r"\bm{D}_{RFj},\ \bm{C}_{RFj}",
         consequence="None: a naming slip (the torque-flagellum couplings written with the "

@@ -130,7 +130,7 @@ ERRATA = [
     ),
     Erratum(
         key="eq75-CTF1-last-entry",
-        where="eq:75",
+        where="eq:76d+1, a vector of the matrix eq:75",
         kind="typo",
         summary=r"The entry list of $\bm{C}_{TF1}$ is printed as "
         r"$-k_T(\sin\Theta_1,\cdots,-\sin\Theta_N)^T$; every entry is $-k_T\sin\Theta_i$, as "
