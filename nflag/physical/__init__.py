@@ -5,6 +5,9 @@
     conversions;
 ``presets``
     the named E. coli parameter sets with their sources (the Discussion's estimate);
+``provenance``
+    how a value is known (measured, estimate, derived, assumption): the statuses of the
+    presets and the species table;
 ``species``
     other bacteria from their measured geometry;
 ``spheroid``
@@ -26,6 +29,6 @@
 
 from nflag._lazy import submodules
 
-__all__ = ["cellfile", "estimate", "literature", "notation", "presets", "species",
-           "spheroid", "units", "wall"]
+__all__ = ["cellfile", "estimate", "literature", "notation", "presets", "provenance",
+           "species", "spheroid", "units", "wall"]
 __getattr__, __dir__ = submodules(__name__, __all__)

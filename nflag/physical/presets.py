@@ -6,11 +6,8 @@ the values before it (Stokes drag, rod RFT, RFT of the helix; ``_DERIVATIONS``).
 :class:`Preset` holds SI values (:class:`Value`), each tagged with where it comes from
 and with a status:
 
-* ``"measured"``: an experimental value from the cited work;
-* ``"estimate"``: a literature or order-of-magnitude estimate (not a direct measurement
-  of this quantity), e.g. the paper's choices in its Discussion;
-* ``"derived"``: computed here from other values of the preset by the stated formula;
-* ``"assumption"``: a modelling choice that nobody measured (e.g. :math:`K_F = 0`).
+``"measured"``, ``"estimate"``, ``"derived"`` (here: from other values of the preset, by
+the stated formula) or ``"assumption"`` (:mod:`nflag.physical.provenance`).
 
 :meth:`Preset.nondimensional` converts to the engine's units (:mod:`nflag.physical.units`,
 :math:`R = \mu = 1`, time unit 1 s) and returns the number of flagella, the validated
@@ -61,13 +58,14 @@ from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 from types import MappingProxyType
-from typing import Any, Literal, get_args
+from typing import Any, Literal
 
 import numpy as np
 
 from nflag._docs import shared_parameters
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.rft import DragCoefficients, flagellum_constants, helix, helix_angle
+from nflag.physical import provenance
 from nflag.physical.units import (
     DIMENSIONLESS,
     QUANTITIES,
@@ -95,9 +93,6 @@ __all__ = [
     "rft_trace_identity",
     "variant",
 ]
-
-Status = Literal["measured", "estimate", "derived", "assumption"]
-STATUSES: tuple[Status, ...] = get_args(Status)
 
 #: Relative size of the axial drag passed to the engine for the idealisation K_C = 0.
 K_C_REGULARISATION = 1e-12
@@ -139,14 +134,15 @@ class Value:
     symbol: str
     value: float
     unit: str
-    status: Status
+    status: provenance.Status
     source: str
 
     def __post_init__(self) -> None:
         if not math.isfinite(self.value):
             raise ParameterError(f"preset value {self.symbol} must be finite, got {self.value!r}")
-        if self.status not in STATUSES:
-            raise ParameterError(f"status of {self.symbol} must be one of {STATUSES}")
+        if self.status not in provenance.STATUSES:
+            raise ParameterError(
+                f"status of {self.symbol} must be one of {provenance.STATUSES}")
         factor, dim = parse_unit(self.unit)
         kind = _KIND.get(self.symbol)
         expected = DIMENSIONLESS if kind is None else QUANTITIES[kind].dimension

@@ -1,12 +1,9 @@
 """Morphology and motor data of peritrichous bacteria, each value with its source.
 
-Every entry is a :class:`Datum` with a status:
+Every entry is a :class:`Datum` with a status: ``"measured"``, ``"estimate"``,
+``"derived"`` (here: from numbers the cited work states; the note says how) or
+``"assumption"`` (:mod:`nflag.physical.provenance`), or
 
-* ``"measured"``: a measured value, from the cited work;
-* ``"estimate"``: a literature estimate (e.g. a typical value quoted by a review, or the
-  paper's own choice), not a direct measurement of this quantity;
-* ``"derived"``: computed from numbers the cited work states (the note says how);
-* ``"assumed"``: a modelling choice nobody measured;
 * ``"not found"``: this book has no value pinned to a published source (it was written
   offline, from the sources in ``book/references.bib``); ``value`` is ``None``.  The
   note says when the quantity *has* been measured by a cited work whose number is not
@@ -34,6 +31,7 @@ from typing import Literal, get_args
 
 from nflag.constants import BodyDrag, FlagellumConstants
 from nflag.model.rft import DragCoefficients, flagellum_constants, helix
+from nflag.physical import provenance
 from nflag.physical.estimate import frequencies
 from nflag.physical.spheroid import Spheroid, body_drag, equivalent_sphere_radius
 from nflag.validation import ParameterError
@@ -52,7 +50,8 @@ __all__ = [
     "predict",
 ]
 
-Status = Literal["measured", "estimate", "derived", "assumed", "not found"]
+#: The statuses of :mod:`nflag.physical.provenance`, and "not found".
+Status = Literal[provenance.Status, "not found"]
 STATUSES: tuple[Status, ...] = get_args(Status)
 
 #: Viscosity of water (Pa s), as in the paper's Discussion.
@@ -76,7 +75,7 @@ class Datum:
             raise ParameterError("a value is None exactly when its status is 'not found'")
         if self.value is not None and not (math.isfinite(self.value) and self.value > 0):
             raise ParameterError(f"a value must be finite and positive, got {self.value!r}")
-        if self.status in ("measured", "estimate", "derived") and not self.source:
+        if self.status in provenance.SOURCED and not self.source:
             raise ParameterError(f"a {self.status} value needs a source")
 
 
@@ -135,7 +134,7 @@ E_COLI = Species(
                       "measurements"),
     helix_diameter=Datum(0.4e-6, "m", "measured", "darnton2007",
                          "normal form, as quoted by Darnton et al."),
-    filament_diameter=Datum(20e-9, "m", "assumed", "",
+    filament_diameter=Datum(20e-9, "m", "assumption", "",
                             "commonly quoted; enters the RFT coefficients only through a "
                             "logarithm"),
     hook_stiffness=Datum(5e-21, "N m", "estimate", "ishimoto2019",
