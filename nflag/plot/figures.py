@@ -34,6 +34,7 @@ import matplotlib as mpl
 from nflag.validation import ParameterError, require_positive_scalar
 
 __all__ = [
+    "CLIP_TOLERANCE_PT",
     "COLUMN_WIDTH",
     "FIGURES_DIR_ENV",
     "FORMATS",
@@ -47,6 +48,7 @@ __all__ = [
     "SavedFigure",
     "TextSize",
     "attach_data",
+    "clipped_text",
     "figsize",
     "git_commit",
     "git_info",
@@ -72,6 +74,11 @@ FORMATS = ("pdf", "svg", "png")
 
 COLUMN_WIDTH = 3.4
 """Width in inches of one column of a two-column journal page."""
+
+CLIP_TOLERANCE_PT = 0.5
+"""How far (points) a text's box may reach beyond the figure's edge before :func:`save`
+refuses the figure: a glyph's box includes some empty bearing, half a point is none of
+the text itself."""
 
 MAX_COLUMNS = 2
 """The widest figure, in columns: the full width of a two-column page (6.8 in)."""
@@ -318,6 +325,37 @@ class TextSize:
     text: str
 
 
+def _drawn_text(fig: Any) -> tuple[list[TextSize], list[tuple[str, float]]]:
+    """Draw ``fig`` once, off screen, recording every string drawn: its size, and for
+    each text artist how far (in points) its box reaches beyond the figure's edge."""
+    from matplotlib.backends.backend_agg import RendererAgg
+    from matplotlib.figure import Figure
+
+    if not isinstance(fig, Figure):
+        raise TypeError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
+    renderer = RendererAgg(int(fig.bbox.width), int(fig.bbox.height), fig.dpi)
+    drawn: list[TextSize] = []
+    artists: dict[int, Any] = {}
+    draw_text = renderer.draw_text
+
+    def record(gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        if s.strip():
+            drawn.append(TextSize(float(prop.get_size_in_points()), s))
+            if mtext is not None:
+                artists[id(mtext)] = mtext
+        return draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+
+    renderer.draw_text = record  # type: ignore[method-assign]
+    fig.draw(renderer)
+    width, height = fig.bbox.width, fig.bbox.height
+    beyond = []
+    for artist in artists.values():
+        box = artist.get_window_extent(renderer)
+        over = max(-box.x0, -box.y0, box.x1 - width, box.y1 - height)
+        beyond.append((" ".join(artist.get_text().split()), over * 72.0 / fig.dpi))
+    return drawn, beyond
+
+
 def smallest_text(fig: Any) -> TextSize | None:
     """The smallest text ``fig`` actually draws (``None`` if it draws none).
 
@@ -332,23 +370,31 @@ def smallest_text(fig: Any) -> TextSize | None:
     TypeError
         If ``fig`` is not a matplotlib figure.
     """
-    from matplotlib.backends.backend_agg import RendererAgg
-    from matplotlib.figure import Figure
-
-    if not isinstance(fig, Figure):
-        raise TypeError(f"smallest_text: fig must be a matplotlib Figure, got {type(fig).__name__}")
-    renderer = RendererAgg(int(fig.bbox.width), int(fig.bbox.height), fig.dpi)
-    drawn: list[TextSize] = []
-    draw_text = renderer.draw_text
-
-    def record(gc, x, y, s, prop, angle, ismath=False, mtext=None):
-        if s.strip():
-            drawn.append(TextSize(float(prop.get_size_in_points()), s))
-        return draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
-
-    renderer.draw_text = record  # type: ignore[method-assign]
-    fig.draw(renderer)
+    drawn, _ = _drawn_text(fig)
     return min(drawn, key=lambda t: t.points) if drawn else None
+
+
+def clipped_text(fig: Any) -> list[str]:
+    """The texts ``fig`` draws that reach beyond its edge (the saved files cut them).
+
+    A text counts when its box sticks out by more than :data:`CLIP_TOLERANCE_PT`; what
+    is drawn is decided as for :func:`smallest_text`.
+
+    Returns
+    -------
+    list of str
+        Each such text with how far it sticks out, e.g. ``"'A_T: ...' by 14.2 pt"``.
+
+    Raises
+    ------
+    TypeError
+        If ``fig`` is not a matplotlib figure.
+    """
+    return _cut(_drawn_text(fig)[1])
+
+
+def _cut(beyond: list[tuple[str, float]]) -> list[str]:
+    return [f"{text!r} by {over:.1f} pt" for text, over in beyond if over > CLIP_TOLERANCE_PT]
 
 
 def _png_size(path: Path) -> list[int]:
@@ -375,7 +421,13 @@ def _write_files(fig: Any, out: Path, label: str, metadata: Mapping[str, Any],
     # that the three files share one layout (each format's draw would otherwise re-fit
     # it with its own text metrics) and the costly fit (every text measured, a
     # few passes) runs once instead of four times.
-    smallest = smallest_text(fig)
+    drawn, beyond = _drawn_text(fig)
+    cut = _cut(beyond)
+    if cut:
+        raise ValueError(f"save: figure {label!r}: text reaches beyond the figure's edge, "
+                         f"where the files would cut it: {'; '.join(cut)} (widen the figure, "
+                         "or move, shorten or wrap the text)")
+    smallest = min(drawn, key=lambda t: t.points) if drawn else None
     engine = fig.get_layout_engine()
     # No engine at all rather than "none": with any engine set, even matplotlib's
     # placeholder, savefig draws the figure once more before drawing it into the file.
@@ -450,8 +502,8 @@ def save(
     Raises
     ------
     ValueError
-        If the label, caption, chapter or title is malformed, or no output directory is
-        given.
+        If the label, caption, chapter or title is malformed, no output directory is
+        given, or a text reaches beyond the figure's edge (:func:`clipped_text`).
     ParameterError
         If ``paper_figure`` is not a figure of the paper.
     TypeError

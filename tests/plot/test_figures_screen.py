@@ -120,6 +120,28 @@ def test_style_keeps_an_opaque_white_ground(tmp_path):
     assert np.asarray(img)[..., 3].min() == 255
 
 
+def test_text_cut_by_the_figure_edge_is_found_and_refused(tmp_path):
+    """A legend or label wider than its figure would be cut in every file (Fig. 9's
+    legend was): save refuses it, naming the text; text inside the edge passes."""
+    with figures.style():
+        fig, ax = plt.subplots(figsize=figures.figsize(1, 0.6))
+        ax.plot([0, 1], [0, 1], label="a line")
+        ax.legend(loc="upper left")
+        ax.set_xlabel("length")
+        assert figures.clipped_text(fig) == []
+        fig.text(0.9, 0.5, "a long note at the right edge")
+        fig.text(0.5, -0.05, "below")
+        cut = figures.clipped_text(fig)
+        assert [c.split(" by ")[0] for c in cut] == ["'a long note at the right edge'",
+                                                     "'below'"]
+        over = float(cut[0].split(" by ")[1].removesuffix(" pt"))
+        assert over > 10 * figures.CLIP_TOLERANCE_PT
+        with pytest.raises(ValueError, match="beyond the figure's edge.*a long note"):
+            figures.save(fig, "cut", caption="A line.", chapter="t", params={},
+                         outdir=tmp_path)
+    assert not list(tmp_path.iterdir()), "a refused figure wrote files"
+
+
 def test_sidecar_records_sizes_and_smallest_text(tmp_path):
     with figures.style():
         fig, ax = plt.subplots(figsize=figures.figsize(2, 0.4))
