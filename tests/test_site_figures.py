@@ -9,6 +9,7 @@ width the figure is shown at comes from the browser.
 
 from __future__ import annotations
 
+import html
 import io
 import json
 import re
@@ -184,10 +185,27 @@ def test_caption_names_the_paper_figure_it_reproduces(site_dir, figures_shown):
         caption = fig["caption"].replace("\u2019", "'")
         if paper:
             assert paper["name"] == numbering.name(paper["label"])
-            said = f"Reproduces the paper's {paper['name']}."
+            panel = f"({paper['panel']})" if "panel" in paper else ""
+            said = f"Reproduces the paper's {paper['name']}{panel}."
             assert said in caption, (page, meta["label"])
         else:
             assert "Reproduces the paper's" not in caption, (page, meta["label"])
+
+
+def test_figures_page_says_which_paper_figure_each_reproduces(site_dir):
+    """Every figure whose sidecar names a figure of the paper is headed on the Figures page
+    by that figure's printed number (the page had read a key no sidecar has, and said it of
+    none)."""
+    from nflag_book.pages import reproduces
+
+    page = (site_dir / "figure-index.html").read_text(encoding="utf-8")
+    # Sphinx typesets the apostrophe as a right single quote.
+    text = " ".join(html.unescape(re.sub(r"<[^>]+>", " ", page)).split()).replace("\u2019", "'")
+    sidecars = [json.loads(p.read_text()) for p in sorted(_figures_dir(site_dir).glob("*.json"))]
+    said = [reproduces(m) for m in sidecars if m.get("paper_figure")]
+    assert len(said) >= 4, said
+    for name in said:
+        assert f"reproduces the paper's {name}" in text, name
 
 
 def _luminance(rgb):

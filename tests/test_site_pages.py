@@ -261,7 +261,7 @@ def test_figure_bibtex_has_a_short_plain_title_and_a_url():
     caption = ("Growth rate of the $\\omega_{0T}$ branch of {paper}`fig_mostunst` against "
                "*E. coli* lengths, " + "far beyond the paper's range, " * 6 + "as in eq:75. Rest.")
     fig = {"label": "x-y", "caption": caption, "chapter": "01_rft", "params_sha256": "0" * 64,
-           "reproduces": "fig_mostunst"}
+           "paper_figure": {"label": "fig_mostunst", "name": "Fig. 4"}}
     entry = generated.bibtex_for_figure(fig, cite, "9.9.9", "b" * 40, "2026",
                                     url=generated.figure_url("https://o.github.io/nflag/", "x-y"))
     title = re.search(r"title\s*=\s*\{\{(.*)\}\},", entry).group(1)
@@ -271,7 +271,10 @@ def test_figure_bibtex_has_a_short_plain_title_and_a_url():
     assert re.search(r"url\s*=\s*\{https://o\.github\.io/nflag/figure-index\.html#figure-x-y\}",
                      entry)
     assert generated.reproduces(fig) == "Fig. 4"
-    assert generated.reproduces({"reproduces": "no-such-label"}) is None
+    assert generated.reproduces({"paper_figure": {"label": "fig_Nflag", "panel": "a"}}) == (
+        "Fig. 2(a)")
+    assert generated.reproduces({"paper_figure": {"label": "no-such-label"}}) is None
+    assert generated.reproduces({"label": "x"}) is None
 
 
 def test_figure_names_are_read_from_the_glue_directives():

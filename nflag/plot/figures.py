@@ -460,6 +460,7 @@ def save(
     title: str | None = None,
     alt: str | None = None,
     paper_figure: str | None = None,
+    paper_panel: str | None = None,
 ) -> SavedFigure:
     """Write ``fig`` as ``<label>.pdf``, ``.svg``, ``.png`` with provenance, plus a sidecar.
 
@@ -494,6 +495,9 @@ def save(
         Label of the paper's figure this one reproduces (a key of the ``figures``
         table of ``nflag/paper/data/numbering.json``, e.g. ``"fig_mostunst"``); the
         sidecar records it with the number the paper prints (``"Fig. 4"``).
+    paper_panel : str, optional
+        The panel of ``paper_figure`` reproduced, one lower-case letter as the paper
+        prints it (``"a"`` for Fig. 2(a)); the sidecar records it as ``panel``.
 
     Returns
     -------
@@ -505,7 +509,8 @@ def save(
         If the label, caption, chapter or title is malformed, no output directory is
         given, or a text reaches beyond the figure's edge (:func:`clipped_text`).
     ParameterError
-        If ``paper_figure`` is not a figure of the paper.
+        If ``paper_figure`` is not a figure of the paper, or ``paper_panel`` is not one
+        lower-case letter or comes without ``paper_figure``.
     TypeError
         If ``fig`` is not a matplotlib figure or ``params`` cannot be hashed
         (see :func:`params_hash`).
@@ -514,7 +519,9 @@ def save(
     for name, value in (("title", title), ("alt", alt)):
         if value is not None and (not isinstance(value, str) or not value.strip()):
             raise ValueError(f"save: figure {label!r}: {name} must be a non-empty string or None")
-    reproduces = _paper_figure(paper_figure) if paper_figure is not None else None
+    reproduces = _paper_figure(paper_figure, paper_panel) if paper_figure is not None else None
+    if paper_figure is None and paper_panel is not None:
+        raise ParameterError("save: paper_panel needs paper_figure (the figure it is a panel of)")
     phash = params_hash(params)
     out = _output_dir(outdir)
     prov = {
@@ -565,8 +572,9 @@ def _check_names(fig: Any, label: Any, caption: Any, chapter: Any) -> None:
         raise ValueError(f"save: chapter {chapter!r} must be a notebook stem such as '01_rft'")
 
 
-def _paper_figure(label: Any) -> dict[str, str]:
-    """The paper's figure ``label`` and the number the paper prints for it."""
+def _paper_figure(label: Any, panel: Any = None) -> dict[str, str]:
+    """The paper's figure ``label`` and the number the paper prints for it (with the
+    ``panel`` reproduced, if one is named)."""
     from nflag.paper import numbering
 
     figures = numbering.paper_numbering().figures
@@ -575,7 +583,12 @@ def _paper_figure(label: Any) -> dict[str, str]:
             f"save: paper_figure must be one of the paper's figures {sorted(figures)}, "
             f"got {label!r}"
         )
-    return {"label": label, "name": numbering.name(label)}
+    out = {"label": label, "name": numbering.name(label)}
+    if panel is not None:
+        if not (isinstance(panel, str) and re.fullmatch(r"[a-z]", panel)):
+            raise ParameterError(f"save: paper_panel must be one lower-case letter, got {panel!r}")
+        out["panel"] = panel
+    return out
 
 
 def _output_dir(outdir: str | os.PathLike[str] | None) -> Path:

@@ -37,6 +37,14 @@ def test_figure_names_the_paper_figure_it_reproduces(chapter, capsys):
     assert meta["title"] == meta["alt"] == "Growth rates λ against N."
 
 
+def test_figure_names_the_panel_it_reproduces(chapter, capsys):
+    chapter.figure(_figure(), "polygon", caption="The polygon.", reproduces="fig_Nflag",
+                   panel="a")
+    meta = json.loads(chapter.saved[-1].sidecar.read_text())
+    assert meta["caption"] == "The polygon. Reproduces the paper's Fig. 2(a)."
+    assert meta["paper_figure"]["panel"] == "a"
+
+
 def test_figure_alt_and_title_can_be_given(chapter, capsys):
     chapter.figure(_figure(), "line", caption="A line.", alt="A straight rising line.",
                    title="Line")

@@ -136,7 +136,7 @@ def test_text_cut_by_the_figure_edge_is_found_and_refused(tmp_path):
                                                      "'below'"]
         over = float(cut[0].split(" by ")[1].removesuffix(" pt"))
         assert over > 10 * figures.CLIP_TOLERANCE_PT
-        with pytest.raises(ValueError, match="beyond the figure's edge.*a long note"):
+        with pytest.raises(ValueError, match=r"beyond the figure's edge.*a long note"):
             figures.save(fig, "cut", caption="A line.", chapter="t", params={},
                          outdir=tmp_path)
     assert not list(tmp_path.iterdir()), "a refused figure wrote files"
@@ -176,6 +176,18 @@ def test_sidecar_names_the_paper_figure_reproduced(tmp_path):
         with pytest.raises(ValueError, match="alt"):
             figures.save(fig, "paper", caption="Rates.", chapter="t", params={},
                          outdir=tmp_path, alt=" ")
+        # A panel of the paper's figure: Fig. 2(a).
+        saved = figures.save(fig, "panel", caption="Polygon.", chapter="t", params={},
+                             outdir=tmp_path, paper_figure="fig_Nflag", paper_panel="a")
+        assert json.loads(saved.sidecar.read_text())["paper_figure"] == {
+            "label": "fig_Nflag", "name": "Fig. 2", "panel": "a"}
+        for bad in ("A", "ab", "(a)", 1):
+            with pytest.raises(ParameterError, match="paper_panel must be one lower-case"):
+                figures.save(fig, "panel", caption="Polygon.", chapter="t", params={},
+                             outdir=tmp_path, paper_figure="fig_Nflag", paper_panel=bad)
+        with pytest.raises(ParameterError, match="paper_panel needs paper_figure"):
+            figures.save(fig, "panel", caption="Polygon.", chapter="t", params={},
+                         outdir=tmp_path, paper_panel="a")
 
 
 @pytest.mark.parametrize(

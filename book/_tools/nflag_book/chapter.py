@@ -232,6 +232,7 @@ class Chapter:
         alt: str | None = None,
         title: str | None = None,
         reproduces: str | None = None,
+        panel: str | None = None,
     ) -> None:
         """Save, glue and close a figure.
 
@@ -268,6 +269,9 @@ class Chapter:
             Label of the paper's figure this one reproduces (e.g. ``"fig_mostunst"``);
             the caption then ends "Reproduces the paper's Fig. 4." and the sidecar
             records it.
+        panel : str, optional
+            The panel of ``reproduces`` this figure is (``"a"``: "Reproduces the
+            paper's Fig. 2(a).").
 
         Returns
         -------
@@ -297,12 +301,13 @@ class Chapter:
                     f"figure {label!r}: reproduces={reproduces!r} is not a figure of the "
                     f"paper; choose one of {sorted(numbering.paper_numbering().figures)}"
                 )
-            caption = f"{caption.rstrip()} Reproduces the paper's {numbering.name(reproduces)}."
+            shown = numbering.name(reproduces) + (f"({panel})" if panel else "")
+            caption = f"{caption.rstrip()} Reproduces the paper's {shown}."
         summary = plain_text(first_sentence(caption)) if isinstance(caption, str) else None
         saved = figures.save(
             fig, label, caption=caption, chapter=self.id, params=self.params,
             title=summary if title is None else title, alt=summary if alt is None else alt,
-            paper_figure=reproduces,
+            paper_figure=reproduces, paper_panel=panel,
         )
         if data is not None:
             figures.attach_data(saved, data)

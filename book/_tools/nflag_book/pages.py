@@ -233,16 +233,18 @@ def shorten(text: str, limit: int) -> str:
 
 
 def reproduces(fig: dict[str, Any]) -> str | None:
-    """The paper's name for the figure this one reproduces (``"Fig. 4"``), if any."""
+    """The paper's name for the figure a sidecar says this one reproduces (its
+    ``paper_figure``, :func:`nflag.plot.figures.save`): ``"Fig. 4"``, ``"Fig. 2(a)"``."""
     from nflag.paper import numbering
 
-    label = fig.get("reproduces")
-    if not label:
+    paper = fig.get("paper_figure")
+    if not isinstance(paper, dict) or not paper.get("label"):
         return None
     try:
-        return numbering.name(str(label))
+        shown = numbering.name(str(paper["label"]))
     except KeyError:
         return None
+    return shown + (f"({paper['panel']})" if paper.get("panel") else "")
 
 
 def bibtex_for_figure(
@@ -404,7 +406,7 @@ def figure_index(
 
     Each figure is headed by its book number (``numbers``, linked to the figure in its
     chapter when ``names`` has its target), its title and the paper's figure it
-    reproduces (the sidecar's ``title`` and ``reproduces``, else the caption's first
+    reproduces (the sidecar's ``title`` and ``paper_figure``, else the caption's first
     sentence).
     """
     names, numbers = names or {}, numbers or {}
