@@ -292,11 +292,11 @@ def test_the_errata_page_names_equations_by_their_printed_numbers(seen):
     from nflag.paper.numbering import equation_name, paper_numbering
 
     table = paper_numbering()
-    labels = {*table.equations, *table.unnumbered}
+    labels = {*table.equations, *table.unlabelled, *table.unnumbered}
     text = seen["chapters/91_errata.html"]["inner_text"]
     missing, checked = {}, 0
     for e in registry():
-        for label in re.findall(r"(?:eq|Eq):[\w.]+", e.where):
+        for label in re.findall(r"(?:eq|Eq):[\w.]+(?:\+\d+)?", e.where):
             label = label.rstrip(".")
             if label in labels:
                 checked += 1

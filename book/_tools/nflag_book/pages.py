@@ -462,20 +462,26 @@ def figure_index(
             "",
             # Link text cannot hold markup: the chapter's title as plain text.
             f"Drawn in {{doc}}`{plain_text(titles.get(fig['chapter'], fig['chapter']))} "
-            f"<chapters/{fig['chapter']}>` as `{label}`; nflag {fig['nflag_version']}, "
-            f"commit `{short_commit(fig['git_commit'])}`, "
-            f"parameters `sha256:{fig['params_sha256'][:16]}`.",
-            "",
-            "Download: "
+            f"<chapters/{fig['chapter']}>`.  Download: "
             + " · ".join(
                 f"{{download}}`{fmt.upper()} <figures/{files[fmt]}>`"
                 for fmt in ("pdf", "svg", "png")
                 if fmt in files
             ),
             "",
+            # Provenance and the citation are for whoever reuses the figure: folded, so
+            # that the page reads as figures and captions.
+            ":::{admonition} Provenance and BibTeX",
+            ":class: dropdown",
+            "",
+            f"Label `{label}`; nflag {fig['nflag_version']}, "
+            f"commit `{short_commit(fig['git_commit'])}`, "
+            f"parameters `sha256:{fig['params_sha256'][:16]}`.",
+            "",
             "```bibtex",
             bib,
             "```",
+            ":::",
             "",
         ]
     return "\n".join(out), "\n\n".join(all_bib) + ("\n" if all_bib else "")
