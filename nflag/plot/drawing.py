@@ -783,6 +783,7 @@ def draw_triad(
     colors: Sequence[str] = ("#CC79A7", "#E69F00", "#56B4E9"),
     lw: float = 1.2,
     fontsize: float | None = None,
+    text_offset: float = 0.16,
 ) -> None:
     """The three axes (columns of ``frame``) at ``origin``, each labelled (mathtext ok).
 
@@ -804,6 +805,9 @@ def draw_triad(
     lw : float, optional
         Line width.
     %(fontsize:label)s
+    text_offset : float, optional
+        How far beyond each tip its label's centre sits, data units (default 0.16); a
+        label with a superscript wants more, to clear the arrowhead.
 
     Returns
     -------
@@ -814,7 +818,8 @@ def draw_triad(
     frame = np.asarray(frame, dtype=float)
     for k in range(3):
         draw_vector(ax, origin, length * frame[:, k], view, color=colors[k], lw=lw, head=0.14,
-                    text=labels[k], text_offset=0.16, zorder=_Z_MOTION - 0.5, fontsize=fontsize)
+                    text=labels[k], text_offset=text_offset, zorder=_Z_MOTION - 0.5,
+                    fontsize=fontsize)
 
 
 @shared_parameters("ax:drawn", "fontsize:label")
