@@ -34,6 +34,7 @@ import matplotlib as mpl
 from nflag.validation import ParameterError, require_positive_scalar
 
 __all__ = [
+    "BRANCH_COLORS",
     "CLIP_TOLERANCE_PT",
     "COLUMN_WIDTH",
     "FIGURES_DIR_ENV",
@@ -48,6 +49,7 @@ __all__ = [
     "SavedFigure",
     "TextSize",
     "attach_data",
+    "branch_color",
     "clipped_text",
     "figsize",
     "git_commit",
@@ -115,6 +117,42 @@ PALETTE = (
     "#000000",  # black
     "#F0E442",  # yellow
 )
+
+#: One colour for each rigid-body branch, the same in every figure of the book: the
+#: in-plane translation (:math:`A_T`, :math:`\omega_{0T}`), the normal translation
+#: (:math:`A_{T3}`), the rotation about the normal (:math:`A_R`) and about an in-plane
+#: axis (:math:`A_{R3}`) -- the order of the default colour cycle, so a figure that
+#: plots the four in the paper's order (eqs. (74)-(75)) gets them without asking.
+BRANCH_COLORS: dict[str, str] = {"T": PALETTE[0], "T3": PALETTE[1], "R": PALETTE[2],
+                                 "R3": PALETTE[3]}
+
+_BRANCH_PREFIXES = ("omega_0", "omega0", "nu_0", "nu0", "A_", "")
+
+
+def branch_color(name: str) -> str:
+    """The colour of the rigid-body branch ``name`` (:data:`BRANCH_COLORS`).
+
+    Parameters
+    ----------
+    name : str
+        The branch as the code names it: ``"T3"``, the growth rate ``"A_T3"``, the
+        critical rate ``"omega0T3"`` or frequency ``"nu0T3"``.
+
+    Returns
+    -------
+    str
+        A colour of :data:`PALETTE`.
+
+    Raises
+    ------
+    ValueError
+        If ``name`` names no branch.
+    """
+    for prefix in _BRANCH_PREFIXES if isinstance(name, str) else ():
+        if name.startswith(prefix) and name[len(prefix):] in BRANCH_COLORS:
+            return BRANCH_COLORS[name[len(prefix):]]
+    raise ValueError(f"branch_color: {name!r} names no rigid-body branch (one of "
+                     f"{sorted(BRANCH_COLORS)}, e.g. 'A_T3', 'omega0T3', 'nu0T3')")
 
 STYLE: dict[str, Any] = {
     # Text is 9 pt (labels, titles, annotations) and never below MIN_TEXT_PT (ticks,

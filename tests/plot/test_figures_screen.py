@@ -205,3 +205,20 @@ def test_captions_read_as_plain_text_for_alt_and_titles(caption, plain):
     from nflag_book.pages import plain_text
 
     assert plain_text(caption) == plain
+
+
+def test_each_branch_has_one_colour_under_every_name():
+    """A branch keeps its colour from figure to figure, however the code names it; the
+    four are distinct and follow the default cycle in the paper's order (eqs. (74)-(75))."""
+    for branch, colour in figures.BRANCH_COLORS.items():
+        assert {figures.branch_color(n) for n in
+                (branch, f"A_{branch}", f"omega0{branch}", f"nu0{branch}")} == {colour}
+    assert len(set(figures.BRANCH_COLORS.values())) == 4
+    with figures.style():
+        cycle = matplotlib.rcParams["axes.prop_cycle"].by_key()["color"]
+    from nflag.polygon.closed_form import RATE_NAMES
+
+    assert [figures.branch_color(k) for k in RATE_NAMES] == cycle[:4]
+    for bad in ("A_TR3", "omega0X", "", None):
+        with pytest.raises(ValueError, match="names no rigid-body branch"):
+            figures.branch_color(bad)
