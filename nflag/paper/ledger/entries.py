@@ -66,6 +66,7 @@ class Approximation:
     statement: str
     stated: str  # where (and whether) the paper states it
     erratum: str  # the finding of nflag.paper.errata that records it
+    name: str  # what the pages call it, in plain words (link text holds no math)
 
 
 APPROXIMATIONS = {
@@ -76,12 +77,14 @@ APPROXIMATIONS = {
         "stated in Appendix A, justified there by the smallness of $k_D$, which does not "
         "bound $K_T$",
         "eq75-drops-KT-couplings",
+        "the translation-rotation couplings dropped",
     ),
     "no-chirality": Approximation(
         "no-chirality",
         r"chirality neglected, $k_D = 0$",
         "not stated in Appendix B (Sections III–IV state it; Section V restores $k_D$)",
         "appB-no-chirality",
+        "chirality neglected",
     ),
 }
 

@@ -232,7 +232,7 @@ def part_summary(chapter: str, records: Sequence[Record]) -> str:
     approx = [r for r in rs if r.verdict == "verified-approx"]
     if approx:
         used = collections.Counter(r.approximation for r in approx)
-        what = "; ".join(f"{{ref}}`{k} <ledger-approximations>` ({n})"
+        what = "; ".join(f"{{ref}}`{APPROXIMATIONS[k].name} <ledger-approximations>` ({n})"
                          for k, n in sorted(used.items()))
         out += ["", f"Verified only under an approximation: {what}."]
     return "\n".join(out)
@@ -269,7 +269,7 @@ def part_table(chapter: str, records: Sequence[Record]) -> str:
     for r in _in(part(chapter), records):
         verdict = _VERDICT[r.verdict]
         if r.approximation and r.verdict != "verified":
-            verdict += f" ({{ref}}`{r.approximation} <ledger-approximations>`)"
+            verdict += f" ({{ref}}`{APPROXIMATIONS[r.approximation].name} <ledger-approximations>`)"
         if r.errata:
             verdict += f"; see {_errata_links(r)}"
         rows.append(f"| {ref(r)} | {table_cell(cite(r.title))} | {verdict} |")
@@ -384,7 +384,8 @@ def _block(r: Record, width: int) -> str:
              f"{_VERDICT[r.verdict]}, decided {_METHOD[r.method]}."]
     lines.append(f"Model: {for_mathjax(cite(r.model))}.")
     if r.approximation:
-        lines.append(f"Approximation: {{ref}}`{r.approximation} <ledger-approximations>`.")
+        lines.append(f"Approximation: {{ref}}`{APPROXIMATIONS[r.approximation].name} "
+                     "<ledger-approximations>`.")
     if r.errata:
         lines.append(f"Errata: {_errata_links(r)}.")
     if r.reading:
@@ -453,7 +454,7 @@ def approximations(records: Sequence[Record]) -> str:
     -------
     str
         A MyST markdown list, one item per approximation of
-        :data:`nflag.paper.ledger.entries.APPROXIMATIONS` in its order: the key in
+        :data:`nflag.paper.ledger.entries.APPROXIMATIONS` in its order: its name in
         bold, the statement, where the paper states it, and links (:func:`ref`) to the
         records whose ``approximation`` is that key, in their order.
     """
@@ -461,6 +462,6 @@ def approximations(records: Sequence[Record]) -> str:
     for a in APPROXIMATIONS.values():
         users = [r for r in records if r.approximation == a.key]
         links = ", ".join(ref(r) for r in users)
-        lines.append(f"* **{a.key}**: {for_mathjax(cite(a.statement))} "
+        lines.append(f"* **{a.name}**: {for_mathjax(cite(a.statement))} "
                      f"({for_mathjax(cite(a.stated))}).  Needed by: {links}.")
     return "\n".join(lines)
