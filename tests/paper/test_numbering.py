@@ -24,42 +24,38 @@ def doc(body: str) -> str:
 
 
 RULES = [
-    # (source body, expected equations, expected unnumbered)
+    # (source body, expected equations, expected unnumbered, expected unlabelled)
     (r"\begin{equation} a \label{a} \end{equation} \begin{equation} b \label{b}\end{equation}",
-     {"a": 1, "b": 2}, {}),
+     {"a": 1, "b": 2}, {}, {}),
     (r"\begin{align} a \label{a}\\ b \nonumber \\ c \label{c} \end{align}",
-     {"a": 1, "c": 2}, {}),
+     {"a": 1, "c": 2}, {}, {}),
     # Row breaks of a matrix inside a display are not rows of the display.
     (r"\begin{align} \begin{pmatrix} 1 \\ 2 \end{pmatrix} \label{m} \\ d \label{d}\end{align}",
-     {"m": 1, "d": 2}, {}),
+     {"m": 1, "d": 2}, {}, {}),
     (r"\begin{eqnarray} x &=& 1 \label{x} \\ y &=& 2 \nonumber \end{eqnarray}"
-     r"\begin{equation} z \label{z} \end{equation}", {"x": 1, "z": 2}, {}),
+     r"\begin{equation} z \label{z} \end{equation}", {"x": 1, "z": 2}, {}, {}),
     # Starred environments and comments number nothing.
     ("\\begin{equation*} s \\end{equation*}\n% \\begin{equation} c \\label{c} \\end{equation}\n"
-     r"\begin{equation} e \label{e} \end{equation}", {"e": 1}, {}),
+     r"\begin{equation} e \label{e} \end{equation}", {"e": 1}, {}, {}),
     # A label in inline math names no equation: it follows equation (1).
     (r"\begin{equation} a \label{a} \end{equation} text $x = 1 \label{inline}$ more",
-     {"a": 1}, {"inline": 1}),
-    (r"\begin{equation} a \label{a} \nonumber \end{equation}", {}, {"a": None}),
+     {"a": 1}, {"inline": 1}, {}),
+    (r"\begin{equation} a \label{a} \nonumber \end{equation}", {}, {"a": None}, {}),
+    # A numbered equation without a label is keyed by the label before it ("+k" before any).
+    (r"\begin{equation} u \end{equation} \begin{equation} a \label{a} \end{equation}"
+     r"\begin{equation} v \end{equation}"
+     r"\begin{align} w \\ x \nonumber \\ y \label{y} \\ z \end{align}",
+     {"a": 2, "y": 5}, {}, {"+1": 1, "a+1": 3, "a+2": 4, "y+1": 6}),
 ]
 
 
-@pytest.mark.parametrize(("body", "equations", "unnumbered"), RULES)
-def test_counting_rules(body, equations, unnumbered):
+@pytest.mark.parametrize(("body", "equations", "unnumbered", "unlabelled"), RULES)
+def test_counting_rules(body, equations, unnumbered, unlabelled):
     table = numbering(doc(body))
     assert table.equations == equations
     assert table.unnumbered == unnumbered
-
-
-def test_unlabelled_equations_are_keyed_by_the_label_before_them():
-    body = (r"\begin{equation} u \end{equation}"
-            r"\begin{equation} a \label{a} \end{equation}"
-            r"\begin{equation} v \end{equation}"
-            r"\begin{align} w \\ x \nonumber \\ y \label{y} \\ z \end{align}")
-    table = numbering(doc(body))
-    assert table.equations == {"a": 2, "y": 5}
-    assert table.unlabelled == {"+1": 1, "a+1": 3, "a+2": 4, "y+1": 6}
-    assert table.count == 6
+    assert table.unlabelled == unlabelled
+    assert table.count == len({*equations.values(), *unlabelled.values()})
 
 
 def test_sections_figures_theorems():
