@@ -557,9 +557,7 @@ def save(
     for name, value in (("title", title), ("alt", alt)):
         if value is not None and (not isinstance(value, str) or not value.strip()):
             raise ValueError(f"save: figure {label!r}: {name} must be a non-empty string or None")
-    reproduces = _paper_figure(paper_figure, paper_panel) if paper_figure is not None else None
-    if paper_figure is None and paper_panel is not None:
-        raise ParameterError("save: paper_panel needs paper_figure (the figure it is a panel of)")
+    reproduces = _paper_figure(paper_figure, paper_panel)
     phash = params_hash(params)
     out = _output_dir(outdir)
     prov = {
@@ -583,10 +581,8 @@ def save(
         "min_text_pt": smallest.points if smallest else None,
         "min_text": smallest.text if smallest else None,
     }
-    if title is not None:
-        record["title"] = " ".join(title.split())
-    if alt is not None:
-        record["alt"] = " ".join(alt.split())
+    record.update({key: " ".join(text.split()) for key, text in (("title", title), ("alt", alt))
+                   if text is not None})
     if reproduces is not None:
         record["paper_figure"] = reproduces
     sidecar.write_text(json.dumps(record, indent=2, sort_keys=True) + "\n", encoding="utf-8")
@@ -610,11 +606,16 @@ def _check_names(fig: Any, label: Any, caption: Any, chapter: Any) -> None:
         raise ValueError(f"save: chapter {chapter!r} must be a notebook stem such as '01_rft'")
 
 
-def _paper_figure(label: Any, panel: Any = None) -> dict[str, str]:
+def _paper_figure(label: Any, panel: Any = None) -> dict[str, str] | None:
     """The paper's figure ``label`` and the number the paper prints for it (with the
-    ``panel`` reproduced, if one is named)."""
+    ``panel`` reproduced, if one is named); ``None`` for no figure."""
     from nflag.paper import numbering
 
+    if label is None:
+        if panel is not None:
+            raise ParameterError("save: paper_panel needs paper_figure (the figure it is a "
+                                 "panel of)")
+        return None
     figures = numbering.paper_numbering().figures
     if not isinstance(label, str) or label not in figures:
         raise ParameterError(
