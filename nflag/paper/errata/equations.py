@@ -117,7 +117,7 @@ ERRATA = [
     ),
     Erratum(
         key="eqch02-vector-names",
-        where=r"Eq:ch02, the $4\times4$ system Eq:ch03b+1",
+        where=r"Eq:ch02 and the $4\times4$ system Eq:ch03b+1",
         kind="typo",
         summary=r"The chiral matrix uses vectors $\bm{D}_{TRj}$ and $\bm{C}_{TRj}$ that are "
         r"never defined; Eq:ch03a+1-Eq:ch03b define $\bm{D}_{RFj}$ and eq:76d+1-eq:76d+3 "

@@ -375,7 +375,8 @@ def _matrices() -> list[Entry]:
     vectors = {"C_TF1": f0.F_w[0, 0], "C_TF2": f0.F_w[1, 0], "C_TF3": f0.F_w[2, 1],
                "C_RF1": f0.M_w[0, 1], "C_RF2": f0.M_w[1, 1], "C_RF3": f0.M_w[2, 0]}
     out.append(Entry(
-        "eq:75", "vectors", r"entry $i$ of the vectors $\bm{C}_{TF1..3}$, $\bm{C}_{RF1..3}$",
+        "eq:75", "vectors", r"entry $i$ of the vectors $\bm{C}_{TF1..3}$, $\bm{C}_{RF1..3}$ "
+        "(eqs. eq:76d+1-eq:76d+3)",
         "2C", ACHIRAL, printed=lambda: sp.Matrix(list(P.eq75_vector_entries().values())),
         derived=_same(lambda: sp.Matrix(list(vectors.values()))),
         reading=r"$\bm{C}_{TF1}$ read as $-k_T(\sin\Theta_1,\dots,\sin\Theta_N)^T$"))
@@ -406,14 +407,17 @@ def _matrices() -> list[Entry]:
             derived=_same(lambda n=n: S.polygon_system(n).A),
             context=lambda a, n=n: P.polygon_coefficients(n),
             reading=r"$\bm{D}_{TRj}$, $\bm{C}_{TRj}$ (never defined) read as the "
-                    r"$\bm{D}_{RFj}$ of Eq:ch03b and the $\bm{C}_{RFj}$ of eq:75",
+                    r"$\bm{D}_{RFj}$ of Eq:ch03a+1-Eq:ch03b and the $\bm{C}_{RFj}$ of "
+                    r"eq:76d+1-eq:76d+3",
             errata=("eqch02-vector-names",)))
     out.append(Entry(
-        "Eq:ch03a", "", r"the summands of $C_{C1}, C_{C2}, C_{C3}$", "5", FULL,
+        "Eq:ch03a", "", r"the summands of $C_{C1}, C_{C2}, C_{C3}$ (eqs. Eq:ch02+1-Eq:ch03a)",
+        "5", FULL,
         printed=lambda: sp.Matrix(list(P.eq_ch03a_summands().values())),
         derived=_same(lambda: sp.Matrix([f.F_O[0, 0], f.F_O[1, 1], f.F_O[2, 2]]))))
     out.append(Entry(
-        "Eq:ch03b", "", r"entry $i$ of $\bm{D}_{TF1..3}$, $\bm{D}_{RF1..3}$", "5", FULL,
+        "Eq:ch03b", "", r"entry $i$ of $\bm{D}_{TF1..3}$, $\bm{D}_{RF1..3}$ "
+        "(eqs. Eq:ch03a+1-Eq:ch03b)", "5", FULL,
         printed=lambda: sp.Matrix(list(P.eq_ch03b_entries().values())),
         derived=_same(lambda: sp.Matrix([f.F_w[0, 1], f.M_w[0, 0], f.F_w[1, 1], f.M_w[1, 0],
                                          f.F_w[2, 0], f.M_w[2, 1]]))))
