@@ -55,6 +55,7 @@ __all__ = [
     "git_commit",
     "git_info",
     "nflag_version",
+    "paper_figure_name",
     "params_hash",
     "save",
     "smallest_text",
@@ -628,6 +629,23 @@ def _paper_figure(label: Any, panel: Any = None) -> dict[str, str] | None:
             raise ParameterError(f"save: paper_panel must be one lower-case letter, got {panel!r}")
         out["panel"] = panel
     return out
+
+
+def paper_figure_name(label: str, panel: str | None = None) -> str:
+    """What the paper prints for its figure ``label``, with the ``panel`` if one is named:
+    ``"Fig. 4"``, ``"Fig. 2(a)"`` (the caption's "Reproduces the paper's ..." and the
+    Figures page both say it so).
+
+    Raises
+    ------
+    ParameterError
+        As :func:`save` for ``paper_figure`` and ``paper_panel``.
+    """
+    paper = _paper_figure(label, panel)
+    if paper is None:
+        raise ParameterError("paper_figure_name: label must be one of the paper's figures, "
+                             "got None")
+    return paper["name"] + (f"({paper['panel']})" if "panel" in paper else "")
 
 
 def _output_dir(outdir: str | os.PathLike[str] | None) -> Path:

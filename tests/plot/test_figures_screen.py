@@ -181,6 +181,9 @@ def test_sidecar_names_the_paper_figure_reproduced(tmp_path):
                              outdir=tmp_path, paper_figure="fig_Nflag", paper_panel="a")
         assert json.loads(saved.sidecar.read_text())["paper_figure"] == {
             "label": "fig_Nflag", "name": "Fig. 2", "panel": "a"}
+        # The one way the caption and the Figures page name it.
+        assert figures.paper_figure_name("fig_Nflag", "a") == "Fig. 2(a)"
+        assert figures.paper_figure_name("fig_mostunst") == "Fig. 4"
         for bad in ("A", "ab", "(a)", 1):
             with pytest.raises(ParameterError, match="paper_panel must be one lower-case"):
                 figures.save(fig, "panel", caption="Polygon.", chapter="t", params={},

@@ -301,7 +301,7 @@ class Chapter:
                     f"figure {label!r}: reproduces={reproduces!r} is not a figure of the "
                     f"paper; choose one of {sorted(numbering.paper_numbering().figures)}"
                 )
-            shown = numbering.name(reproduces) + (f"({panel})" if panel else "")
+            shown = figures.paper_figure_name(reproduces, panel)
             caption = f"{caption.rstrip()} Reproduces the paper's {shown}."
         summary = plain_text(first_sentence(caption)) if isinstance(caption, str) else None
         saved = figures.save(

@@ -235,16 +235,16 @@ def shorten(text: str, limit: int) -> str:
 def reproduces(fig: dict[str, Any]) -> str | None:
     """The paper's name for the figure a sidecar says this one reproduces (its
     ``paper_figure``, :func:`nflag.plot.figures.save`): ``"Fig. 4"``, ``"Fig. 2(a)"``."""
-    from nflag.paper import numbering
+    from nflag.plot.figures import paper_figure_name
+    from nflag.validation import ParameterError
 
     paper = fig.get("paper_figure")
     if not isinstance(paper, dict) or not paper.get("label"):
         return None
     try:
-        shown = numbering.name(str(paper["label"]))
-    except KeyError:
+        return paper_figure_name(paper["label"], paper.get("panel"))
+    except ParameterError:
         return None
-    return shown + (f"({paper['panel']})" if paper.get("panel") else "")
 
 
 def bibtex_for_figure(
