@@ -269,10 +269,12 @@ def _blocks(N, f, kappa, omega0, body, couplings, axial):
     kT, kD, kF, KT, KF = f["k_T"], f["k_D"], f["k_F"], f["K_T"], f["K_F"]
     kf = kT + kF
     on = 1.0 if couplings else 0.0
-    # C_C1 = K_T S_c + k_D S_s, C_C2 = K_T S_s + k_D S_c (Eq:ch02+1, Eq:ch02+2): the K_T parts.
+    # C_C1 = K_T S_c + k_D S_s, C_C2 = K_T S_s + k_D S_c (Eq:ch02+1, Eq:ch02+2): the K_T
+    # parts, K_T times the axis's weight.
     cut = 0.0 if axial else 1.0
-    C_C1 = d["C_C1"] - cut * KT * Sc
-    C_C2 = d["C_C2"] - cut * KT * Ss
+    w = axial_weights(N)
+    C_C1 = d["C_C1"] - cut * KT * w["x"]
+    C_C2 = d["C_C2"] - cut * KT * w["y"]
     shape = np.broadcast(*f.values(), *d.values(), kappa, omega0, Nf).shape
     z = np.zeros(shape)
 
