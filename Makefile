@@ -155,17 +155,19 @@ _test-units-b: env
 
 # The tests of the book's tooling (tests/book): all of them, or in `make test` the cache
 # tests, which read the quick tree, apart from the rest (with the second half above).
+# The test that Sphinx builds the same site on two cores as on one reads no tree; it
+# runs beside the cache tests, in the slot that would otherwise end first.
 # The tests of interruption keep a TMPDIR of their own: a build beside them sweeps a
 # killed build's kernel directories from the shared one.
 PYTEST_BOOK = $(SERIAL_BLAS) $(PY) -m pytest -m "not site"
-BOOK_CACHE := tests/book/test_cache.py
+BOOK_CACHE := tests/book/test_cache.py tests/book/test_site_parallel.py
 
 test-pipeline: env
 	@echo "== tests of the book's tooling (runner, cache, failures, determinism)"
 	@$(PYTEST_BOOK) tests/book $(call PYTEST_STATUS,tests)
 
 _test-cache-on-book: test-quick-book
-	@echo "== tests of the book's tooling: building and caching, determinism"
+	@echo "== tests of the book's tooling: building and caching, determinism, parallel Sphinx"
 	@$(PYTEST_BOOK) -o cache_dir=.pytest_cache/book-cache $(BOOK_CACHE) $(call PYTEST_STATUS,tests)
 
 test-quick-book: env

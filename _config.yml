@@ -82,6 +82,8 @@ sphinx:
       - nflag_book.paper_refs
       # A chapter's downloads (.ipynb with outputs, .md source); the repository button.
       - nflag_book.buttons
+      # Sphinx on as many cores as the runner has (declares two of JB's extensions safe).
+      - nflag_book.parallel_build
     # Figures numbered through the whole book, in reading order (Figure 1, 2, ...), so
     # chapters and the Figures page can {numref} them.
     numfig: true

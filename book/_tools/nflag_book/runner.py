@@ -258,7 +258,8 @@ def _build_locked(
         )
         return 1
     _remove_orphans(project, tree, book, results.records)
-    return publish(ctx, results, site_build=site_build, verbose=verbose, signals=signals, t0=t0)
+    return publish(ctx, results, site_build=site_build, verbose=verbose, signals=signals, t0=t0,
+                   jobs=jobs)
 
 
 def _prepare(project: Project, tree: Tree, profile: str, book: manifest.Manifest) -> Context:
@@ -436,8 +437,12 @@ def publish(
     verbose: bool,
     signals: cleanup.Signals,
     t0: float,
+    jobs: int = 1,
 ) -> int:
-    """Write the generated pages and build the site unless it is current (or not wanted)."""
+    """Write the generated pages and build the site unless it is current (or not wanted).
+
+    ``jobs`` is the number of cores Sphinx reads and writes the pages on.
+    """
     project, tree = ctx.project, ctx.tree
     _write_pages(ctx, results.records)
     if not site_build:
@@ -470,6 +475,7 @@ def publish(
         verbose=verbose,
         fresh=damaged is not None,
         critical=signals.critical,
+        jobs=jobs,
     )
     if not result.ok:
         say("ERROR: the Jupyter Book build failed (warnings count as errors):")

@@ -15,7 +15,9 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import json
+import os
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -217,6 +219,7 @@ def build(
     verbose: bool = False,
     fresh: bool = False,
     critical: Callable[[], AbstractContextManager] = contextlib.nullcontext,
+    jobs: int = 1,
 ) -> BuildResult:
     """``jupyter-book build -W`` into staging; swap into place on success.
 
@@ -228,6 +231,9 @@ def build(
     critical
         Context manager that holds off interruptions while the new site is swapped in
         and its state recorded (:meth:`nflag_book.cleanup.Signals.critical`).
+    jobs
+        Cores Sphinx reads and writes on (:mod:`nflag_book.parallel_build`); the
+        site is the same for any number.
     """
     state = load_state(tree)
     staging_build = tree.staging / BUILD_DIR
@@ -243,9 +249,11 @@ def build(
     if not fresh:
         shutil.copytree(tree.html, staging_build / "html", symlinks=True)
         shutil.copytree(tree.doctrees, staging_build / ".doctrees", symlinks=True)
-    jb = Path(sys.executable).with_name("jupyter-book")
     cmd = [
-        str(jb),
+        sys.executable,
+        "-m",
+        "nflag_book.parallel_build",
+        str(jobs),
         "build",
         str(tree.src),
         "--path-output",
@@ -256,7 +264,7 @@ def build(
     if fresh:
         cmd.append("--all")
     start = time.perf_counter()
-    proc = subprocess.run(cmd, cwd=project.root, capture_output=not verbose, text=True)
+    proc = run_group(cmd, cwd=project.root, capture=not verbose)
     seconds = time.perf_counter() - start
     output = "" if verbose else (proc.stdout + proc.stderr)
     if proc.returncode != 0 or not (staging_build / "html" / "index.html").is_file():
@@ -270,6 +278,28 @@ def build(
         }
         write_if_changed(tree.site_state, json.dumps(state, indent=2, sort_keys=True) + "\n")
     return BuildResult(True, seconds, fresh, output)
+
+
+def run_group(cmd: list[str], *, cwd: Path, capture: bool) -> subprocess.CompletedProcess:
+    """Run ``cmd`` in a process group of its own; if this process is interrupted while
+    it runs, kill the whole group before the interruption goes on.
+
+    Sphinx reading and writing in parallel works in forked children: killing only the
+    process started would leave them writing into the staging directory.  In a group of
+    its own, the command does not see the terminal's Ctrl-C either: the runner's
+    handler decides (:class:`nflag_book.cleanup.Signals`), and this function kills.
+    """
+    pipe = subprocess.PIPE if capture else None
+    with subprocess.Popen(cmd, cwd=cwd, stdout=pipe, stderr=pipe, text=True,
+                          start_new_session=True) as proc:  # its exit closes the pipes
+        try:
+            stdout, stderr = proc.communicate()
+        except BaseException:
+            with contextlib.suppress(OSError):
+                os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()  # Popen's exit would not wait for it on a KeyboardInterrupt
+            raise
+    return subprocess.CompletedProcess(cmd, proc.returncode, stdout or "", stderr or "")
 
 
 def _swap(tree: Tree, staging_build: Path) -> None:

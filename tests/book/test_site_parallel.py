@@ -1,0 +1,96 @@
+"""Sphinx on two cores builds the same site as on one (nflag_book.parallel_build)."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+
+from tests.book.support import (
+    copy_project,
+    run_book,
+    tiny_chapter,
+    tree_digest,
+    write_manifest,
+)
+
+# Sphinx reads in parallel only when more than five documents are out of date.
+_PAGES = 6
+
+
+@pytest.mark.slow
+def test_two_sphinx_jobs_build_the_same_site_as_one(tmp_path):
+    from nflag_book.project import Project
+
+    root = copy_project(tmp_path / "p")
+    (root / "notebooks" / "t1.md").write_text(tiny_chapter("t1"))
+    for k in range(_PAGES):
+        # Math, a cross-reference to the chapter's figure, and a citation on every
+        # page: what Sphinx resolves after merging what its workers read.
+        (root / "book" / f"page{k}.md").write_text(
+            f"# Page {k}\n\nSee {{numref}}`fig-t1` and {{cite:t}}`berg2003`; "
+            f"$x^{k}$.\n\n$$\\int_0^{k} x\\,dx$$\n", encoding="utf-8")
+    write_manifest(root, [{"chapter": "t1", "parameters": {"n": 3}},
+                          *({"page": f"page{k}"} for k in range(_PAGES)),
+                          {"page": "references"}])  # the bibliography the pages cite
+    laid_out = run_book(root, "quick", "--no-site")  # the chapter run, the sources laid out
+    assert laid_out.returncode == 0, laid_out.stdout
+    src = Project(root).tree("quick").src
+    # The one page a build without its site does not write.
+    (src / "execution-report.md").write_text("# Execution report\n", encoding="utf-8")
+    env = {**os.environ, "PYTHONPATH": str(root / "book" / "_tools")}
+    outputs = {}
+    for jobs in ("1", "2"):
+        out = tmp_path / f"jobs{jobs}"
+        proc = subprocess.run(
+            [sys.executable, "-m", "nflag_book.parallel_build", jobs, "build", str(src),
+             "--path-output", str(out), "-W", "--keep-going", "--all"],
+            cwd=root, env=env, capture_output=True, text=True, timeout=300)
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+        outputs[jobs] = proc.stdout
+    # Two jobs did read in parallel (chunks "a .. b"), where one job reads one by one.
+    reading = [line for line in outputs["2"].splitlines() if "reading sources" in line]
+    assert any(" .. " in line for line in reading), outputs["2"]
+    assert not any(" .. " in line for line in outputs["1"].splitlines()
+                   if "reading sources" in line)
+    one, two = (tree_digest(tmp_path / f"jobs{jobs}" / "_build" / "html") for jobs in "12")
+    assert len(one) > 20 and one.keys() == two.keys()
+    assert sorted(k for k in one if one[k] != two[k]) == []
+
+
+def test_bad_job_counts_are_refused_with_the_usage():
+    from nflag_book import parallel_build
+
+    for argv in ([], ["0", "build"], ["two", "build"]):
+        assert parallel_build.main(argv) == 2
+
+
+def test_an_interrupted_command_is_killed_with_its_children(tmp_path):
+    """The site build's forked workers die with it when the runner is interrupted."""
+    from nflag_book import cleanup, site
+
+    pid_file = tmp_path / "child"
+    # The command starts a child of its own (as Sphinx forks its workers) and waits.
+    script = f"sleep 60 & echo $! > {pid_file}; wait"
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGALRM, interrupt)
+    signal.setitimer(signal.ITIMER_REAL, 1.0)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            site.run_group(["bash", "-c", script], cwd=tmp_path, capture=True)
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
+    child = int(pid_file.read_text())
+    deadline = time.monotonic() + 5
+    while cleanup.pid_alive(child) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not cleanup.pid_alive(child), "the command's child outlived the interruption"
+
