@@ -14,7 +14,8 @@ PY          := $(VENV)/bin/python
 STAMP       := $(VENV)/.nflag-env
 LOCK        := environment.lock
 LOCK_PYTHON := 3.11.7
-JOBS        ?= 2
+# Chapters executed at once; empty: the runner's default, one more than the cores.
+JOBS        ?=
 # What must import for .venv to count as whole (a package deleted behind uv's back
 # leaves its metadata, so neither the stamp nor `uv pip sync` would notice).
 ENV_IMPORTS ?= nflag, nflag_book, numpy
@@ -96,7 +97,7 @@ env-locked:
 	echo "env: ready in $$(( $$(date +%s) - start )) s"
 
 book: env
-	@$(PY) -m nflag_book build --profile full --jobs $(JOBS)
+	@$(PY) -m nflag_book build --profile full $(if $(JOBS),--jobs $(JOBS))
 
 # Five steps on two job slots, each started as soon as a slot is free and what it reads
 # exists, so that neither core idles while work remains.  The slots start with the quick
@@ -172,7 +173,7 @@ _test-cache-on-book: test-quick-book
 
 test-quick-book: env
 	@echo "== every chapter with its quick parameters, and the site from them"
-	@$(PY) -m nflag_book build --profile quick --jobs $(JOBS)
+	@$(PY) -m nflag_book build --profile quick $(if $(JOBS),--jobs $(JOBS))
 
 test-site: env
 	@echo "== the built site, in headless chromium"

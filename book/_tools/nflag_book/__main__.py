@@ -28,7 +28,8 @@ def main(argv: list[str] | None = None) -> int:
         default="full",
         help="full: the book (book/_build/html); quick: the test build (book/_build/quick)",
     )
-    b.add_argument("--jobs", type=int, default=2, help="chapters executed in parallel (default 2)")
+    b.add_argument("--jobs", type=int, default=None,
+                   help="chapters executed at once (default: one more than the cores)")
     b.add_argument("--force", action="store_true", help="execute every chapter, ignoring the cache")
     b.add_argument("--verbose", action="store_true", help="show Jupyter Book's own output")
     b.add_argument(
@@ -44,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
 
     project = Project.locate()
     if args.command == "build":
-        if args.jobs < 1:
+        if args.jobs is not None and args.jobs < 1:
             parser.error("--jobs must be at least 1")
         from nflag_book.runner import build_book
 

@@ -85,10 +85,28 @@ def chapter_title(path: Path) -> str:
     return path.stem
 
 
+def available_cores() -> int:
+    """The cores this process may run on."""
+    if hasattr(os, "sched_getaffinity"):
+        return len(os.sched_getaffinity(0))
+    return os.cpu_count() or 1
+
+
+def default_jobs() -> int:
+    """Chapters executed at once unless told: one more than the cores.
+
+    Each chapter's kernel spends about 0.3 s starting and stopping with its core idle
+    (measured here); one chapter more than cores fills those gaps.  Measured here on 2
+    cores, alternating runs of every chapter of the full book: 48.9 s and 50.1 s with
+    2 at once, 39.9 s and 44.8 s with 3.
+    """
+    return available_cores() + 1
+
+
 def build_book(
     profile: str,
     *,
-    jobs: int = 2,
+    jobs: int | None = None,
     force: bool = False,
     verbose: bool = False,
     site_build: bool = True,
@@ -104,6 +122,7 @@ def build_book(
         130 or 143 interrupted by SIGINT or SIGTERM (128 + the signal number).
     """
     project = project or Project.locate()
+    jobs = default_jobs() if jobs is None else jobs
     tree = project.tree(profile)
     owner = os.getpid()
     with cleanup.Signals() as signals:
@@ -441,7 +460,8 @@ def publish(
 ) -> int:
     """Write the generated pages and build the site unless it is current (or not wanted).
 
-    ``jobs`` is the number of cores Sphinx reads and writes the pages on.
+    Sphinx reads and writes the pages on ``jobs`` processes, at most one a core (it
+    waits on nothing, so more would only share them).
     """
     project, tree = ctx.project, ctx.tree
     _write_pages(ctx, results.records)
@@ -475,7 +495,7 @@ def publish(
         verbose=verbose,
         fresh=damaged is not None,
         critical=signals.critical,
-        jobs=jobs,
+        jobs=min(jobs, available_cores()),
     )
     if not result.ok:
         say("ERROR: the Jupyter Book build failed (warnings count as errors):")
