@@ -1,4 +1,4 @@
-"""Lazy submodule access for the subpackages (PEP 562).
+"""Lazy submodule and attribute access for the subpackages (PEP 562).
 
 ``nflag.model.rft`` works after ``import nflag.model`` without importing every module of
 the subpackage up front: importing one module stays cheap, and a chapter's cache key
@@ -11,7 +11,7 @@ import importlib
 from collections.abc import Callable
 from types import ModuleType
 
-__all__ = ["submodules"]
+__all__ = ["attributes", "submodules"]
 
 
 def submodules(package: str, names: list[str]) -> tuple[Callable[[str], ModuleType],
@@ -25,5 +25,24 @@ def submodules(package: str, names: list[str]) -> tuple[Callable[[str], ModuleTy
 
     def __dir__() -> list[str]:
         return sorted(names)
+
+    return __getattr__, __dir__
+
+
+def attributes(package: str, homes: dict[str, str]) -> tuple[Callable[[str], object],
+                                                               Callable[[], list[str]]]:
+    """``__getattr__`` and ``__dir__`` for ``package`` whose names live in submodules.
+
+    ``homes`` maps each name to the submodule (relative to ``package``) that defines
+    it; the submodule is imported when the name is first asked for.
+    """
+
+    def __getattr__(name: str) -> object:
+        if name in homes:
+            return getattr(importlib.import_module(f"{package}.{homes[name]}"), name)
+        raise AttributeError(f"module {package!r} has no attribute {name!r}")
+
+    def __dir__() -> list[str]:
+        return sorted(homes)
 
     return __getattr__, __dir__

@@ -471,3 +471,26 @@ def test_long_entry_lists_are_set_one_entry_a_line():
     inner = r"\left(a,\ b\right),\ c"
     assert page.wrap(inner, width=1) == r"\begin{aligned}&\left(a,\ b\right)\\ &c\end{aligned}"
     assert page.wrap("x + y", width=1) == "x + y"
+
+
+def test_the_stored_ledger_loads_without_sympy_and_the_package_names_resolve():
+    """The pages read the stored records; SymPy is imported only to derive."""
+    import subprocess
+    import sys
+
+    code = ("import sys\n"
+            "from nflag.paper.ledger import approximations, page, snapshot\n"
+            "records = snapshot.load()\n"
+            "print(len(records), 'sympy' in sys.modules)\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True).stdout.split()
+    assert int(out[0]) == len(snapshot.load()) > 50 and out[1] == "False"
+    import nflag.paper.ledger as package
+    from nflag.paper.ledger import decide, entries
+    from nflag.paper.ledger.approximations import APPROXIMATIONS
+
+    assert package.ledger is decide.ledger and package.all_entries is entries.all_entries
+    assert package.APPROXIMATIONS is APPROXIMATIONS
+    assert set(package.__all__) == set(dir(package))
+    with pytest.raises(AttributeError, match="no attribute 'nonexistent'"):
+        package.nonexistent  # noqa: B018

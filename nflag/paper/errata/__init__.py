@@ -205,7 +205,7 @@ def reader_text(text: str, *, links: bool = True) -> str:
         written as ``(eq. (31)`` (``(eqs. ...`` for several), and each ``erratum:KEY``
         replaced by ``the finding on`` and that finding's ``where`` as plain text
         (:func:`link_text`), linked or not as ``links`` says.  Math is left as it is
-        (the Errata page applies :func:`nflag.paper.ledger.render.for_mathjax`).
+        (the Errata page applies :func:`nflag.paper.ledger.record.for_mathjax`).
 
     Raises
     ------

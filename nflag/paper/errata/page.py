@@ -20,7 +20,7 @@ import numpy as np
 
 from nflag.paper.errata import Erratum, Evidence, reader_text
 from nflag.paper.ledger.page import display_math, ref
-from nflag.paper.ledger.render import Record, for_mathjax, table_cell
+from nflag.paper.ledger.record import Record, for_mathjax, table_cell
 from nflag.paper.numbering import cite
 from nflag.plot.numbers import number_text
 

@@ -11,7 +11,7 @@ defines several), in the paper's order.  An entry holds
   checks its own claim and a typo is charged to the one entry that contains it;
 * the derivation, from :mod:`nflag.paper.ledger.symbolic`, within the section's model (e.g.
   :math:`k_D = 0` in Sections 3-4) and, when the paper needs one, under a named
-  approximation (:data:`APPROXIMATIONS`);
+  approximation (:data:`~nflag.paper.ledger.approximations.APPROXIMATIONS`);
 * for a printed form that differs, the simplest correct form, typed in the paper's
   notation (it must itself equal the derivation);
 * the errata keys that explain a difference or a flawed approximation, and the
@@ -38,6 +38,7 @@ import sympy as sp
 
 from nflag.paper.ledger import printed as P
 from nflag.paper.ledger import symbolic as S
+from nflag.paper.ledger.approximations import APPROXIMATIONS
 from nflag.paper.ledger.check import Claim
 from nflag.paper.ledger.printed import ab, named
 from nflag.paper.ledger.symbolic import (
@@ -55,38 +56,8 @@ from nflag.paper.ledger.symbolic import (
 )
 from nflag.paper.variables import PLUS_MINUS
 
-__all__ = ["APPROXIMATIONS", "USED_IN", "Approximation", "Entry", "all_entries"]
+__all__ = ["USED_IN", "Entry", "all_entries"]
 
-
-@dataclass(frozen=True)
-class Approximation:
-    """An approximation a printed result needs beyond its section's model."""
-
-    key: str
-    statement: str
-    stated: str  # where (and whether) the paper states it
-    erratum: str  # the finding of nflag.paper.errata that records it
-    name: str  # what the pages call it, in plain words (link text holds no math)
-
-
-APPROXIMATIONS = {
-    "no-couplings": Approximation(
-        "no-couplings",
-        r"the translation-rotation couplings $C_{C1} = \sum_i K_T\cos^2\Theta_i$, "
-        r"$C_{C2} = \sum_i K_T\sin^2\Theta_i$ are dropped from $\mathcal{A}$",
-        "stated in Appendix A, justified there by the smallness of $k_D$, which does not "
-        "bound $K_T$",
-        "eq75-drops-KT-couplings",
-        "the translation-rotation couplings dropped",
-    ),
-    "no-chirality": Approximation(
-        "no-chirality",
-        r"chirality neglected, $k_D = 0$",
-        "not stated in Appendix B (Sections III–IV state it; Section V restores $k_D$)",
-        "appB-no-chirality",
-        "chirality neglected",
-    ),
-}
 
 FULL = r"full model ($k_D$ kept)"
 ACHIRAL = r"$k_D = 0$ (stated at the end of Section II B)"
@@ -1173,7 +1144,8 @@ def all_entries() -> tuple[Entry, ...]:
         The entries of every section, in the paper's order, each with the chapters of
         :data:`USED_IN` for its label appended to its own ``used_in`` and, for an entry
         verified under an approximation, that approximation's erratum
-        (:data:`APPROXIMATIONS`) appended to its ``errata`` (both without repeats).
+        (:data:`~nflag.paper.ledger.approximations.APPROXIMATIONS`) appended to its
+        ``errata`` (both without repeats).
         Built once and cached: every call returns the same tuple.
 
     Raises

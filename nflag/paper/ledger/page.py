@@ -19,8 +19,8 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-from nflag.paper.ledger.entries import APPROXIMATIONS
-from nflag.paper.ledger.render import Record, for_mathjax, table_cell
+from nflag.paper.ledger.approximations import APPROXIMATIONS
+from nflag.paper.ledger.record import Record, for_mathjax, table_cell
 from nflag.paper.numbering import cite
 from nflag.paper.numbering import name as numbering_name
 
@@ -131,7 +131,7 @@ def ref(r: Record) -> str:
     Parameters
     ----------
     r : Record
-        A ledger entry as the pages show it (:class:`~nflag.paper.ledger.render.Record`,
+        A ledger entry as the pages show it (:class:`~nflag.paper.ledger.record.Record`,
         fresh from :func:`~nflag.paper.ledger.render.record` or stored in the snapshot).
 
     Returns
@@ -371,7 +371,7 @@ def display_math(latex: str, width: int | None = None) -> str:
     Returns
     -------
     str
-        ``$$``, the LaTeX (MathJax-safe, :func:`~nflag.paper.ledger.render.for_mathjax`)
+        ``$$``, the LaTeX (MathJax-safe, :func:`~nflag.paper.ledger.record.for_mathjax`)
         and ``$$`` on lines of their own; empty for empty ``latex``.
     """
     if not latex:
@@ -454,7 +454,7 @@ def approximations(records: Sequence[Record]) -> str:
     -------
     str
         A MyST markdown list, one item per approximation of
-        :data:`nflag.paper.ledger.entries.APPROXIMATIONS` in its order: its name in
+        :data:`nflag.paper.ledger.approximations.APPROXIMATIONS` in its order: its name in
         bold, the statement, where the paper states it, and links (:func:`ref`) to the
         records whose ``approximation`` is that key, in their order.
     """

@@ -1,8 +1,9 @@
 r"""LaTeX of the ledger's forms, and the record of a decided entry for the book's pages.
 
-A :class:`Record` is everything the Verification and Errata pages show of one entry:
-its identity, verdict and method, and the printed, derived and corrected forms and
-their difference rendered by SymPy's ``latex``.  Per-flagellum forms are shown in
+A :class:`~nflag.paper.ledger.record.Record` is everything the Verification and Errata
+pages show of one entry: its identity, verdict and method, and the printed, derived and
+corrected forms and their difference rendered by SymPy's ``latex``.  Per-flagellum forms are
+shown in
 :math:`\cos\Theta_i, \sin\Theta_i`; a block as :math:`M\dot x = b`, ODEs as
 :math:`\dot q = Jq`; a matrix with more than :data:`MAX_COLUMNS` columns by its nonzero
 entries.  :func:`records` renders a decided ledger; :mod:`nflag.paper.ledger.snapshot` stores
@@ -11,17 +12,17 @@ the records so that a page need not re-derive the ledger.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
 from typing import Any
 
 import sympy as sp
 
 from nflag.paper.ledger import symbolic as S
+from nflag.paper.ledger.approximations import APPROXIMATIONS
 from nflag.paper.ledger.check import Claim, components, prepare
-from nflag.paper.ledger.entries import APPROXIMATIONS
 from nflag.paper.ledger.printed import Theta
+from nflag.paper.ledger.record import Record
 
-__all__ = ["MAX_COLUMNS", "Record", "for_mathjax", "latex", "record", "records", "table_cell"]
+__all__ = ["MAX_COLUMNS", "latex", "record", "records"]
 
 #: Matrices wider than this are shown by their nonzero entries.
 MAX_COLUMNS = 6
@@ -126,93 +127,6 @@ def _component_names(obj: Any) -> list[str]:
             return [f"({i + 1})" for i in range(r)]
         return [f"({i + 1},{j + 1})" for i in range(r) for j in range(c)]
     return [r"\text{difference}"]
-
-
-def for_mathjax(text: str) -> str:
-    r"""LaTeX as MathJax reads it: the paper's ``\bm`` is MathJax's ``\boldsymbol``.
-
-    Parameters
-    ----------
-    text : str
-        LaTeX, or markdown with inline math (``$...$``).
-
-    Returns
-    -------
-    str
-        ``text`` with every ``\bm{`` replaced by ``\boldsymbol{``; nothing else changes
-        (a ``\bm`` without a brace is left as it is).
-    """
-    return text.replace(r"\bm{", r"\boldsymbol{")
-
-
-def table_cell(text: str) -> str:
-    r"""Markdown with ``$...$`` math made safe for a table cell.
-
-    Outside math, markdown's specials are escaped; inside, a bar ``|`` (which would end
-    the cell) becomes ``\vert``.
-
-    Parameters
-    ----------
-    text : str
-        Markdown with inline math between single dollars (``$...$``); every ``$`` is
-        taken as a delimiter (there is no escaped dollar).
-
-    Returns
-    -------
-    str
-        The text for one cell of a markdown table: :func:`for_mathjax` applied, then
-        outside math each of ``\ * _ < ` |`` escaped with a backslash, and inside math
-        each ``|`` written ``\vert`` followed by a space; the dollars are kept.
-    """
-    parts = for_mathjax(text).split("$")
-    for k, part in enumerate(parts):
-        if k % 2:
-            parts[k] = part.replace("|", r"\vert ")
-        else:
-            for special in ("\\", "*", "_", "<", "`", "|"):
-                part = part.replace(special, "\\" + special)
-            parts[k] = part
-    return "$".join(parts)
-
-
-@dataclass(frozen=True)
-class Record:
-    """What the pages show of one decided entry (plain data: strings, floats)."""
-
-    key: str
-    #: The entry's kind (:data:`nflag.paper.ledger.entries.Kind`): a "claim" shows obligations.
-    kind: str
-    anchor: str
-    label: str
-    part: str
-    title: str
-    section: str
-    model: str
-    approximation: str
-    approximation_statement: str
-    approximation_stated: str
-    verdict: str
-    method: str
-    residual: float | None
-    printed: str
-    derived: str
-    corrected: str
-    difference: str
-    exact_difference: str
-    reading: str
-    note: str
-    errata: tuple[str, ...]
-    used_in: tuple[str, ...]
-
-    def as_dict(self) -> dict[str, Any]:
-        return asdict(self)
-
-    @classmethod
-    def from_dict(cls, data: dict[str, Any]) -> Record:
-        data = dict(data)
-        data["errata"] = tuple(data["errata"])
-        data["used_in"] = tuple(data["used_in"])
-        return cls(**data)
 
 
 def record(result: Any) -> Record:

@@ -14,9 +14,7 @@ import math
 from pathlib import Path
 from typing import Any
 
-import sympy as sp
-
-from nflag.paper.ledger.render import Record, records
+from nflag.paper.ledger.record import Record
 
 __all__ = ["PATH", "dumps", "load", "matches", "write"]
 
@@ -25,6 +23,8 @@ PATH = Path(__file__).with_name("snapshot.json")
 
 def dumps(recs: list[Record]) -> str:
     """The JSON text of a list of records (stable: sorted keys, one entry per record)."""
+    import sympy as sp  # only to record its version: loading needs no SymPy
+
     doc = {"sympy": sp.__version__, "entries": [r.as_dict() for r in recs]}
     return json.dumps(doc, indent=1, sort_keys=True, ensure_ascii=False) + "\n"
 
@@ -32,7 +32,8 @@ def dumps(recs: list[Record]) -> str:
 def write(path: Path = PATH, recs: list[Record] | None = None) -> list[Record]:
     """Decide and render the ledger (unless ``recs`` are given) and store it at ``path``."""
     if recs is None:
-        from nflag.paper.ledger import ledger
+        from nflag.paper.ledger.decide import ledger
+        from nflag.paper.ledger.render import records
 
         recs = records(ledger())
     tmp = path.with_suffix(".tmp")
@@ -54,7 +55,7 @@ def load(path: Path = PATH) -> list[Record]:
     Returns
     -------
     list of Record
-        One :class:`~nflag.paper.ledger.render.Record` per ledger entry, in the order
+        One :class:`~nflag.paper.ledger.record.Record` per ledger entry, in the order
         stored (the ledger's, which is the paper's), ``errata`` and ``used_in`` as
         tuples.  The SymPy version the file records is not compared with the running
         one.
