@@ -14,7 +14,7 @@ PY          := $(VENV)/bin/python
 STAMP       := $(VENV)/.nflag-env
 LOCK        := environment.lock
 LOCK_PYTHON := 3.11.7
-# Chapters executed at once; empty: the runner's default, one more than the cores.
+# Chapters executed at once; empty: the runner's default, one a core.
 JOBS        ?=
 # What must import for .venv to count as whole (a package deleted behind uv's back
 # leaves its metadata, so neither the stamp nor `uv pip sync` would notice).

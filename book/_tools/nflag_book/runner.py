@@ -93,14 +93,15 @@ def available_cores() -> int:
 
 
 def default_jobs() -> int:
-    """Chapters executed at once unless told: one more than the cores.
+    """Chapters executed at once unless told: one a core.
 
-    Each chapter's kernel spends about 0.3 s starting and stopping with its core idle
-    (measured here); one chapter more than cores fills those gaps.  Measured here on 2
-    cores, alternating runs of every chapter of the full book: 48.9 s and 50.1 s with
-    2 at once, 39.9 s and 44.8 s with 3.
+    One more than the cores would fill the ~0.3 s a chapter that a kernel's start and
+    stop leave its core idle, but measured here on 2 cores (five alternating pairs of
+    runs of every chapter of the full book) it gained 7 % on average, within the
+    machine's own spread of 15 %, and took more CPU time; in ``make test`` the other
+    step fills those gaps anyway.
     """
-    return available_cores() + 1
+    return available_cores()
 
 
 def build_book(
