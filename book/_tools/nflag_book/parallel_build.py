@@ -3,8 +3,9 @@
 Jupyter Book 1's command line has no ``--jobs``, although the function it calls
 (``jupyter_book.sphinx.build_sphinx``) takes one and hands it to Sphinx.  Run as
 ``python -m nflag_book.parallel_build JOBS build ...`` (arguments after ``JOBS`` as for
-``jupyter-book``), it is that command with ``jobs=JOBS``.  Measured here, the site of
-the full book takes 9 s on one core; the HTML is byte for byte the same on two
+``jupyter-book``), it is that command with ``jobs=JOBS``.  Measured here in alternating
+runs, the site of the full book took 11.4 s and 13.0 s on one core, 8.6 s and 9.3 s on
+two, and the quick book's 16.8 s and 11.5 s; the HTML is byte for byte the same
 (``tests/book/test_site_parallel.py``).
 
 Sphinx reads and writes in parallel only when every extension declares it safe.
