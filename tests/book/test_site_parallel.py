@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -43,13 +44,16 @@ def test_two_sphinx_jobs_build_the_same_site_as_one(tmp_path):
     # The one page a build without its site does not write.
     (src / "execution-report.md").write_text("# Execution report\n", encoding="utf-8")
     env = {**os.environ, "PYTHONPATH": str(root / "book" / "_tools")}
+
+    def build(jobs: str) -> subprocess.CompletedProcess:
+        return subprocess.run(
+            [sys.executable, "-m", "nflag_book.parallel_build", jobs, "build", str(src),
+             "--path-output", str(tmp_path / f"jobs{jobs}"), "-W", "--keep-going", "--all"],
+            cwd=root, env=env, capture_output=True, text=True, timeout=300)
+
     outputs = {}
     for jobs in ("1", "2"):
-        out = tmp_path / f"jobs{jobs}"
-        proc = subprocess.run(
-            [sys.executable, "-m", "nflag_book.parallel_build", jobs, "build", str(src),
-             "--path-output", str(out), "-W", "--keep-going", "--all"],
-            cwd=root, env=env, capture_output=True, text=True, timeout=300)
+        proc = build(jobs)
         assert proc.returncode == 0, proc.stdout + proc.stderr
         outputs[jobs] = proc.stdout
     # Two jobs did read in parallel (chunks "a .. b"), where one job reads one by one.
@@ -60,6 +64,14 @@ def test_two_sphinx_jobs_build_the_same_site_as_one(tmp_path):
     one, two = (tree_digest(tmp_path / f"jobs{jobs}" / "_build" / "html") for jobs in "12")
     assert len(one) > 20 and one.keys() == two.keys()
     assert sorted(k for k in one if one[k] != two[k]) == []
+    # A warning a worker meets while reading still fails the build, and names its place.
+    page = src / "page3.md"
+    page.write_text(page.read_text(encoding="utf-8") + "\n```{nosuchdirective}\nx\n```\n",
+                    encoding="utf-8")
+    failed = build("2")
+    assert failed.returncode != 0
+    assert re.search(r"page3\.md:\d+: WARNING: Unknown directive type: 'nosuchdirective'",
+                     failed.stdout + failed.stderr), failed.stdout + failed.stderr
 
 
 def test_bad_job_counts_are_refused_with_the_usage():
