@@ -103,7 +103,7 @@ book: env
 # exists, so that neither core idles while work remains.  The slots start with the quick
 # build of every chapter and the first half of the package tests; the first to finish
 # takes the second half, with the tests of the book's tooling that need no book (all of
-# tests/book but the cache tests); once the quick tree is built, the next free slot
+# tests/book but the cache tests and the parallel-Sphinx test); once the quick tree is built, the next free slot
 # takes the browser checks of its site and the one after the cache tests (which compare
 # a clean build of real chapters with that tree, byte for byte).  Measured here, the two
 # slots end within seconds of each other.  Make starts a ready step that comes later in
@@ -157,11 +157,12 @@ _test-units-b: env
 # The tests of the book's tooling (tests/book): all of them, or in `make test` the cache
 # tests, which read the quick tree, apart from the rest (with the second half above).
 # The test that Sphinx builds the same site on two cores as on one reads no tree; it
-# runs beside the cache tests, in the slot that would otherwise end first.
+# runs beside the cache tests, in the slot that would otherwise end first (and like
+# them is skipped when the quick build fails).
 # The tests of interruption keep a TMPDIR of their own: a build beside them sweeps a
 # killed build's kernel directories from the shared one.
 PYTEST_BOOK = $(SERIAL_BLAS) $(PY) -m pytest -m "not site"
-BOOK_CACHE := tests/book/test_cache.py tests/book/test_site_parallel.py
+BOOK_CACHE := tests/book/test_cache.py tests/book/test_sphinx_jobs.py
 
 test-pipeline: env
 	@echo "== tests of the book's tooling (runner, cache, failures, determinism)"

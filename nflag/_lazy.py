@@ -33,8 +33,19 @@ def attributes(package: str, homes: dict[str, str]) -> tuple[Callable[[str], obj
                                                                Callable[[], list[str]]]:
     """``__getattr__`` and ``__dir__`` for ``package`` whose names live in submodules.
 
-    ``homes`` maps each name to the submodule (relative to ``package``) that defines
-    it; the submodule is imported when the name is first asked for.
+    Parameters
+    ----------
+    package : str
+        The package's ``__name__``.
+    homes : dict of str to str
+        Each public name and the submodule (relative to ``package``) that defines it;
+        the submodule is imported when the name is first asked for.
+
+    Returns
+    -------
+    tuple
+        The module-level ``__getattr__`` (which raises ``AttributeError`` for any other
+        name) and ``__dir__`` (the names of ``homes``, sorted).
     """
 
     def __getattr__(name: str) -> object:

@@ -32,8 +32,13 @@ from tests.book.support import (
 
 @pytest.mark.slow
 def test_build_executes_then_reuses(tiny_project):
+    from nflag_book.runner import available_cores
+
     root, first = tiny_project
     assert "[t1] executed" in first.stdout and "no previous run" in first.stdout
+    # The command's default: Sphinx on as many processes as chapters, one a core.
+    cores = available_cores()
+    assert f"Sphinx on {cores} process{'es' if cores > 1 else ''})" in first.stdout
     assert (quick_html(root) / "chapters" / "t1.html").is_file()
     start = time.perf_counter()
     second = run_cli(root)  # what a user waits for, Python's start included

@@ -98,4 +98,4 @@ def test_the_check_sees_a_file_dropped_or_run_twice(steps):
     dropped = _misplaced({t: a for t, a in steps.items() if t != "_test-units-a"}, files)
     assert set(dropped) == units_a and all(t == [] for t in dropped.values())
     twice = _misplaced({**steps, "again": steps["_test-cache-on-book"]}, files)
-    assert set(twice) == {"tests/book/test_cache.py", "tests/book/test_site_parallel.py"}
+    assert set(twice) == {"tests/book/test_cache.py", "tests/book/test_sphinx_jobs.py"}

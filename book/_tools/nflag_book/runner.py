@@ -86,20 +86,31 @@ def chapter_title(path: Path) -> str:
 
 
 def available_cores() -> int:
-    """The cores this process may run on."""
+    """The cores this process may run on (its CPU affinity; not a cgroup's CPU quota).
+
+    Returns
+    -------
+    int
+        At least 1.
+    """
     if hasattr(os, "sched_getaffinity"):
         return len(os.sched_getaffinity(0))
     return os.cpu_count() or 1
 
 
 def default_jobs() -> int:
-    """Chapters executed at once unless told: one a core.
+    """Chapters executed at once unless told: one a core (:func:`available_cores`).
 
-    One more than the cores would fill the ~0.3 s a chapter that a kernel's start and
-    stop leave its core idle, but measured here on 2 cores (five alternating pairs of
-    runs of every chapter of the full book) it gained 7 % on average, within the
-    machine's own spread of 15 %, and took more CPU time; in ``make test`` the other
+    A kernel's start and stop leave its core idle for about 0.3 s a chapter, which one
+    chapter more than cores would fill.  Measured here on 2 cores (five alternating
+    pairs of runs of every chapter of the full book), that gained 7 % on average, within
+    the machine's own spread of 15 %, and took more CPU time; in ``make test`` the other
     step fills those gaps anyway.
+
+    Returns
+    -------
+    int
+        The number of chapters.
     """
     return available_cores()
 
@@ -114,6 +125,22 @@ def build_book(
     project: Project | None = None,
 ) -> int:
     """Build ``profile``'s tree and return the exit status.
+
+    Parameters
+    ----------
+    profile : str
+        ``"full"`` (the book) or ``"quick"`` (the test build).
+    jobs : int, optional
+        Chapters executed at once; default :func:`default_jobs`.  Sphinx then reads and
+        writes the site on as many processes, at most one a core.
+    force : bool
+        Execute every chapter, ignoring the cache.
+    verbose : bool
+        Show Jupyter Book's own output.
+    site_build : bool
+        Build the site after the chapters (``False``: ``--no-site``).
+    project : Project, optional
+        The project; default the one this process runs in.
 
     Returns
     -------
@@ -506,7 +533,8 @@ def publish(
         )
         return 1
     kind = "full" if result.fresh else "incremental"
-    say(f"  site built in {result.seconds:.1f} s ({kind} build)")
+    processes = "1 process" if result.jobs == 1 else f"{result.jobs} processes"
+    say(f"  site built in {result.seconds:.1f} s ({kind} build, Sphinx on {processes})")
     say(f"done in {time.perf_counter() - t0:.1f} s; site: {index}")
     return 0
 

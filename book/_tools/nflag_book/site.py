@@ -208,6 +208,7 @@ class BuildResult:
     seconds: float
     fresh: bool
     output: str
+    jobs: int = 1
 
 
 def build(
@@ -268,7 +269,7 @@ def build(
     seconds = time.perf_counter() - start
     output = "" if verbose else (proc.stdout + proc.stderr)
     if proc.returncode != 0 or not (staging_build / "html" / "index.html").is_file():
-        return BuildResult(False, seconds, fresh, output)
+        return BuildResult(False, seconds, fresh, output, jobs)
     with critical():
         _swap(tree, staging_build)
         state = {
@@ -277,17 +278,37 @@ def build(
             "files": site_files(tree.html),
         }
         write_if_changed(tree.site_state, json.dumps(state, indent=2, sort_keys=True) + "\n")
-    return BuildResult(True, seconds, fresh, output)
+    return BuildResult(True, seconds, fresh, output, jobs)
 
 
 def run_group(cmd: list[str], *, cwd: Path, capture: bool) -> subprocess.CompletedProcess:
-    """Run ``cmd`` in a process group of its own; if this process is interrupted while
-    it runs, kill the whole group before the interruption goes on.
+    """Run ``cmd`` in a process group of its own, and leave nothing of it running.
 
     Sphinx reading and writing in parallel works in forked children: killing only the
     process started would leave them writing into the staging directory.  In a group of
     its own, the command does not see the terminal's Ctrl-C either: the runner's
     handler decides (:class:`nflag_book.cleanup.Signals`), and this function kills.
+    A SIGKILL of the runner itself kills nothing else, here as for the kernels' workers.
+
+    Parameters
+    ----------
+    cmd : list of str
+        The command.
+    cwd : pathlib.Path
+        Its working directory.
+    capture : bool
+        Collect its standard output and error (else they go to this process's).
+
+    Returns
+    -------
+    subprocess.CompletedProcess
+        Its exit status and, when captured, its output (else empty strings).
+
+    Raises
+    ------
+    BaseException
+        Whatever interrupted the wait (``KeyboardInterrupt``, the runner's
+        ``BuildInterrupted``), after the whole group has been killed and reaped.
     """
     pipe = subprocess.PIPE if capture else None
     with subprocess.Popen(cmd, cwd=cwd, stdout=pipe, stderr=pipe, text=True,
@@ -297,8 +318,11 @@ def run_group(cmd: list[str], *, cwd: Path, capture: bool) -> subprocess.Complet
         except BaseException:
             with contextlib.suppress(OSError):
                 os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait()  # Popen's exit would not wait for it on a KeyboardInterrupt
+            proc.wait()  # reaped here: on a KeyboardInterrupt Popen's exit waits only briefly
             raise
+    # A child the command left behind (none should) would outlive the build.
+    with contextlib.suppress(OSError):
+        os.killpg(proc.pid, signal.SIGKILL)
     return subprocess.CompletedProcess(cmd, proc.returncode, stdout or "", stderr or "")
 
 

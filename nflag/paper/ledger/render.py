@@ -2,9 +2,8 @@ r"""LaTeX of the ledger's forms, and the record of a decided entry for the book'
 
 A :class:`~nflag.paper.ledger.record.Record` is everything the Verification and Errata
 pages show of one entry: its identity, verdict and method, and the printed, derived and
-corrected forms and their difference rendered by SymPy's ``latex``.  Per-flagellum forms are
-shown in
-:math:`\cos\Theta_i, \sin\Theta_i`; a block as :math:`M\dot x = b`, ODEs as
+corrected forms and their difference rendered by SymPy's ``latex``.  Per-flagellum
+forms are shown in :math:`\cos\Theta_i, \sin\Theta_i`; a block as :math:`M\dot x = b`, ODEs as
 :math:`\dot q = Jq`; a matrix with more than :data:`MAX_COLUMNS` columns by its nonzero
 entries.  :func:`records` renders a decided ledger; :mod:`nflag.paper.ledger.snapshot` stores
 the records so that a page need not re-derive the ledger.

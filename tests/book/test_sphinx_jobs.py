@@ -74,11 +74,28 @@ def test_two_sphinx_jobs_build_the_same_site_as_one(tmp_path):
                      failed.stdout + failed.stderr), failed.stdout + failed.stderr
 
 
-def test_bad_job_counts_are_refused_with_the_usage():
+def test_bad_job_counts_are_refused_with_the_usage(capsys):
     from nflag_book import parallel_build
 
-    for argv in ([], ["0", "build"], ["two", "build"]):
+    for argv in ([], ["0", "build"], ["two", "build"], ["\u00b2", "build"], ["-1"]):
         assert parallel_build.main(argv) == 2
+        assert "JOBS: a positive integer" in capsys.readouterr().err
+
+
+def test_only_undeclared_extensions_are_declared_safe():
+    from types import SimpleNamespace
+
+    from nflag_book import parallel_build
+
+    silent = SimpleNamespace(parallel_read_safe=None, parallel_write_safe=None)
+    unsafe = SimpleNamespace(parallel_read_safe=False, parallel_write_safe=None)
+    other = SimpleNamespace(parallel_read_safe=None, parallel_write_safe=None)
+    names = parallel_build.DECLARED_SAFE
+    app = SimpleNamespace(extensions={names[0]: silent, names[1]: unsafe, "other": other})
+    parallel_build._declare(app)
+    assert (silent.parallel_read_safe, silent.parallel_write_safe) == (True, True)
+    assert (unsafe.parallel_read_safe, unsafe.parallel_write_safe) == (False, True)
+    assert (other.parallel_read_safe, other.parallel_write_safe) == (None, None)
 
 
 def test_an_interrupted_command_is_killed_with_its_children(tmp_path):
