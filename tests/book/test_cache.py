@@ -74,7 +74,7 @@ def test_a_damaged_site_is_detected_and_rebuilt(tiny_copy):
         ("stray.html", "not part of the built site"),
     ]:
         assert f"{rel}/{name} ({why})" in out, (name, out)
-    assert "(full build)" in out, out
+    assert "(full build," in out, out
     for path, data in originals.items():
         assert path.read_bytes() == data, f"{path.name} not restored"
     assert not (html / "stray.html").exists()
