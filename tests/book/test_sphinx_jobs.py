@@ -123,3 +123,38 @@ def test_an_interrupted_command_is_killed_with_its_children(tmp_path):
         time.sleep(0.05)
     assert not cleanup.pid_alive(child), "the command's child outlived the interruption"
 
+
+
+def test_the_sphinx_of_a_killed_build_is_stopped_by_the_next(tmp_path):
+    """What a SIGKILLed runner leaves running is killed before staging is cleared."""
+    from nflag_book import cleanup, site
+
+    staging = tmp_path / "staging"
+    staging.mkdir()
+    marker = "nflag_book.parallel_build"
+    # A stand-in for the orphaned Sphinx, in a group of its own, with a forked worker.
+    child = ("import subprocess, sys, time; subprocess.Popen([sys.executable, '-c', "
+             f"'import time; time.sleep(60)', '{marker}']); time.sleep(60)")
+    orphan = subprocess.Popen([sys.executable, "-c", child, marker], start_new_session=True)
+    stranger = subprocess.Popen(["sleep", "60"], start_new_session=True)
+    try:
+        deadline = time.monotonic() + 10
+        while (len(cleanup.group_processes(orphan.pid, marker.encode())) < 2
+               and time.monotonic() < deadline):
+            time.sleep(0.05)
+        assert len(cleanup.group_processes(orphan.pid, marker.encode())) == 2
+        # A group whose processes are not a Sphinx of ours is left alone.
+        (staging / site.SPHINX_GROUP_FILE).write_text(f"{stranger.pid}\n")
+        assert site.stop_orphaned_sphinx(staging) == []
+        assert stranger.poll() is None
+        (staging / site.SPHINX_GROUP_FILE).write_text(f"{orphan.pid}\n")
+        assert len(site.stop_orphaned_sphinx(staging)) == 2
+        orphan.wait(timeout=5)  # (reaped already by the kill, which waits for it)
+        assert not cleanup.pid_alive(orphan.pid)
+        assert cleanup.group_processes(orphan.pid, marker.encode()) == []
+        assert site.stop_orphaned_sphinx(staging) == []  # nothing left: nothing to do
+    finally:
+        for proc in (orphan, stranger):
+            if proc.poll() is None:
+                os.killpg(proc.pid, signal.SIGKILL)
+                proc.wait()

@@ -193,6 +193,38 @@ def owned_processes(owner: int) -> list[int]:
     return found
 
 
+def group_processes(pgid: int, marker: bytes) -> list[int]:
+    """Live processes of process group ``pgid`` whose command line contains ``marker``.
+
+    The marker guards against a process group id the system has since given to
+    something else.
+
+    Parameters
+    ----------
+    pgid : int
+        A process group id.
+    marker : bytes
+        Part of the command line (its arguments joined by NUL bytes) to look for.
+
+    Returns
+    -------
+    list of int
+        Their pids, empty when the group is gone (or without ``/proc``).
+    """
+    found = []
+    for entry in Path("/proc").glob("[0-9]*"):
+        try:
+            stat = (entry / "stat").read_text()
+            cmdline = (entry / "cmdline").read_bytes()
+        except OSError:
+            continue
+        fields = stat.rsplit(")", 1)[-1].split()
+        # After the command's name: state, parent pid, process group.
+        if int(fields[2]) == pgid and fields[0] != "Z" and marker in cmdline:
+            found.append(int(entry.name))
+    return found
+
+
 def kill(pids: Iterable[int], *, timeout: float = 3.0) -> list[int]:
     """SIGKILL ``pids`` (and the process groups they lead); returns those still alive.
 

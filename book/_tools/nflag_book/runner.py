@@ -525,6 +525,8 @@ def publish(
         critical=signals.critical,
         jobs=min(jobs, available_cores()),
     )
+    if result.stopped:
+        say(f"  stopped the Sphinx of a killed build (pids {', '.join(map(str, result.stopped))})")
     if not result.ok:
         say("ERROR: the Jupyter Book build failed (warnings count as errors):")
         say(site.sphinx_errors(result.output))

@@ -23,9 +23,10 @@ import sys
 import time
 from collections.abc import Callable
 from contextlib import AbstractContextManager
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
+from nflag_book import cleanup
 from nflag_book.project import (
     BUILD_DIR,
     CHAPTERS_DIR,
@@ -37,6 +38,11 @@ from nflag_book.project import (
     Project,
     Tree,
 )
+
+# The staging directory's record of the Sphinx building into it (its process group),
+# and what that Sphinx's command line holds (see stop_orphaned_sphinx).
+SPHINX_GROUP_FILE = "sphinx.pgid"
+_SPHINX_MARKER = b"nflag_book.parallel_build"
 
 # Names in book/ that are not hand-written sources (never mirrored, never committed).
 _NOT_SOURCES = {
@@ -209,6 +215,8 @@ class BuildResult:
     fresh: bool
     output: str
     jobs: int = 1
+    # Pids of a killed build's Sphinx that this build stopped (stop_orphaned_sphinx).
+    stopped: list[int] = field(default_factory=list)
 
 
 def build(
@@ -238,6 +246,7 @@ def build(
     """
     state = load_state(tree)
     staging_build = tree.staging / BUILD_DIR
+    stopped = stop_orphaned_sphinx(tree.staging)
     shutil.rmtree(tree.staging, ignore_errors=True)
     staging_build.mkdir(parents=True)
     # Incremental only when the configuration is the one the last good site was
@@ -265,11 +274,12 @@ def build(
     if fresh:
         cmd.append("--all")
     start = time.perf_counter()
-    proc = run_group(cmd, cwd=project.root, capture=not verbose)
+    proc = run_group(cmd, cwd=project.root, capture=not verbose,
+                     group_file=tree.staging / SPHINX_GROUP_FILE)
     seconds = time.perf_counter() - start
     output = "" if verbose else (proc.stdout + proc.stderr)
     if proc.returncode != 0 or not (staging_build / "html" / "index.html").is_file():
-        return BuildResult(False, seconds, fresh, output, jobs)
+        return BuildResult(False, seconds, fresh, output, jobs, stopped)
     with critical():
         _swap(tree, staging_build)
         state = {
@@ -278,10 +288,11 @@ def build(
             "files": site_files(tree.html),
         }
         write_if_changed(tree.site_state, json.dumps(state, indent=2, sort_keys=True) + "\n")
-    return BuildResult(True, seconds, fresh, output, jobs)
+    return BuildResult(True, seconds, fresh, output, jobs, stopped)
 
 
-def run_group(cmd: list[str], *, cwd: Path, capture: bool) -> subprocess.CompletedProcess:
+def run_group(cmd: list[str], *, cwd: Path, capture: bool,
+              group_file: Path | None = None) -> subprocess.CompletedProcess:
     """Run ``cmd`` in a process group of its own, and leave nothing of it running.
 
     Sphinx reading and writing in parallel works in forked children: killing only the
@@ -298,6 +309,9 @@ def run_group(cmd: list[str], *, cwd: Path, capture: bool) -> subprocess.Complet
         Its working directory.
     capture : bool
         Collect its standard output and error (else they go to this process's).
+    group_file : pathlib.Path, optional
+        Where to write the command's process group id while it runs (for
+        :func:`stop_orphaned_sphinx`).
 
     Returns
     -------
@@ -313,6 +327,8 @@ def run_group(cmd: list[str], *, cwd: Path, capture: bool) -> subprocess.Complet
     pipe = subprocess.PIPE if capture else None
     with subprocess.Popen(cmd, cwd=cwd, stdout=pipe, stderr=pipe, text=True,
                           start_new_session=True) as proc:  # its exit closes the pipes
+        if group_file is not None:
+            group_file.write_text(f"{proc.pid}\n", encoding="utf-8")
         try:
             stdout, stderr = proc.communicate()
         except BaseException:
@@ -324,6 +340,32 @@ def run_group(cmd: list[str], *, cwd: Path, capture: bool) -> subprocess.Complet
     with contextlib.suppress(OSError):
         os.killpg(proc.pid, signal.SIGKILL)
     return subprocess.CompletedProcess(cmd, proc.returncode, stdout or "", stderr or "")
+
+
+def stop_orphaned_sphinx(staging: Path) -> list[int]:
+    """Kill what still runs of the Sphinx build a killed runner started in ``staging``.
+
+    A runner killed outright (SIGKILL) cannot stop the Sphinx it started, which then
+    runs on, writing into the staging directory; the next build calls this before it
+    clears that directory, so that nothing writes into its own.
+
+    Parameters
+    ----------
+    staging : pathlib.Path
+        The tree's staging directory (:attr:`nflag_book.project.Tree.staging`).
+
+    Returns
+    -------
+    list of int
+        The pids killed (none when the last build ended or was stopped properly).
+    """
+    try:
+        pgid = int((staging / SPHINX_GROUP_FILE).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return []
+    orphans = cleanup.group_processes(pgid, _SPHINX_MARKER)
+    cleanup.kill(orphans)
+    return orphans
 
 
 def _swap(tree: Tree, staging_build: Path) -> None:
