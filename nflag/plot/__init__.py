@@ -2,6 +2,9 @@
 
 ``figures``
     style, and saving each figure as PDF, SVG and PNG with its provenance;
+``provenance``
+    what that provenance is (parameter hash, version, commit, the paper's figure),
+    without matplotlib;
 ``drawing``
     projections and drawings of cells, flagella and modes;
 ``block_matrix``
@@ -16,5 +19,5 @@
 
 from nflag._lazy import submodules
 
-__all__ = ["agreement", "block_matrix", "drawing", "figures", "numbers", "ticks"]
+__all__ = ["agreement", "block_matrix", "drawing", "figures", "numbers", "provenance", "ticks"]
 __getattr__, __dir__ = submodules(__name__, __all__)

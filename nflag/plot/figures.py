@@ -12,8 +12,8 @@ book's build reads the sidecars to make the Figures page.
 This module knows nothing about the book tooling (papermill, myst-nb, Jupyter
 Book): gluing a figure into a page is the notebook's business.  The output
 directory comes from ``outdir=`` or the environment variable
-:data:`FIGURES_DIR_ENV`, which the book's runner sets so that quick test builds
-never overwrite the book's figures.
+:data:`~nflag.plot.provenance.FIGURES_DIR_ENV`, which the book's runner sets so that
+quick test builds never overwrite the book's figures.
 """
 
 from __future__ import annotations
@@ -22,7 +22,6 @@ import hashlib
 import json
 import os
 import re
-import subprocess
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -31,49 +30,37 @@ from typing import Any
 
 import matplotlib as mpl
 
+from nflag.plot import provenance
+from nflag.plot.provenance import (
+    FIGURES_DIR_ENV,
+    FORMATS,
+    git_commit,
+    json_default,
+    nflag_version,
+    params_hash,
+)
 from nflag.validation import ParameterError, require_positive_scalar
 
 __all__ = [
     "BRANCH_COLORS",
     "CLIP_TOLERANCE_PT",
     "COLUMN_WIDTH",
-    "FIGURES_DIR_ENV",
-    "FORMATS",
-    "GIT_COMMIT_ENV",
     "MAX_COLUMNS",
     "MIN_TEXT_PT",
     "PALETTE",
     "SCREEN_DPI",
     "STYLE",
-    "GitInfo",
     "SavedFigure",
     "TextSize",
     "attach_data",
     "branch_color",
     "clipped_text",
     "figsize",
-    "git_commit",
-    "git_info",
-    "nflag_version",
-    "paper_figure_name",
-    "params_hash",
     "save",
     "smallest_text",
     "style",
     "use_style",
 ]
-
-FIGURES_DIR_ENV = "NFLAG_FIGURES_DIR"
-"""Environment variable naming the directory :func:`save` writes to."""
-
-GIT_COMMIT_ENV = "NFLAG_GIT_COMMIT"
-"""Environment variable that, when set, overrides the git commit recorded in figures.
-
-The book's runner sets it once per build so that every kernel records the same
-commit without each one asking git."""
-
-FORMATS = ("pdf", "svg", "png")
-"""The file formats :func:`save` writes, in this order."""
 
 COLUMN_WIDTH = 3.4
 """Width in inches of one column of a two-column journal page."""
@@ -262,98 +249,6 @@ def figsize(width: float = 1.0, aspect: float = 0.75) -> tuple[float, float]:
         )
     w = width * COLUMN_WIDTH
     return (w, aspect * w)
-
-
-def params_hash(params: Mapping[str, Any]) -> str:
-    """SHA-256 (hex) of a chapter's parameters, independent of key order.
-
-    The parameters are serialised as canonical JSON (sorted keys, no whitespace);
-    numpy scalars and arrays are converted to Python numbers and lists first.
-
-    Raises
-    ------
-    TypeError
-        If ``params`` is not a mapping with string keys, or holds a value that has no
-        JSON form (the hash must mean the same thing to every reader).
-    ValueError
-        If a value is NaN or infinite.
-    """
-    if not isinstance(params, Mapping):
-        raise TypeError(f"params must be a mapping of parameter names to values, got {params!r}")
-    bad = [k for k in params if not isinstance(k, str)]
-    if bad:
-        raise TypeError(f"parameter names must be strings, got {bad!r}")
-    try:
-        text = json.dumps(
-            params, sort_keys=True, separators=(",", ":"), allow_nan=False, default=_to_json
-        )
-    except ValueError as exc:
-        raise ValueError(f"parameters must be finite numbers: {exc}") from None
-    return hashlib.sha256(text.encode("utf-8")).hexdigest()
-
-
-def _to_json(value: Any) -> Any:
-    # numpy is optional here only in the sense that we do not import it eagerly.
-    tolist = getattr(value, "tolist", None)
-    if callable(tolist) and type(value).__module__ == "numpy":
-        return tolist()
-    raise TypeError(
-        f"parameter value {value!r} of type {type(value).__name__} has no JSON form; "
-        "use numbers, strings, booleans, lists or dicts"
-    )
-
-
-def nflag_version() -> str:
-    """The installed nflag version (``"0+unknown"`` when run from an uninstalled tree)."""
-    from importlib.metadata import PackageNotFoundError, version
-
-    try:
-        return version("nflag")
-    except PackageNotFoundError:
-        return "0+unknown"
-
-
-@dataclass(frozen=True)
-class GitInfo:
-    """A work tree's commit (``-dirty`` appended if it has changes) and commit year."""
-
-    commit: str
-    year: str | None
-
-
-def git_info(directory: str | os.PathLike[str], *, toplevel: bool = False) -> GitInfo:
-    """Commit and commit year of the git work tree holding ``directory``.
-
-    With ``toplevel=True`` the directory must be the top of its work tree (a copy of
-    the project inside some other repository has no commit of its own).  Returns
-    ``GitInfo("unknown", None)`` outside a git checkout or without git.  This is the
-    one place the project asks git; the book's runner uses it too.
-    """
-    where = Path(directory)
-
-    def git(*args: str) -> str:
-        return subprocess.run(
-            ["git", "-C", str(where), *args], capture_output=True, text=True, check=True, timeout=30
-        ).stdout.strip()
-
-    try:
-        if toplevel and Path(git("rev-parse", "--show-toplevel")).resolve() != where.resolve():
-            return GitInfo("unknown", None)
-        commit = git("rev-parse", "HEAD")
-        dirty = git("status", "--porcelain")
-        year = git("log", "-1", "--format=%cs")[:4] or None
-    except (OSError, subprocess.SubprocessError):
-        return GitInfo("unknown", None)
-    return GitInfo(commit + ("-dirty" if dirty else ""), year)
-
-
-def git_commit() -> str:
-    """The git commit of the nflag source tree, ``-dirty`` appended if it has changes.
-
-    :data:`GIT_COMMIT_ENV` overrides the lookup.  Returns ``"unknown"`` outside a git
-    checkout or without git.
-    """
-    return os.environ.get(GIT_COMMIT_ENV) or git_info(Path(__file__).resolve().parent).commit
 
 
 @dataclass(frozen=True)
@@ -552,13 +447,13 @@ def save(
         lower-case letter or comes without ``paper_figure``.
     TypeError
         If ``fig`` is not a matplotlib figure or ``params`` cannot be hashed
-        (see :func:`params_hash`).
+        (see :func:`~nflag.plot.provenance.params_hash`).
     """
     _check_names(fig, label, caption, chapter)
     for name, value in (("title", title), ("alt", alt)):
         if value is not None and (not isinstance(value, str) or not value.strip()):
             raise ValueError(f"save: figure {label!r}: {name} must be a non-empty string or None")
-    reproduces = _paper_figure(paper_figure, paper_panel)
+    reproduces = provenance.paper_figure(paper_figure, paper_panel)
     phash = params_hash(params)
     out = _output_dir(outdir)
     prov = {
@@ -574,7 +469,7 @@ def save(
     record = {
         "label": label,
         "caption": caption,
-        "params": json.loads(json.dumps(dict(params), default=_to_json)),
+        "params": json.loads(json.dumps(dict(params), default=json_default)),
         **prov,
         "files": {fmt: {"name": p.name, "sha256": _sha256(p)} for fmt, p in files.items()},
         "size_in": [round(float(v), 6) for v in fig.get_size_inches()],
@@ -607,49 +502,8 @@ def _check_names(fig: Any, label: Any, caption: Any, chapter: Any) -> None:
         raise ValueError(f"save: chapter {chapter!r} must be a notebook stem such as '01_rft'")
 
 
-def _paper_figure(label: Any, panel: Any = None) -> dict[str, str] | None:
-    """The paper's figure ``label`` and the number the paper prints for it (with the
-    ``panel`` reproduced, if one is named); ``None`` for no figure."""
-    from nflag.paper import numbering
-
-    if label is None:
-        if panel is not None:
-            raise ParameterError("save: paper_panel needs paper_figure (the figure it is a "
-                                 "panel of)")
-        return None
-    figures = numbering.paper_numbering().figures
-    if not isinstance(label, str) or label not in figures:
-        raise ParameterError(
-            f"save: paper_figure must be one of the paper's figures {sorted(figures)}, "
-            f"got {label!r}"
-        )
-    out = {"label": label, "name": numbering.name(label)}
-    if panel is not None:
-        if not (isinstance(panel, str) and re.fullmatch(r"[a-z]", panel)):
-            raise ParameterError(f"save: paper_panel must be one lower-case letter, got {panel!r}")
-        out["panel"] = panel
-    return out
-
-
-def paper_figure_name(label: str, panel: str | None = None) -> str:
-    """What the paper prints for its figure ``label``, with the ``panel`` if one is named:
-    ``"Fig. 4"``, ``"Fig. 2(a)"`` (the caption's "Reproduces the paper's ..." and the
-    Figures page both say it so).
-
-    Raises
-    ------
-    ParameterError
-        As :func:`save` for ``paper_figure`` and ``paper_panel``.
-    """
-    paper = _paper_figure(label, panel)
-    if paper is None:
-        raise ParameterError("paper_figure_name: label must be one of the paper's figures, "
-                             "got None")
-    return paper["name"] + (f"({paper['panel']})" if "panel" in paper else "")
-
-
 def _output_dir(outdir: str | os.PathLike[str] | None) -> Path:
-    """``outdir``, else :data:`FIGURES_DIR_ENV`, created if need be."""
+    """``outdir``, else :data:`~nflag.plot.provenance.FIGURES_DIR_ENV`, created if need be."""
     if outdir is None:
         outdir = os.environ.get(FIGURES_DIR_ENV)
         if not outdir:
@@ -732,7 +586,7 @@ def attach_data(saved: SavedFigure, data: Mapping[str, Any]) -> None:
     if "data" in record:
         raise ValueError(f"attach_data: figure {saved.label!r} already has data")
     try:
-        record["data"] = json.loads(json.dumps(dict(data), allow_nan=False, default=_to_json))
+        record["data"] = json.loads(json.dumps(dict(data), allow_nan=False, default=json_default))
     except ValueError as exc:
         raise ValueError(f"attach_data: figure data must be finite: {exc}") from None
     saved.sidecar.write_text(json.dumps(record, indent=2, sort_keys=True) + "\n", encoding="utf-8")

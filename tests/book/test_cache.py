@@ -315,7 +315,7 @@ def test_a_clean_build_of_the_real_chapters_is_identical_to_the_quick_tree(tmp_p
     """
     from nflag_book import runner
 
-    from nflag.plot import figures
+    from nflag.plot import provenance
 
     project = Project(ROOT)
     tree = project.tree("quick")
@@ -349,7 +349,7 @@ def test_a_clean_build_of_the_real_chapters_is_identical_to_the_quick_tree(tmp_p
     expected = {k: v for k, v in expected.items()
                 if k.removeprefix("chapters/").removesuffix(".ipynb") in subset
                 or k.startswith("figures/")}
-    monkeypatch.setattr(runner, "git_info", lambda *a, **k: figures.GitInfo(commit, None))
+    monkeypatch.setattr(runner, "git_info", lambda *a, **k: provenance.GitInfo(commit, None))
     result = run_book(root, "quick", "--no-site")
     assert result.returncode == 0, result.stdout
     assert "reused" not in result.stdout, result.stdout

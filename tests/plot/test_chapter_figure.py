@@ -11,14 +11,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import pytest
 
-from nflag.plot import figures
+from nflag.plot import figures, provenance
 
 
 @pytest.fixture
 def chapter(tmp_path, monkeypatch):
     from nflag_book.chapter import Chapter
 
-    monkeypatch.setenv(figures.FIGURES_DIR_ENV, str(tmp_path))
+    monkeypatch.setenv(provenance.FIGURES_DIR_ENV, str(tmp_path))
     return Chapter("04_general_n", params={"N_max": 4})
 
 
@@ -70,3 +70,25 @@ def test_image_is_shown_at_the_screen_density_and_linked_files_are_named_by_labe
     assert _file_links("rates") == ("Files: {download}`PNG <../figures/rates.png>` · "
                                     "{download}`PDF <../figures/rates.pdf>` · "
                                     "{download}`SVG <../figures/rates.svg>`.")
+
+
+def test_a_page_that_draws_nothing_imports_no_matplotlib_and_refuses_a_figure(tmp_path):
+    import subprocess
+    import sys
+
+    code = ("import sys\n"
+            "from nflag_book.chapter import Chapter\n"
+            "ch = Chapter('90_verification', params={'spot_checks': 3}, draws=False)\n"
+            "ch.number('n', 3)\n"
+            "print('matplotlib' in sys.modules)\n")
+    env = {"NFLAG_FIGURES_DIR": str(tmp_path), "PATH": "/usr/bin:/bin"}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True, env=env).stdout.split()
+    assert out[-1] == "False"
+
+    from nflag_book.chapter import Chapter
+
+    page = Chapter("90_verification", params={"spot_checks": 3}, draws=False)
+    with pytest.raises(ValueError, match="draws=False"):
+        page.figure(_figure(), "rates", caption="Growth rates.")
+    assert page.saved == [] and not list(tmp_path.iterdir())

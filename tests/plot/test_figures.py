@@ -20,7 +20,7 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from nflag.plot import figures
+from nflag.plot import figures, provenance
 from nflag.validation import ParameterError
 
 PARAMS = {"n_per_panel": 32, "pitch": 2.22, "shapes": ["rod", "helix"]}
@@ -82,29 +82,29 @@ def test_sidecar_describes_the_files(fig, tmp_path):
     assert meta["label"] == "rft-test-figure"
     assert meta["chapter"] == "01_rft"
     assert meta["params"] == PARAMS
-    assert meta["params_sha256"] == figures.params_hash(PARAMS)
-    assert meta["nflag_version"] == figures.nflag_version()
+    assert meta["params_sha256"] == provenance.params_hash(PARAMS)
+    assert meta["nflag_version"] == provenance.nflag_version()
     for info in meta["files"].values():
         assert hashlib.sha256((tmp_path / info["name"]).read_bytes()).hexdigest() == info["sha256"]
 
 
 def test_every_file_carries_its_provenance(fig, tmp_path, monkeypatch):
-    monkeypatch.setenv(figures.GIT_COMMIT_ENV, "0123456789abcdef")
+    monkeypatch.setenv(provenance.GIT_COMMIT_ENV, "0123456789abcdef")
     save(fig, tmp_path)
-    phash = figures.params_hash(PARAMS)
+    phash = provenance.params_hash(PARAMS)
 
     png = Image.open(tmp_path / "rft-test-figure.png").text
     assert png["nflag:git_commit"] == "0123456789abcdef"
     assert png["nflag:chapter"] == "01_rft"
     assert png["nflag:params_sha256"] == phash
-    assert png["nflag:nflag_version"] == figures.nflag_version()
+    assert png["nflag:nflag_version"] == provenance.nflag_version()
 
     pdf = (tmp_path / "rft-test-figure.pdf").read_bytes()
     keywords = re.search(rb"/Keywords \((.*?)\)\n", pdf).group(1).decode()
     assert "git_commit=0123456789abcdef" in keywords
     assert f"params_sha256={phash}" in keywords
     assert "chapter=01_rft" in keywords
-    assert f"nflag_version={figures.nflag_version()}" in keywords
+    assert f"nflag_version={provenance.nflag_version()}" in keywords
 
     svg = (tmp_path / "rft-test-figure.svg").read_text()
     assert f"params_sha256={phash}" in svg and "git_commit=0123456789abcdef" in svg
@@ -141,7 +141,7 @@ def test_two_clean_processes_give_byte_identical_files(tmp_path):
     outs = []
     for seed in ("1", "2"):
         out = tmp_path / f"run{seed}"
-        env = {**os.environ, "PYTHONHASHSEED": seed, figures.GIT_COMMIT_ENV: "abc"}
+        env = {**os.environ, "PYTHONHASHSEED": seed, provenance.GIT_COMMIT_ENV: "abc"}
         subprocess.run([sys.executable, "-c", _DRAW, str(out)], check=True, env=env)
         outs.append(out)
     files = sorted(p.name for p in outs[0].iterdir())
@@ -151,10 +151,10 @@ def test_two_clean_processes_give_byte_identical_files(tmp_path):
 
 
 def test_params_hash_ignores_order_and_numpy_types():
-    a = figures.params_hash({"n": 3, "L": 10.0, "shapes": ["rod"]})
-    b = figures.params_hash({"shapes": ["rod"], "L": np.float64(10.0), "n": np.int64(3)})
+    a = provenance.params_hash({"n": 3, "L": 10.0, "shapes": ["rod"]})
+    b = provenance.params_hash({"shapes": ["rod"], "L": np.float64(10.0), "n": np.int64(3)})
     assert a == b
-    assert a != figures.params_hash({"n": 4, "L": 10.0, "shapes": ["rod"]})
+    assert a != provenance.params_hash({"n": 4, "L": 10.0, "shapes": ["rod"]})
 
 
 @pytest.mark.parametrize(
@@ -168,7 +168,7 @@ def test_params_hash_ignores_order_and_numpy_types():
 )
 def test_params_hash_rejects_unhashable_parameters(params, error):
     with pytest.raises(error):
-        figures.params_hash(params)
+        provenance.params_hash(params)
 
 
 @pytest.mark.parametrize("label", ["Rft", "rft_scaling", "rft--x", "-rft", "rft-", "", "a b"])
@@ -184,15 +184,15 @@ def test_save_rejects_bad_arguments(fig, tmp_path, monkeypatch):
         save(fig, tmp_path, chapter="")
     with pytest.raises(TypeError, match="Figure"):
         figures.save("not a figure", "x", caption="c", chapter="c", params={}, outdir=tmp_path)
-    monkeypatch.delenv(figures.FIGURES_DIR_ENV, raising=False)
-    with pytest.raises(ValueError, match=figures.FIGURES_DIR_ENV):
+    monkeypatch.delenv(provenance.FIGURES_DIR_ENV, raising=False)
+    with pytest.raises(ValueError, match=provenance.FIGURES_DIR_ENV):
         save(fig, None)
     assert not any(tmp_path.iterdir())
 
 
 def test_output_directory_comes_from_the_environment(fig, tmp_path, monkeypatch):
     target = tmp_path / "from-env"
-    monkeypatch.setenv(figures.FIGURES_DIR_ENV, str(target))
+    monkeypatch.setenv(provenance.FIGURES_DIR_ENV, str(target))
     save(fig, None)
     assert (target / "rft-test-figure.png").is_file()
 
@@ -241,11 +241,11 @@ def test_figures_module_never_imports_book_tooling():
 
 
 def test_git_commit_marks_a_dirty_tree(monkeypatch):
-    monkeypatch.delenv(figures.GIT_COMMIT_ENV, raising=False)
-    commit = figures.git_commit()
+    monkeypatch.delenv(provenance.GIT_COMMIT_ENV, raising=False)
+    commit = provenance.git_commit()
     assert commit == "unknown" or re.fullmatch(r"[0-9a-f]{40}(-dirty)?", commit)
-    monkeypatch.setenv(figures.GIT_COMMIT_ENV, "feedface")
-    assert figures.git_commit() == "feedface"
+    monkeypatch.setenv(provenance.GIT_COMMIT_ENV, "feedface")
+    assert provenance.git_commit() == "feedface"
 
 
 def test_git_info_is_the_one_git_lookup(tmp_path):
@@ -253,12 +253,12 @@ def test_git_info_is_the_one_git_lookup(tmp_path):
     sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "book" / "_tools"))
     from nflag_book import runner
 
-    assert runner.git_info is figures.git_info
+    assert runner.git_info is provenance.git_info
     # Not a work tree, or not the top of one: no commit of its own.
-    assert figures.git_info(tmp_path) == figures.GitInfo("unknown", None)
+    assert provenance.git_info(tmp_path) == provenance.GitInfo("unknown", None)
     inner = Path(figures.__file__).resolve().parent
-    assert figures.git_info(inner, toplevel=True) == figures.GitInfo("unknown", None)
-    info = figures.git_info(inner)
+    assert provenance.git_info(inner, toplevel=True) == provenance.GitInfo("unknown", None)
+    info = provenance.git_info(inner)
     assert info.commit == "unknown" or re.fullmatch(r"[0-9a-f]{40}(-dirty)?", info.commit)
 
 

@@ -16,7 +16,7 @@ import pytest
 from PIL import Image
 
 from nflag.plot import drawing as dr
-from nflag.plot import figures
+from nflag.plot import figures, provenance
 from nflag.validation import ParameterError
 
 # The sphinx-book-theme column a figure is shown in on a 1366-px screen, in CSS px
@@ -182,8 +182,8 @@ def test_sidecar_names_the_paper_figure_reproduced(tmp_path):
         assert json.loads(saved.sidecar.read_text())["paper_figure"] == {
             "label": "fig_Nflag", "name": "Fig. 2", "panel": "a"}
         # The one way the caption and the Figures page name it.
-        assert figures.paper_figure_name("fig_Nflag", "a") == "Fig. 2(a)"
-        assert figures.paper_figure_name("fig_mostunst") == "Fig. 4"
+        assert provenance.paper_figure_name("fig_Nflag", "a") == "Fig. 2(a)"
+        assert provenance.paper_figure_name("fig_mostunst") == "Fig. 4"
         for bad in ("A", "ab", "(a)", 1):
             with pytest.raises(ParameterError, match="paper_panel must be one lower-case"):
                 figures.save(fig, "panel", caption="Polygon.", chapter="t", params={},

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 from pathlib import Path, PurePosixPath
 from typing import Any
 
-from nflag.plot.figures import params_hash
+from nflag.plot.provenance import params_hash
 from nflag_book.project import Project
 
 _TOOLING = ("chapter.py", "execute.py")

@@ -28,13 +28,16 @@ import numbers
 import os
 import re
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from nflag.paper import numbering
-from nflag.plot import figures
+from nflag.plot import provenance
 from nflag.plot.numbers import number_text
 from nflag_book.pages import first_sentence, plain_text
 from nflag_book.project import FIGURES_DIR
+
+if TYPE_CHECKING:  # the figures module imports matplotlib, which a page may not need
+    from nflag.plot.figures import SavedFigure
 
 __all__ = ["Chapter"]
 
@@ -54,29 +57,37 @@ class Chapter:
         Every parameter of the chapter, as injected by papermill.  The runner checks
         that the hash of this dict matches the parameters it ran the chapter with,
         so the figures' provenance can be trusted.
+    draws : bool, optional
+        Whether the chapter draws figures (default ``True``).  ``False`` for a page of
+        text and tables: it then never imports matplotlib (about 0.3 s of each such
+        kernel's start), and :meth:`figure` refuses.
 
     Notes
     -----
-    Constructing a :class:`Chapter` applies the book's matplotlib style
+    Constructing a :class:`Chapter` that draws applies the book's matplotlib style
     (:func:`nflag.plot.figures.use_style`).  It does not import pyplot: a chapter
     without a figure would pay ~0.4 s for it, and the inline backend
     (matplotlib-inline 0.1.4 and later) no longer sets rcParams when pyplot is imported
     after the style.
     """
 
-    def __init__(self, chapter_id: str, params: dict[str, Any]) -> None:
+    def __init__(self, chapter_id: str, params: dict[str, Any], *, draws: bool = True) -> None:
         if not isinstance(chapter_id, str) or not _KEY_RE.match(chapter_id):
             raise ValueError(
                 f"Chapter: chapter id {chapter_id!r} must be a notebook stem like '01_rft'"
             )
         self.id = chapter_id
         self.params = dict(params)
-        self.params_sha256 = figures.params_hash(self.params)
+        self.params_sha256 = provenance.params_hash(self.params)
         self.keys: set[str] = set()
-        self.saved: list[figures.SavedFigure] = []
-        figures.use_style()
-        if not os.environ.get(figures.FIGURES_DIR_ENV):
-            os.environ[figures.FIGURES_DIR_ENV] = str(_SCRATCH_FIGURES)
+        self.saved: list[SavedFigure] = []
+        self.draws = bool(draws)
+        if self.draws:
+            from nflag.plot import figures
+
+            figures.use_style()
+        if not os.environ.get(provenance.FIGURES_DIR_ENV):
+            os.environ[provenance.FIGURES_DIR_ENV] = str(_SCRATCH_FIGURES)
 
     def _claim(self, key: str) -> str:
         if not isinstance(key, str) or not _KEY_RE.match(key):
@@ -291,9 +302,15 @@ class Chapter:
             :func:`nflag.plot.figures.attach_data`: for a malformed figure, label,
             caption, title or alt text, and for data without a finite JSON form.
         """
+        if not self.draws:
+            raise ValueError(f"figure {label!r}: chapter {self.id} was made with "
+                             "draws=False, so the book's style was never applied; make it "
+                             "with draws=True (the default)")
         import matplotlib.pyplot as plt
         from IPython.display import Markdown
         from myst_nb import glue
+
+        from nflag.plot import figures
 
         if reproduces is not None:
             if reproduces not in numbering.paper_numbering().figures:
@@ -301,7 +318,7 @@ class Chapter:
                     f"figure {label!r}: reproduces={reproduces!r} is not a figure of the "
                     f"paper; choose one of {sorted(numbering.paper_numbering().figures)}"
                 )
-            shown = figures.paper_figure_name(reproduces, panel)
+            shown = provenance.paper_figure_name(reproduces, panel)
             caption = f"{caption.rstrip()} Reproduces the paper's {shown}."
         summary = plain_text(first_sentence(caption)) if isinstance(caption, str) else None
         saved = figures.save(
@@ -332,7 +349,9 @@ def _image_markdown(fig: Any, label: str, alt: str) -> str:
     resolution of the file; the theme caps it at the column.  A scaled image is linked
     by Sphinx to its full-size file, which keeps the label as its name.
     """
-    width = round(fig.get_figwidth() * figures.SCREEN_DPI)
+    from nflag.plot.figures import SCREEN_DPI
+
+    width = round(fig.get_figwidth() * SCREEN_DPI)
     return f"```{{image}} {_figure_path(label, 'png')}\n:alt: {alt}\n:width: {width}px\n```\n"
 
 

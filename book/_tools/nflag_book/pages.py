@@ -235,7 +235,7 @@ def shorten(text: str, limit: int) -> str:
 def reproduces(fig: dict[str, Any]) -> str | None:
     """The paper's name for the figure a sidecar says this one reproduces (its
     ``paper_figure``, :func:`nflag.plot.figures.save`): ``"Fig. 4"``, ``"Fig. 2(a)"``."""
-    from nflag.plot.figures import paper_figure_name
+    from nflag.plot.provenance import paper_figure_name
     from nflag.validation import ParameterError
 
     paper = fig.get("paper_figure")
