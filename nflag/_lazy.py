@@ -8,7 +8,7 @@ the subpackage up front: importing one module stays cheap, and a chapter's cache
 from __future__ import annotations
 
 import importlib
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Mapping
 from types import ModuleType
 
 __all__ = ["attributes", "submodules"]
@@ -17,43 +17,39 @@ __all__ = ["attributes", "submodules"]
 def submodules(package: str, names: list[str]) -> tuple[Callable[[str], ModuleType],
                                                          Callable[[], list[str]]]:
     """``__getattr__`` and ``__dir__`` for ``package`` that import ``names`` on first use."""
-
-    def __getattr__(name: str) -> ModuleType:
-        if name in names:
-            return importlib.import_module(f"{package}.{name}")
-        raise AttributeError(f"module {package!r} has no attribute {name!r}")
-
-    def __dir__() -> list[str]:
-        return sorted(names)
-
-    return __getattr__, __dir__
+    return attributes(package, {}, modules=names)
 
 
-def attributes(package: str, homes: dict[str, str]) -> tuple[Callable[[str], object],
-                                                               Callable[[], list[str]]]:
+def attributes(package: str, homes: Mapping[str, str], *, modules: Iterable[str] = (),
+               ) -> tuple[Callable[[str], object], Callable[[], list[str]]]:
     """``__getattr__`` and ``__dir__`` for ``package`` whose names live in submodules.
 
     Parameters
     ----------
     package : str
         The package's ``__name__``.
-    homes : dict of str to str
+    homes : mapping of str to str
         Each public name and the submodule (relative to ``package``) that defines it;
         the submodule is imported when the name is first asked for.
+    modules : iterable of str, optional
+        Submodules that are themselves attributes of the package, imported on first use.
 
     Returns
     -------
     tuple
         The module-level ``__getattr__`` (which raises ``AttributeError`` for any other
-        name) and ``__dir__`` (the names of ``homes``, sorted).
+        name) and ``__dir__`` (the names of ``homes`` and ``modules``, sorted).
     """
+    homes, modules = dict(homes), set(modules)
 
     def __getattr__(name: str) -> object:
         if name in homes:
             return getattr(importlib.import_module(f"{package}.{homes[name]}"), name)
+        if name in modules:
+            return importlib.import_module(f"{package}.{name}")
         raise AttributeError(f"module {package!r} has no attribute {name!r}")
 
     def __dir__() -> list[str]:
-        return sorted(homes)
+        return sorted(set(homes) | modules)
 
     return __getattr__, __dir__

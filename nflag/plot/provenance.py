@@ -37,7 +37,7 @@ FORMATS = ("pdf", "svg", "png")
 """The file formats :func:`nflag.plot.figures.save` writes, in this order."""
 
 FIGURES_DIR_ENV = "NFLAG_FIGURES_DIR"
-"""Environment variable naming the directory :func:`save` writes to."""
+"""Environment variable naming the directory :func:`nflag.plot.figures.save` writes to."""
 
 GIT_COMMIT_ENV = "NFLAG_GIT_COMMIT"
 """Environment variable that, when set, overrides the git commit recorded in figures.

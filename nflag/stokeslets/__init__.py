@@ -73,7 +73,7 @@ articles.)
   proportional to the filament radius; the constant was not checked).
 """
 
-from nflag._lazy import submodules
+from nflag._lazy import attributes
 
 #: The curated API and the module each name lives in: imported on first use (PEP 562), so
 #: that ``import nflag.stokeslets`` (the command line does) loads no solver.
@@ -87,19 +87,6 @@ _API = {
 }
 _MODULES = ["cell", "defaults", "filaments", "helix", "interactions", "kernel", "resistance",
             "stability", "surfaces"]
-_module, _dir = submodules(__name__, _MODULES)
-
 #: The curated names, then the modules (each resolved lazily, as the names are).
 __all__ = [*sorted(_API), *_MODULES]
-
-
-def __getattr__(name: str):
-    if name in _API:
-        import importlib
-
-        return getattr(importlib.import_module(f"{__name__}.{_API[name]}"), name)
-    return _module(name)
-
-
-def __dir__() -> list[str]:
-    return sorted(set(_API) | set(_dir()))
+__getattr__, __dir__ = attributes(__name__, _API, modules=_MODULES)

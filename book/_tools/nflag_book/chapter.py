@@ -59,8 +59,8 @@ class Chapter:
         so the figures' provenance can be trusted.
     draws : bool, optional
         Whether the chapter draws figures (default ``True``).  ``False`` for a page of
-        text and tables: it then never imports matplotlib (about 0.3 s of each such
-        kernel's start), and :meth:`figure` refuses.
+        text and tables: it then never imports matplotlib (nor do the figure code's
+        changes re-run it), and :meth:`figure` refuses.
 
     Notes
     -----

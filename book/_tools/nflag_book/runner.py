@@ -98,23 +98,6 @@ def available_cores() -> int:
     return os.cpu_count() or 1
 
 
-def default_jobs() -> int:
-    """Chapters executed at once unless told: one a core (:func:`available_cores`).
-
-    A kernel's start and stop leave its core idle for about 0.3 s a chapter, which one
-    chapter more than cores would fill.  Measured here on 2 cores (five alternating
-    pairs of runs of every chapter of the full book), that gained 7 % on average, within
-    the machine's own spread of 15 %, and took more CPU time; in ``make test`` the other
-    step fills those gaps anyway.
-
-    Returns
-    -------
-    int
-        The number of chapters.
-    """
-    return available_cores()
-
-
 def build_book(
     profile: str,
     *,
@@ -131,8 +114,8 @@ def build_book(
     profile : str
         ``"full"`` (the book) or ``"quick"`` (the test build).
     jobs : int, optional
-        Chapters executed at once; default :func:`default_jobs`.  Sphinx then reads and
-        writes the site on as many processes, at most one a core.
+        Chapters executed at once; default one a core (:func:`available_cores`).  Sphinx
+        then reads and writes the site on as many processes, at most one a core.
     force : bool
         Execute every chapter, ignoring the cache.
     verbose : bool
@@ -150,7 +133,12 @@ def build_book(
         130 or 143 interrupted by SIGINT or SIGTERM (128 + the signal number).
     """
     project = project or Project.locate()
-    jobs = default_jobs() if jobs is None else jobs
+    # One chapter a core.  One more would fill the ~0.3 s a chapter that a kernel's start
+    # and stop leave its core idle, but measured here on 2 cores (five alternating pairs
+    # of runs of every chapter of the full book) it gained 7 % on average, within the
+    # machine's own spread of 15 %, at more CPU time; in `make test` the other step
+    # fills those gaps anyway.
+    jobs = available_cores() if jobs is None else jobs
     tree = project.tree(profile)
     owner = os.getpid()
     with cleanup.Signals() as signals:
@@ -519,6 +507,7 @@ def publish(
     _write_report(ctx, results)
 
     say("  building the site with Jupyter Book (-W)...")
+    sphinx_jobs = min(jobs, available_cores())
     result = site.build(
         project,
         tree,
@@ -527,7 +516,7 @@ def publish(
         verbose=verbose,
         fresh=damaged is not None,
         critical=signals.critical,
-        jobs=min(jobs, available_cores()),
+        jobs=sphinx_jobs,
     )
     if result.stopped:
         say(f"  stopped the Sphinx of a killed build (pids {', '.join(map(str, result.stopped))})")
@@ -539,7 +528,7 @@ def publish(
         )
         return 1
     kind = "full" if result.fresh else "incremental"
-    processes = "1 process" if result.jobs == 1 else f"{result.jobs} processes"
+    processes = "1 process" if sphinx_jobs == 1 else f"{sphinx_jobs} processes"
     say(f"  site built in {result.seconds:.1f} s ({kind} build, Sphinx on {processes})")
     say(f"done in {time.perf_counter() - t0:.1f} s; site: {index}")
     return 0

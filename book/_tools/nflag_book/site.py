@@ -214,7 +214,6 @@ class BuildResult:
     seconds: float
     fresh: bool
     output: str
-    jobs: int = 1
     # Pids of a killed build's Sphinx that this build stopped (stop_orphaned_sphinx).
     stopped: list[int] = field(default_factory=list)
 
@@ -279,7 +278,7 @@ def build(
     seconds = time.perf_counter() - start
     output = "" if verbose else (proc.stdout + proc.stderr)
     if proc.returncode != 0 or not (staging_build / "html" / "index.html").is_file():
-        return BuildResult(False, seconds, fresh, output, jobs, stopped)
+        return BuildResult(False, seconds, fresh, output, stopped)
     with critical():
         _swap(tree, staging_build)
         state = {
@@ -288,7 +287,7 @@ def build(
             "files": site_files(tree.html),
         }
         write_if_changed(tree.site_state, json.dumps(state, indent=2, sort_keys=True) + "\n")
-    return BuildResult(True, seconds, fresh, output, jobs, stopped)
+    return BuildResult(True, seconds, fresh, output, stopped)
 
 
 def run_group(cmd: list[str], *, cwd: Path, capture: bool,

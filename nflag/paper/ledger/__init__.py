@@ -34,20 +34,9 @@ from __future__ import annotations
 
 from nflag._lazy import attributes
 
-__all__ = [
-    "APPROXIMATIONS",
-    "VERDICTS",
-    "Entry",
-    "LedgerError",
-    "Result",
-    "all_entries",
-    "ledger",
-    "verify",
-]
-
 # Imported on first use: the pages that show the stored ledger (snapshot, page) need
 # neither SymPy nor the derivations, and a chapter's cache key lists what it imported.
-__getattr__, __dir__ = attributes(__name__, {
+_API = {
     "APPROXIMATIONS": "approximations",
     "Entry": "entries",
     "all_entries": "entries",
@@ -56,4 +45,6 @@ __getattr__, __dir__ = attributes(__name__, {
     "Result": "decide",
     "ledger": "decide",
     "verify": "decide",
-})
+}
+__all__ = sorted(_API)
+__getattr__, __dir__ = attributes(__name__, _API)
