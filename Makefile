@@ -41,9 +41,10 @@ help:
 	@echo "make clean  remove everything the builds generated (keeps .venv)"
 
 # The check every target runs first: the interpreter is there, the stamp is newer
-# than what it was made from, and the packages import (~0.2 s in all).
+# than what it was made from, and the packages import (~0.2 s in all).  -P: not from
+# the project directory, where `import nflag` succeeds without the editable install.
 ENV_OK = [ -x $(PY) ] && [ $(STAMP) -nt $(LOCK) ] && [ $(STAMP) -nt pyproject.toml ] \
-  && $(PY) -c 'import $(ENV_IMPORTS)' >/dev/null 2>&1
+  && $(PY) -P -c 'import $(ENV_IMPORTS)' >/dev/null 2>&1
 
 # Making the environment is serialised with flock(1) on the project directory (a
 # lock file would be one more untracked file), so that two makes started together
@@ -85,11 +86,11 @@ env-locked:
 	}; \
 	echo "env: syncing $(VENV) with $(LOCK)"; \
 	install; \
-	if ! $(PY) -c 'import $(ENV_IMPORTS)' >/dev/null 2>&1; then \
+	if ! $(PY) -P -c 'import $(ENV_IMPORTS)' >/dev/null 2>&1; then \
 	  echo "env: a package is damaged (its files gone, its metadata left); reinstalling all"; \
 	  install --reinstall; \
 	fi; \
-	if ! $(PY) -c 'import $(ENV_IMPORTS)'; then \
+	if ! $(PY) -P -c 'import $(ENV_IMPORTS)'; then \
 	  echo "env: FAILED: 'import $(ENV_IMPORTS)' still fails; delete $(VENV) and run make again"; \
 	  exit 1; \
 	fi; \

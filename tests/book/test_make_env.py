@@ -136,6 +136,17 @@ def test_make_env_repairs_a_package_gone_behind_the_stamp(make_env):
     assert (_site_packages(make_env.root / ".venv") / "fakepkg.py").exists()
 
 
+def test_a_module_of_the_project_directory_does_not_stand_in_for_the_installed_one(make_env):
+    # `python -c` run from the project puts that directory on sys.path, where nflag's
+    # sources are: the check must not take them for the editable install uv removed.
+    (make_env.root / "fakepkg.py").write_text("VALUE = 1\n")
+    (_site_packages(make_env.root / ".venv") / "fakepkg.py").unlink()
+    code, out, _ = make_env()
+    assert code == 0, out
+    assert "'import fakepkg' fails" in out, out
+    assert (_site_packages(make_env.root / ".venv") / "fakepkg.py").exists()
+
+
 def test_make_env_syncs_when_the_lock_is_newer(make_env):
     lock = make_env.root / "environment.lock"
     future = time.time() + 5
