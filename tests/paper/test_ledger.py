@@ -474,17 +474,22 @@ def test_long_entry_lists_are_set_one_entry_a_line():
 
 
 def test_the_stored_ledger_loads_without_sympy_and_the_package_names_resolve():
-    """The pages read the stored records; SymPy is imported only to derive."""
+    """The pages read the stored records and render every Verification page from them,
+    links to errata included; SymPy is imported only to derive."""
     import subprocess
     import sys
 
     code = ("import sys\n"
             "from nflag.paper.ledger import approximations, page, snapshot\n"
             "records = snapshot.load()\n"
-            "print(len(records), 'sympy' in sys.modules)\n")
+            "n = sum(len(page.part_summary(p.chapter, records) + page.part_table(p.chapter, "
+            "records) + ''.join(page.part_forms(s, records) for s, _ in p.sections)) "
+            "for p in page.PARTS)\n"
+            "print(len(records), 'sympy' in sys.modules, n)\n")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          check=True).stdout.split()
     assert int(out[0]) == len(snapshot.load()) > 50 and out[1] == "False"
+    assert int(out[2]) > 10_000  # the pages were rendered, not skipped
     import nflag.paper.ledger as package
     from nflag.paper.ledger import decide, entries
     from nflag.paper.ledger.approximations import APPROXIMATIONS

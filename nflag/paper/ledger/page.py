@@ -148,10 +148,10 @@ def ref(r: Record) -> str:
 
 
 def _errata_links(r: Record) -> str:
-    from nflag.paper.errata import link_text, registry
+    from nflag.paper.errata import link_text
 
-    where = {e.key: e.where for e in registry()}
-    return ", ".join(f"{{ref}}`{link_text(where[k])} <erratum-{k}>`" for k in r.errata)
+    return ", ".join(f"{{ref}}`{link_text(where)} <erratum-{k}>`"
+                     for k, where in zip(r.errata, r.errata_where, strict=True))
 
 
 def _counts(records: Sequence[Record]) -> collections.Counter[str]:

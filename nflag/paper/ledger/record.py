@@ -87,6 +87,10 @@ class Record:
     reading: str
     note: str
     errata: tuple[str, ...]
+    #: Where each of ``errata`` is in the paper (its ``where``, as registry text), so
+    #: that a page links an erratum by name without building the errata registry
+    #: (whose printed forms need SymPy).
+    errata_where: tuple[str, ...]
     used_in: tuple[str, ...]
 
     def as_dict(self) -> dict[str, Any]:
@@ -96,5 +100,6 @@ class Record:
     def from_dict(cls, data: dict[str, Any]) -> Record:
         data = dict(data)
         data["errata"] = tuple(data["errata"])
+        data["errata_where"] = tuple(data["errata_where"])
         data["used_in"] = tuple(data["used_in"])
         return cls(**data)

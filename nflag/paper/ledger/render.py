@@ -175,7 +175,15 @@ def record(result: Any) -> Record:
         residual=None if result.residual is None else float(result.residual),
         printed=latex(result.printed), derived=derived, corrected=latex(result.corrected),
         difference=difference, exact_difference=exact_difference,
-        reading=e.reading, note=e.note, errata=tuple(e.errata), used_in=tuple(e.used_in))
+        reading=e.reading, note=e.note, errata=tuple(e.errata),
+        errata_where=tuple(_erratum_where(e.errata)), used_in=tuple(e.used_in))
+
+
+def _erratum_where(keys: Any) -> list[str]:
+    from nflag.paper.errata import registry
+
+    where = {e.key: e.where for e in registry()}
+    return [where[k] for k in keys]
 
 
 def records(results: Any) -> list[Record]:
