@@ -259,35 +259,64 @@ class TextSize:
     text: str
 
 
+@dataclass
+class _DrawnText:
+    """What one draw wrote: every non-blank string with its font size, and for each text
+    artist how far (in points) its box reached beyond the canvas."""
+
+    sizes: list[TextSize]
+    overhang: dict[int, tuple[str, float]]
+
+    def beyond(self) -> list[tuple[str, float]]:
+        return list(self.overhang.values())
+
+
+@contextmanager
+def _recording_text() -> Iterator[_DrawnText]:
+    """Record every string the Agg renderer draws while the block runs.
+
+    The class's method is wrapped, not one renderer's, so that the renderer savefig
+    makes for the PNG records too.  A text's box is measured as it is drawn, with
+    that renderer at that dpi: a legend placed "best" is placed anew by each draw.
+    """
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    drawn = _DrawnText([], {})
+    draw_text = RendererAgg.draw_text
+
+    def record(self, gc, x, y, s, prop, angle, ismath=False, mtext=None):
+        if s.strip():
+            drawn.sizes.append(TextSize(float(prop.get_size_in_points()), s))
+            if mtext is not None:
+                box = mtext.get_window_extent(self)
+                over = max(-box.x0, -box.y0, box.x1 - self.width, box.y1 - self.height)
+                text = " ".join(mtext.get_text().split())
+                drawn.overhang[id(mtext)] = (text, over * 72.0 / self.dpi)
+        return draw_text(self, gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
+
+    RendererAgg.draw_text = record  # type: ignore[method-assign]
+    try:
+        yield drawn
+    finally:
+        RendererAgg.draw_text = draw_text  # type: ignore[method-assign]
+
+
 def _drawn_text(fig: Any) -> tuple[list[TextSize], list[tuple[str, float]]]:
     """Draw ``fig`` once, off screen, recording every string drawn: its size, and for
     each text artist how far (in points) its box reaches beyond the figure's edge."""
     from matplotlib.backends.backend_agg import RendererAgg
+
+    _require_figure(fig)
+    with _recording_text() as drawn:
+        fig.draw(RendererAgg(int(fig.bbox.width), int(fig.bbox.height), fig.dpi))
+    return drawn.sizes, drawn.beyond()
+
+
+def _require_figure(fig: Any) -> None:
     from matplotlib.figure import Figure
 
     if not isinstance(fig, Figure):
         raise TypeError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
-    renderer = RendererAgg(int(fig.bbox.width), int(fig.bbox.height), fig.dpi)
-    drawn: list[TextSize] = []
-    artists: dict[int, Any] = {}
-    draw_text = renderer.draw_text
-
-    def record(gc, x, y, s, prop, angle, ismath=False, mtext=None):
-        if s.strip():
-            drawn.append(TextSize(float(prop.get_size_in_points()), s))
-            if mtext is not None:
-                artists[id(mtext)] = mtext
-        return draw_text(gc, x, y, s, prop, angle, ismath=ismath, mtext=mtext)
-
-    renderer.draw_text = record  # type: ignore[method-assign]
-    fig.draw(renderer)
-    width, height = fig.bbox.width, fig.bbox.height
-    beyond = []
-    for artist in artists.values():
-        box = artist.get_window_extent(renderer)
-        over = max(-box.x0, -box.y0, box.x1 - width, box.y1 - height)
-        beyond.append((" ".join(artist.get_text().split()), over * 72.0 / fig.dpi))
-    return drawn, beyond
 
 
 def smallest_text(fig: Any) -> TextSize | None:
@@ -349,38 +378,59 @@ class SavedFigure:
 
 def _write_files(fig: Any, out: Path, label: str, metadata: Mapping[str, Any],
                  ) -> tuple[TextSize | None, dict[str, Path]]:
-    """Draw ``fig`` once to find its smallest text, then write it in every format."""
-    files: dict[str, Path] = {}
-    # The recording draw also runs the layout engine; the layout is then frozen, so
-    # that the three files share one layout (each format's draw would otherwise re-fit
-    # it with its own text metrics) and the costly fit (every text measured, a
-    # few passes) runs once instead of four times.
-    drawn, beyond = _drawn_text(fig)
-    cut = _cut(beyond)
-    if cut:
-        raise ValueError(f"save: figure {label!r}: text reaches beyond the figure's edge, "
-                         f"where the files would cut it: {'; '.join(cut)} (widen the figure, "
-                         "or move, shorten or wrap the text)")
-    smallest = min(drawn, key=lambda t: t.points) if drawn else None
+    """Fit the layout once, write ``fig`` in every format, and find its smallest text
+    while the PNG is drawn."""
     engine = fig.get_layout_engine()
+    # The layout is fitted once, as a figure's first draw would fit it (the same
+    # renderer, at the figure's dpi), and then frozen, so that the three files share
+    # one layout (each format's draw would otherwise re-fit it with its own text
+    # metrics) and the costly fit (every text measured, a few passes) runs once.
+    if engine is not None and fig.axes:
+        try:
+            engine.execute(fig)
+        except ValueError:
+            pass  # as Figure.draw does: the draw goes on with the layout as it was
     # No engine at all rather than "none": with any engine set, even matplotlib's
     # placeholder, savefig draws the figure once more before drawing it into the file.
     # Unset needs the rc's automatic layouts off, and they stay off while saving, since
     # savefig re-applies the figure's engine when it is done (unset would else turn
     # back into constrained layout, which the next format's save would run again).
     no_layout = {"figure.autolayout": False, "figure.constrained_layout.use": False}
+    # The PNG first: its draw records the text (a separate off-screen draw would cost
+    # a third of the saving), so that clipped text is refused before the other files.
+    order = ("png", *(fmt for fmt in FORMATS if fmt != "png"))
+    written: dict[str, Path] = {}
     # The hash salt fixes the ids matplotlib writes into SVGs (otherwise random).
     with mpl.rc_context({**no_layout, "svg.hashsalt": f"nflag:{label}"}):
         fig.set_layout_engine(None)
         try:
-            for fmt in FORMATS:
+            for fmt in order:
                 path = out / f"{label}.{fmt}"
-                fig.savefig(path, format=fmt, metadata=metadata[fmt])
-                files[fmt] = path
+                if fmt == "png":
+                    with _recording_text() as drawn:
+                        fig.savefig(path, format=fmt, metadata=metadata[fmt])
+                    written[fmt] = path
+                    _refuse_clipped(label, drawn.beyond(), written)
+                else:
+                    fig.savefig(path, format=fmt, metadata=metadata[fmt])
+                    written[fmt] = path
         finally:
             # Still without the automatic layouts: a figure that had no engine keeps none.
             fig.set_layout_engine(engine)
-    return smallest, files
+    smallest = min(drawn.sizes, key=lambda t: t.points) if drawn.sizes else None
+    return smallest, {fmt: written[fmt] for fmt in FORMATS}
+
+
+def _refuse_clipped(label: str, beyond: list[tuple[str, float]], written: Mapping[str, Path]
+                    ) -> None:
+    """Raise (removing the files already written) if a text reaches beyond the edge."""
+    cut = _cut(beyond)
+    if cut:
+        for path in written.values():
+            path.unlink(missing_ok=True)
+        raise ValueError(f"save: figure {label!r}: text reaches beyond the figure's edge, "
+                         f"where the files would cut it: {'; '.join(cut)} (widen the figure, "
+                         "or move, shorten or wrap the text)")
 
 
 def save(
