@@ -55,6 +55,9 @@ def _build(src: Path, out: Path, extensions: list[str]) -> tuple[dict[str, str],
         app = Sphinx(str(src), None, str(out / "html"), str(out / "doctrees"), "html",
                      confoverrides=conf, status=None, warning=warnings, freshenv=True)
         app.build()
+    # Sphinx pickles the environment and writes each page from a fresh reading: the
+    # shared reading must not outlive the lookups.
+    assert "get_doctree" not in vars(app.env)
     return tree_digest(out / "html"), warnings.getvalue()
 
 
@@ -96,8 +99,9 @@ def test_figure_references_and_citations_look_up_once_and_build_the_same_site(
     assert len(plain) > 10 and plain == once  # every file byte for byte
     html = (tmp_path / "once" / "html" / "two.html").read_text(encoding="utf-8")
     assert "Fig. 1" in html and "Berg" in html and "2003" in html
-    # Four references to the figure: four reads of its page's doctree, then one.
-    assert plain_reads["figs"] - reads["figs"] == 3
+    # Four references to the figure: a reading of its page's doctree each; then none,
+    # as the reading that numbered the figures serves them.
+    assert plain_reads["figs"] - reads["figs"] == 4
     assert {d: n for d, n in plain_reads.items() if d != "figs"} == {
         d: n for d, n in reads.items() if d != "figs"}
     # Three citations: a search of the entry points for the backend each; then only the

@@ -6,13 +6,15 @@ time they are made:
 
 * **Figure references.**  For each ``{numref}``, Sphinx 7.4's standard domain
   un-pickles the whole doctree of the page that holds the figure, to find the figure's
-  node (29 references, 1.1 s): an executed chapter's doctree is 0.1-0.5 MB.
+  node (29 references, 1.1 s): an executed chapter's doctree is 0.1-0.5 MB.  Sphinx
+  has un-pickled every page's doctree once already, to number the figures (0.96 s).
 * **Citations.**  For each citation, sphinxcontrib-bibtex asks pybtex for its
   plain-text backend by name, and pybtex searches the entry points of every installed
   distribution for it (63 citations, 0.64 s).
 
-:func:`setup`, a Sphinx extension, makes each once: figure references read a page's
-doctree once a build (the resolved node is only read), and the plain-text backend is
+:func:`setup`, a Sphinx extension, makes each once: figure numbering and figure
+references share one reading of each page's doctree a build (both only read it; the
+doctree a page is written from is read afresh, as Sphinx changes it), and the plain-text backend is
 registered with pybtex (``pybtex.plugin.register_plugin``: pybtex looks among what is
 registered before the entry points) as the class the entry points give.  The site is
 byte for byte the same: on a small book (``tests/book/test_repeated_lookups.py``), and
@@ -32,30 +34,45 @@ __all__ = ["setup"]
 _DOCTREES: weakref.WeakKeyDictionary[Any, dict[str, Any]] = weakref.WeakKeyDictionary()
 
 
+def _read_once(env: Any) -> None:
+    """Make ``env.get_doctree`` return the doctree it read before, until :func:`_read_anew`."""
+    read = type(env).get_doctree.__get__(env)
+    cache = _DOCTREES.setdefault(env, {})
+
+    def get_doctree(docname: str) -> Any:
+        if docname not in cache:
+            cache[docname] = read(docname)
+        return cache[docname]
+
+    env.get_doctree = get_doctree
+
+
+def _read_anew(env: Any) -> None:
+    # Nothing of this may stay on the environment: Sphinx pickles it.
+    vars(env).pop("get_doctree", None)
+
+
+def _numbering_starts(app: Any, env: Any) -> list[str]:
+    _read_once(env)
+    return []
+
+
+def _numbering_ends(app: Any, env: Any) -> list[str]:
+    _read_anew(env)
+    return []
+
+
 def _standard_domain(base: type) -> type:
     """``base`` (Sphinx's standard domain) with figure references reading each doctree once."""
 
     class StandardDomain(base):  # type: ignore[misc, valid-type]
         def _resolve_numref_xref(self, env, fromdocname, builder, typ, target, node, contnode):
-            read = env.get_doctree
-            cache = _DOCTREES.setdefault(env, {})
-
-            def get_doctree(docname: str) -> Any:
-                if docname not in cache:
-                    cache[docname] = read(docname)
-                return cache[docname]
-
-            shadowed = "get_doctree" in vars(env)
-            env.get_doctree = get_doctree
+            _read_once(env)
             try:
                 return super()._resolve_numref_xref(env, fromdocname, builder, typ, target,
                                                     node, contnode)
             finally:
-                # Nothing of this may stay on the environment: Sphinx pickles it.
-                if shadowed:
-                    env.get_doctree = read
-                else:
-                    del env.get_doctree
+                _read_anew(env)
 
     StandardDomain.__doc__ = base.__doc__
     return StandardDomain
@@ -90,5 +107,9 @@ def setup(app: Any) -> dict[str, bool]:
 
     if app.registry.domains.get("std") is StandardDomain:
         app.add_domain(_standard_domain(StandardDomain), override=True)
+    # Figures are numbered by an env-get-updated listener of Sphinx's (priority 500),
+    # which reads every page's doctree: the reads are shared with figure references.
+    app.connect("env-get-updated", _numbering_starts, priority=1)
+    app.connect("env-get-updated", _numbering_ends, priority=999)
     _register_plaintext_backend()
     return {"parallel_read_safe": True, "parallel_write_safe": True}
