@@ -14,7 +14,8 @@ PY          := $(VENV)/bin/python
 STAMP       := $(VENV)/.nflag-env
 LOCK        := environment.lock
 LOCK_PYTHON := 3.11.7
-# Chapters executed at once; empty: the runner's default, one a core.
+# Chapters executed at once; empty: the runner's default (one more than the cores) for
+# `make book`, one a core for `make test`, whose other step fills a kernel's idle start.
 JOBS        ?=
 # What must import for .venv to count as whole (a package deleted behind uv's back
 # leaves its metadata, so neither the stamp nor `uv pip sync` would notice).
@@ -175,7 +176,7 @@ _test-cache-on-book: test-quick-book
 
 test-quick-book: env
 	@echo "== every chapter with its quick parameters, and the site from them"
-	@$(PY) -m nflag_book build --profile quick $(if $(JOBS),--jobs $(JOBS))
+	@$(PY) -m nflag_book build --profile quick --jobs $(if $(JOBS),$(JOBS),$$(nproc))
 
 test-site: env
 	@echo "== the built site, in headless chromium"

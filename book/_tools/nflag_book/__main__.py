@@ -29,7 +29,7 @@ def main(argv: list[str] | None = None) -> int:
         help="full: the book (book/_build/html); quick: the test build (book/_build/quick)",
     )
     b.add_argument("--jobs", type=int, default=None,
-                   help="chapters executed at once (default: one a core)")
+                   help="chapters executed at once (default: one more than the cores)")
     b.add_argument("--force", action="store_true", help="execute every chapter, ignoring the cache")
     b.add_argument("--verbose", action="store_true", help="show Jupyter Book's own output")
     b.add_argument(

@@ -114,8 +114,9 @@ def build_book(
     profile : str
         ``"full"`` (the book) or ``"quick"`` (the test build).
     jobs : int, optional
-        Chapters executed at once; default one a core (:func:`available_cores`).  Sphinx
-        then reads and writes the site on as many processes, at most one a core.
+        Chapters executed at once; default one more than the cores
+        (:func:`available_cores`).  Sphinx then reads and writes the site on as many
+        processes, at most one a core.
     force : bool
         Execute every chapter, ignoring the cache.
     verbose : bool
@@ -133,12 +134,14 @@ def build_book(
         130 or 143 interrupted by SIGINT or SIGTERM (128 + the signal number).
     """
     project = project or Project.locate()
-    # One chapter a core.  One more would fill the ~0.3 s a chapter that a kernel's start
-    # and stop leave its core idle, but measured here on 2 cores (five alternating pairs
-    # of runs of every chapter of the full book) it gained 7 % on average, within the
-    # machine's own spread of 15 %, at more CPU time; in `make test` the other step
-    # fills those gaps anyway.
-    jobs = available_cores() if jobs is None else jobs
+    # One chapter more than cores: a kernel's start and stop leave its core idle for
+    # ~0.3 s a chapter (an empty notebook: 0.68 s of wall time, 0.39 s of CPU), which
+    # the extra chapter fills.  Measured here on 2 cores, alternating runs of every
+    # chapter of the full book, 3 workers against 2 took 6-7 % less time on average
+    # (five pairs in one session; four in the next, 37.3 s against 39.6 s, three of them
+    # faster), inside the machine's own spread of 15 %.  `make test` asks for one a core:
+    # its other step fills those gaps.
+    jobs = available_cores() + 1 if jobs is None else jobs
     tree = project.tree(profile)
     owner = os.getpid()
     with cleanup.Signals() as signals:
