@@ -66,13 +66,20 @@ def test_figure_references_and_citations_look_up_once_and_build_the_same_site(
         tmp_path, monkeypatch):
     import pybtex.plugin
     from sphinx.environment import BuildEnvironment
+    from sphinx.search.en import SearchEnglish
 
     src = tmp_path / "src"
     _project(src)
     reads: collections.Counter[str] = collections.Counter()
     backend_lookups = []
+    stems: list[str] = []
     get_doctree = BuildEnvironment.get_doctree
     entry_points = pybtex.plugin.entry_points
+    stem = SearchEnglish.stem
+
+    def counted_stem(self, word):
+        stems.append(word)
+        return stem(self, word)
 
     def counted_get_doctree(self, docname):
         reads[docname] += 1
@@ -85,14 +92,16 @@ def test_figure_references_and_citations_look_up_once_and_build_the_same_site(
 
     monkeypatch.setattr(BuildEnvironment, "get_doctree", counted_get_doctree)
     monkeypatch.setattr(pybtex.plugin, "entry_points", counted_entry_points)
+    monkeypatch.setattr(SearchEnglish, "stem", counted_stem)
     # The plain-text backend registered by the second build stays registered.
     monkeypatch.setattr(pybtex.plugin, "_RUNTIME_PLUGINS",
                         {k: dict(v) for k, v in pybtex.plugin._RUNTIME_PLUGINS.items()})
 
     plain, plain_warnings = _build(src, tmp_path / "plain", [])
-    plain_reads, plain_lookups = dict(reads), len(backend_lookups)
+    plain_reads, plain_lookups, plain_stems = dict(reads), len(backend_lookups), list(stems)
     reads.clear()
     backend_lookups.clear()
+    stems.clear()
     once, once_warnings = _build(src, tmp_path / "once", ["nflag_book.repeated_lookups"])
 
     assert plain_warnings == once_warnings == ""
@@ -107,3 +116,5 @@ def test_figure_references_and_citations_look_up_once_and_build_the_same_site(
     # Three citations: a search of the entry points for the backend each; then only the
     # two of the extension's setup (finding the class; pybtex's check as it registers it).
     assert plain_lookups == 3 and len(backend_lookups) == 2
+    # The search index: a word stemmed once a page, then once a build.
+    assert len(plain_stems) > len(set(plain_stems)) == len(stems) == len(set(stems))

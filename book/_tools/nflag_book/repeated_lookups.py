@@ -1,8 +1,8 @@
-"""Two lookups the site build repeated for every cross-reference, made once a build.
+"""Lookups the site build repeated, made once a build.
 
 Profiled on the book's full site (one process), Sphinx spent 3.0 s of about 18 s
 resolving cross-references, most of it in two lookups that give the same answer every
-time they are made:
+time they are made, and 1.2 s stemming the words of the search index:
 
 * **Figure references.**  For each ``{numref}``, Sphinx 7.4's standard domain
   un-pickles the whole doctree of the page that holds the figure, to find the figure's
@@ -11,20 +11,24 @@ time they are made:
 * **Citations.**  For each citation, sphinxcontrib-bibtex asks pybtex for its
   plain-text backend by name, and pybtex searches the entry points of every installed
   distribution for it (63 citations, 0.64 s).
+* **Search words.**  Sphinx remembers a word's stem within one page only, and stems
+  16701 words for 26 pages with the pure-Python Porter stemmer.
 
 :func:`setup`, a Sphinx extension, makes each once: figure numbering and figure
 references share one reading of each page's doctree a build (both only read it; the
-doctree a page is written from is read afresh, as Sphinx changes it), and the plain-text backend is
+doctree a page is written from is read afresh, as Sphinx changes it), the plain-text backend is
 registered with pybtex (``pybtex.plugin.register_plugin``: pybtex looks among what is
-registered before the entry points) as the class the entry points give.  The site is
+registered before the entry points) as the class the entry points give, and the search
+index remembers stems across pages (a stem depends on the word alone).  The site is
 byte for byte the same: on a small book (``tests/book/test_repeated_lookups.py``), and
-by hand on the full one (all 440 files).  Both lookups happen in Sphinx's main process
+by hand on the full one (all 440 files).  All three happen in Sphinx's main process
 while it writes, which is the part of the build the second core cannot share; the
 profiled time resolving references fell from 2.0 s to 0.56 s.
 """
 
 from __future__ import annotations
 
+import functools
 import weakref
 from typing import Any
 
@@ -78,6 +82,16 @@ def _standard_domain(base: type) -> type:
     return StandardDomain
 
 
+def _stems_once(app: Any, doctree: Any, docname: str) -> None:
+    """Remember the search index's stems for the whole build (at the first page resolved,
+    the index exists: the HTML builder makes it as it prepares to write)."""
+    indexer = getattr(app.builder, "indexer", None)
+    if indexer is None or getattr(indexer.lang, "_nflag_stems", False):
+        return
+    indexer.lang.stem = functools.cache(indexer.lang.stem)
+    indexer.lang._nflag_stems = True
+
+
 def _register_plaintext_backend() -> None:
     import pybtex.plugin
 
@@ -87,7 +101,7 @@ def _register_plaintext_backend() -> None:
 
 
 def setup(app: Any) -> dict[str, bool]:
-    """Sphinx extension: make the two lookups of the module docstring once a build.
+    """Sphinx extension: make the lookups of the module docstring once a build.
 
     The standard domain is replaced only where it is still Sphinx's own (another
     extension's replacement is left alone).
@@ -112,4 +126,5 @@ def setup(app: Any) -> dict[str, bool]:
     app.connect("env-get-updated", _numbering_starts, priority=1)
     app.connect("env-get-updated", _numbering_ends, priority=999)
     _register_plaintext_backend()
+    app.connect("doctree-resolved", _stems_once)
     return {"parallel_read_safe": True, "parallel_write_safe": True}
