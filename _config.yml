@@ -84,7 +84,7 @@ sphinx:
       - nflag_book.buttons
       # Sphinx on as many cores as the runner has (declares two of JB's extensions safe).
       - nflag_book.parallel_build
-      # Figure references and citations resolved without repeating two slow lookups.
+      # Figure references, citations and search words without repeating slow lookups.
       - nflag_book.repeated_lookups
     # Figures numbered through the whole book, in reading order (Figure 1, 2, ...), so
     # chapters and the Figures page can {numref} them.
