@@ -25,6 +25,7 @@ declares itself unsafe is left so.
 from __future__ import annotations
 
 import functools
+import os
 import sys
 from typing import Any
 
@@ -106,4 +107,10 @@ def main(argv: list[str] | None = None) -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    status = main()
+    # Without the interpreter's teardown: freeing the build's ~640 000 objects took
+    # 1.2 s after the site was written, and the runner waits for this process to end.
+    # Sphinx has closed every file it wrote; only the standard streams need flushing.
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(status)
