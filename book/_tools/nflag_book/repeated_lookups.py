@@ -109,13 +109,13 @@ def setup(app: Any) -> dict[str, bool]:
     Parameters
     ----------
     app : sphinx.application.Sphinx
-        The application being set up.
+        The application whose standard domain, listeners and pybtex plugins are set.
 
     Returns
     -------
     dict
-        This extension's metadata: safe for parallel reading and writing (the cache
-        lives in the process that resolves references, and is never pickled).
+        Safe for parallel reading and writing: what is remembered lives in the process
+        that resolves references and writes the search index, and is never pickled.
     """
     from sphinx.domains.std import StandardDomain
 
