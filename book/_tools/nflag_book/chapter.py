@@ -313,13 +313,7 @@ class Chapter:
         from nflag.plot import figures
 
         if reproduces is not None:
-            if reproduces not in numbering.paper_numbering().figures:
-                raise ValueError(
-                    f"figure {label!r}: reproduces={reproduces!r} is not a figure of the "
-                    f"paper; choose one of {sorted(numbering.paper_numbering().figures)}"
-                )
-            shown = provenance.paper_figure_name(reproduces, panel)
-            caption = f"{caption.rstrip()} Reproduces the paper's {shown}."
+            caption = _reproducing(caption, label, reproduces, panel)
         summary = plain_text(first_sentence(caption)) if isinstance(caption, str) else None
         saved = figures.save(
             fig, label, caption=caption, chapter=self.id, params=self.params,
@@ -340,6 +334,17 @@ class Chapter:
 def _figure_path(label: str, fmt: str) -> str:
     """A figure file as the chapter's page refers to it (pages live in ``chapters/``)."""
     return f"../{FIGURES_DIR}/{label}.{fmt}"
+
+
+def _reproducing(caption: str, label: str, reproduces: str, panel: str | None) -> str:
+    """``caption`` ending "Reproduces the paper's Fig. 2(a).", for ``Chapter.figure``'s
+    ``reproduces`` (refused by that name, not by the sidecar's ``paper_figure``)."""
+    figures = numbering.paper_numbering().figures
+    if reproduces not in figures:
+        raise ValueError(f"figure {label!r}: reproduces={reproduces!r} is not a figure of "
+                         f"the paper; choose one of {sorted(figures)}")
+    shown = provenance.paper_figure_name(reproduces, panel)
+    return f"{caption.rstrip()} Reproduces the paper's {shown}."
 
 
 def _image_markdown(fig: Any, label: str, alt: str) -> str:
