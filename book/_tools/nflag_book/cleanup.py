@@ -1,7 +1,8 @@
 """Stopping a build cleanly: signals, worker and kernel processes, temporary directories.
 
 A build runs chapters in worker processes (forked from the runner), and each worker
-starts a Jupyter kernel in a *new session* (jupyter_client does this so that it can
+has a Jupyter kernel forked, in a *new session*, by a zygote of its own
+(:mod:`nflag_book.warm_kernel`; jupyter_client wants the session so that it can
 interrupt the kernel's whole process group).  Ctrl-C in a terminal therefore
 reaches the runner and its workers but never a kernel, and ``kill <runner>``
 reaches only the runner.  The runner is the one place that can stop everything, so:
@@ -9,9 +10,10 @@ reaches only the runner.  The runner is the one place that can stop everything, 
 * the runner turns SIGINT and SIGTERM into :class:`BuildInterrupted`, except inside
   :meth:`Signals.critical` sections (moving a chapter's outputs into the tree,
   swapping in a new site), which finish first so the tree is never half-written;
-* workers ignore SIGINT (the runner decides) and die with the runner even when it is
-  SIGKILLed (``PR_SET_PDEATHSIG``); their kernels notice their parent is gone and
-  exit within a second (ipykernel's parent poller);
+* workers and their zygotes ignore SIGINT (the runner decides) and die with the runner
+  even when it is SIGKILLed (``PR_SET_PDEATHSIG``, the runner's for a worker, the
+  worker's for its zygote); kernels notice their parent is gone and exit within a
+  second (ipykernel's parent poller);
 * every kernel carries ``NFLAG_BUILD_OWNER=<runner pid>`` in its environment, which
   is how the runner finds and kills kernels (and anything they started) that it
   did not start itself;

@@ -2,7 +2,8 @@
 
 :func:`run` is called in a worker process (the runner uses two at a time).  It
 converts the MyST text notebook to ``.ipynb`` in memory, runs it with the chapter's
-parameters in a fresh kernel, strips what differs from run to run (papermill's
+parameters in a fresh kernel (forked from the worker's zygote,
+:mod:`nflag_book.warm_kernel`), strips what differs from run to run (papermill's
 timings, random cell ids), and writes the notebook and the chapter's figures into
 a scratch directory.  Only the runner moves them into the book, and only if the
 run succeeded.
@@ -114,6 +115,10 @@ def run(job: Job) -> Outcome:
     import papermill
     from papermill.exceptions import PapermillExecutionError
     from traitlets.config import Config
+
+    from nflag_book import warm_kernel
+
+    warm_kernel.install()
 
     # papermill re-parses the parameters cell with a regex that trips on comments
     # containing "=" and then warns, although it injects the values all the same;
