@@ -35,3 +35,15 @@ def bare_project(tmp_path):
     root = copy_project(tmp_path / "p")
     (root / "notebooks" / "t1.md").write_text(tiny_chapter("t1"))
     return root
+
+
+@pytest.fixture(autouse=True)
+def _no_zygote_left():
+    """A test that ran a chapter in this process leaves no kernel zygote behind (in a
+    build, a zygote ends with its worker)."""
+    yield
+    import sys
+
+    warm_kernel = sys.modules.get("nflag_book.warm_kernel")
+    if warm_kernel is not None:
+        warm_kernel.shutdown()

@@ -115,3 +115,28 @@ def test_a_zygote_is_started_anew_when_what_it_fixes_changes(monkeypatch):
     assert warm_kernel._startup_key({**base, "PYTHONPATH": "/b"}, "/nb") != key
     assert warm_kernel._startup_key(base, "/other") != key
     assert warm_kernel._startup_key({**base, "NFLAG_BUILD_OWNER": "7"}, "/nb") != key
+
+
+@pytest.mark.slow
+def test_a_kernel_ends_when_its_zygote_is_killed(tmp_path):
+    """The chain that stops everything when a runner is SIGKILLed: worker -> zygote by
+    PR_SET_PDEATHSIG, zygote -> kernel by ipykernel's parent poller."""
+    import signal
+    import sys
+
+    from nflag_book import warm_kernel
+
+    env = warm_kernel.startup_environment({**os.environ, "PYTHONPATH": os.pathsep.join(
+        [str(ROOT), str(ROOT / "book" / "_tools")])})
+    cmd = [sys.executable, "-m", "ipykernel_launcher", "-f", str(tmp_path / "k.json"),
+           "--IPKernelApp.log_level=CRITICAL"]
+    try:
+        kernel = warm_kernel.launch(cmd, env=env, cwd=str(tmp_path))
+        zygote = warm_kernel._ZYGOTE[1]
+        assert os.getsid(kernel.pid) == kernel.pid != zygote.pid
+        assert kernel.poll() is None
+        os.kill(zygote.pid, signal.SIGKILL)
+        returncode = kernel.wait(timeout=10)  # the poller looks once a second
+        assert returncode == 0 and kernel.poll() == 0
+    finally:
+        warm_kernel.shutdown()

@@ -136,6 +136,7 @@ class _Zygote:
             env=dict(env), cwd=cwd, stdin=subprocess.PIPE, pass_fds=(reply_w,), text=True)
         os.close(reply_w)
         self._replies = os.fdopen(reply_r, "r")
+        self.pid = self._proc.pid
 
     def fork(self, argv: list[str], env: Mapping[str, str], cwd: str | None) -> int:
         assert self._proc.stdin is not None
@@ -150,7 +151,8 @@ class _Zygote:
     def close(self) -> None:
         """End the zygote: it exits when its requests end."""
         if self._proc.stdin is not None:
-            self._proc.stdin.close()
+            with contextlib.suppress(OSError):  # a zygote already gone
+                self._proc.stdin.close()
         self._replies.close()
         try:
             self._proc.wait(timeout=5)
@@ -197,7 +199,7 @@ def launch(cmd: list[str], stdin: Any = None, stdout: Any = None, stderr: Any = 
         The kernel's environment (default: this process's).
     independent : bool
         False: the kernel ends itself when its zygote, which dies with this worker, is
-        gone (``JPY_PARENT_PID``).
+        gone (``JPY_PARENT_PID`` names the zygote).
     cwd : str, optional
         The kernel's working directory.
 
@@ -209,15 +211,17 @@ def launch(cmd: list[str], stdin: Any = None, stdout: Any = None, stderr: Any = 
     """
     global _ZYGOTE
     env = dict(os.environ if env is None else env)
-    if not independent:
-        env["JPY_PARENT_PID"] = str(os.getpid())
     startup = startup_environment(env)
     key = _startup_key(startup, cwd)
     if _ZYGOTE is None or _ZYGOTE[0] != key:
         shutdown()
         _ZYGOTE = (key, _Zygote(startup, cwd))
+    zygote = _ZYGOTE[1]
+    if not independent:
+        # The kernel's parent: ipykernel ends the kernel when its parent changes.
+        env["JPY_PARENT_PID"] = str(zygote.pid)
     argv = list(cmd[cmd.index("ipykernel_launcher") + 1:])
-    return WarmKernel(_ZYGOTE[1].fork(argv, env, cwd))
+    return WarmKernel(zygote.fork(argv, env, cwd))
 
 
 def install() -> None:
@@ -284,7 +288,9 @@ def _become_kernel(argv: list[str], env: dict[str, str], cwd: str | None, ready:
         sys.argv = [spec.origin if spec and spec.origin else "ipykernel_launcher", *argv]
         from ipykernel import kernelapp
 
-        kernelapp.launch_new_instance(argv=argv)
+        # Its default was read from the zygote's environment as kernelapp was imported.
+        parent = int(env.get("JPY_PARENT_PID") or 0)
+        kernelapp.launch_new_instance(argv=argv, parent_handle=parent)
         code = 0
     except SystemExit as exc:
         code = exc.code if isinstance(exc.code, int) else 1
