@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from nflag_book import warm_kernel
 from nflag_book.cleanup import OWNER_ENV, kernel_dir
 
 _ANSI_RE = re.compile(r"\x1b\[[0-9;]*[A-Za-z]")
@@ -116,10 +117,7 @@ def run(job: Job) -> Outcome:
     from papermill.exceptions import PapermillExecutionError
     from traitlets.config import Config
 
-    from nflag_book import warm_kernel
-
     warm_kernel.install()
-
     # papermill re-parses the parameters cell with a regex that trips on comments
     # containing "=" and then warns, although it injects the values all the same;
     # the manifest check (nflag_book.manifest, with ast) is the authority here.
@@ -132,10 +130,7 @@ def run(job: Job) -> Outcome:
     text = job.notebook.read_text(encoding="utf-8")
     nb = jupytext.reads(text, fmt="md:myst")
     if job.package is not None:
-        source = _MODULES_CELL.replace("@MARK@", repr(_MODULES_MARK)).replace(
-            "@PACKAGE@", repr(str(job.package))
-        )
-        nb.cells.append(nbformat.v4.new_code_cell(source, metadata={"tags": ["remove-cell"]}))
+        nb.cells.append(_modules_cell(job.package))
     # Talk to the kernel over Unix sockets, not TCP on localhost: nothing listens on a
     # port, and ipykernel has no reason to warn about unencrypted TCP.  A short
     # directory under /tmp keeps socket paths below the 107-byte limit.  It is named
@@ -208,6 +203,15 @@ def run(job: Job) -> Outcome:
     normalize(executed, job.chapter_id)
     nbformat.write(executed, str(out_nb))
     return Outcome(job.chapter_id, True, seconds, out_nb, figures, modules=modules)
+
+
+def _modules_cell(package: Path) -> Any:
+    """The cell that lists, after the chapter's last, the modules of ``package`` imported."""
+    import nbformat
+
+    source = _MODULES_CELL.replace("@MARK@", repr(_MODULES_MARK)).replace(
+        "@PACKAGE@", repr(str(package)))
+    return nbformat.v4.new_code_cell(source, metadata={"tags": ["remove-cell"]})
 
 
 def _imported_modules(cell: Any) -> list[str] | None:
