@@ -14,6 +14,9 @@ PY          := $(VENV)/bin/python
 STAMP       := $(VENV)/.nflag-env
 LOCK        := environment.lock
 LOCK_PYTHON := 3.11.7
+# The cores this process may use (as the runner counts them; nproc would count
+# OMP_NUM_THREADS instead).
+CORES = $(PY) -c 'import os; print(len(os.sched_getaffinity(0)))'
 # Chapters executed at once; empty: the runner's default (one more than the cores) for
 # `make book`, one a core for `make test`, whose other step fills a kernel's idle start.
 JOBS        ?=
@@ -176,7 +179,7 @@ _test-cache-on-book: test-quick-book
 
 test-quick-book: env
 	@echo "== every chapter with its quick parameters, and the site from them"
-	@$(PY) -m nflag_book build --profile quick --jobs $(if $(JOBS),$(JOBS),$$(nproc))
+	@$(PY) -m nflag_book build --profile quick --jobs $(if $(JOBS),$(JOBS),$$($(CORES)))
 
 test-site: env
 	@echo "== the built site, in headless chromium"

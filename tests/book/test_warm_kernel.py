@@ -103,18 +103,26 @@ def hash_with_seed_zero(text: str) -> int:
     return int(out.stdout)
 
 
-def test_a_zygote_is_started_anew_when_what_it_fixes_changes(monkeypatch):
-    from nflag_book import warm_kernel
+def test_a_zygote_is_started_anew_when_what_it_fixes_changes():
+    import sys
 
-    base = warm_kernel.startup_environment({"PATH": "/bin", "PYTHONPATH": "/a"})
-    key = warm_kernel._startup_key(base, "/nb")
-    assert base["PYTHONHASHSEED"] == "0" and base["OPENBLAS_NUM_THREADS"] == "1"
-    assert "MPLBACKEND" not in warm_kernel.startup_environment({"MPLBACKEND": "Agg"})
-    # A chapter's own directories change nothing; a path, a directory or a mark do.
-    assert warm_kernel._startup_key({**base, "NFLAG_FIGURES_DIR": "/x"}, "/nb") == key
-    assert warm_kernel._startup_key({**base, "PYTHONPATH": "/b"}, "/nb") != key
-    assert warm_kernel._startup_key(base, "/other") != key
-    assert warm_kernel._startup_key({**base, "NFLAG_BUILD_OWNER": "7"}, "/nb") != key
+    from nflag_book import execute, warm_kernel
+
+    env = execute.kernel_environment({"PATH": "/bin", "LANG": "C.UTF-8"}, {"PYTHONPATH": "/a"})
+    key = warm_kernel._startup_key(env, "/nb")
+    # A chapter's own directories change nothing; a path, a locale, a directory do.
+    assert warm_kernel._startup_key({**env, "NFLAG_FIGURES_DIR": "/x",
+                                     "IPYTHONDIR": "/y"}, "/nb") == key
+    assert warm_kernel._startup_key({**env, "PYTHONPATH": "/b"}, "/nb") != key
+    assert warm_kernel._startup_key({**env, "LANG": "de_DE.UTF-8"}, "/nb") != key
+    assert warm_kernel._startup_key(env, "/other") != key
+    # Forked only for this interpreter's launcher and the startup values of every kernel.
+    cmd = [sys.executable, "-m", "ipykernel_launcher", "-f", "k.json"]
+    assert warm_kernel._forkable(cmd, env)
+    assert not warm_kernel._forkable(["/usr/bin/python3", *cmd[1:]], env)
+    assert not warm_kernel._forkable([sys.executable, "-X", "dev", *cmd[1:]], env)
+    assert not warm_kernel._forkable(cmd, {**env, "PYTHONHASHSEED": "1"})
+    assert not warm_kernel._forkable(cmd, {**env, "MPLBACKEND": "Agg"})
 
 
 @pytest.mark.slow
@@ -124,9 +132,9 @@ def test_a_kernel_ends_when_its_zygote_is_killed(tmp_path):
     import signal
     import sys
 
-    from nflag_book import warm_kernel
+    from nflag_book import execute, warm_kernel
 
-    env = warm_kernel.startup_environment({**os.environ, "PYTHONPATH": os.pathsep.join(
+    env = execute.kernel_environment(dict(os.environ), {"PYTHONPATH": os.pathsep.join(
         [str(ROOT), str(ROOT / "book" / "_tools")])})
     cmd = [sys.executable, "-m", "ipykernel_launcher", "-f", str(tmp_path / "k.json"),
            "--IPKernelApp.log_level=CRITICAL"]

@@ -8,9 +8,12 @@ starts one *zygote* (``python -m nflag_book.warm_kernel``), which imports those 
 (:data:`PRELOAD`) and forks a kernel whenever the worker asks; :func:`install` puts
 :func:`launch` in the place of jupyter_client's ``launch_kernel`` in the worker.
 
-The zygote starts with the environment a kernel's interpreter reads only as it starts
-set as every kernel has it (:func:`startup_environment`: the hash seed, one BLAS
-thread, no ``MPLBACKEND``, bytecode written), and the worker's ``PYTHONPATH``.  A
+The zygote starts with its first kernel's environment and working directory, so that
+what an interpreter reads only as it starts (the hash seed, one BLAS thread, no
+``MPLBACKEND``, bytecode written, ``PYTHONPATH``; :func:`nflag_book.execute.kernel_environment`
+sets them for every kernel) is what its kernels' would be; a kernel whose environment
+differs in anything but its own directories gets a new zygote, and one that asks for
+another interpreter or other startup values is started as jupyter_client starts it.  A
 forked kernel is what a started one is: in a session of its own (its process group is
 what jupyter_client signals and kills), with the chapter's environment and working
 directory, ``sys.argv`` and ``sys.path`` as the launcher leaves them, the signal
@@ -41,7 +44,7 @@ import sys
 from collections.abc import Mapping
 from typing import Any
 
-__all__ = ["PRELOAD", "WarmKernel", "install", "launch", "shutdown", "startup_environment"]
+__all__ = ["PRELOAD", "WarmKernel", "install", "launch", "shutdown"]
 
 #: Imported once by each worker's zygote.
 PRELOAD = (
@@ -56,19 +59,12 @@ PRELOAD = (
     "myst_nb.ext.glue",
 )
 
-# What every kernel's environment fixes for its interpreter's start.
+# What a zygote's kernels must have as their interpreter starts: the values
+# nflag_book.execute.kernel_environment gives every kernel.
 _STARTUP = {"PYTHONHASHSEED": "0", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
             "MKL_NUM_THREADS": "1"}
 _UNSET_AT_STARTUP = ("MPLBACKEND", "PYTHONDONTWRITEBYTECODE")
 _PR_SET_PDEATHSIG = 1
-
-
-def startup_environment(environ: Mapping[str, str]) -> dict[str, str]:
-    """``environ`` with what an interpreter reads as it starts set as every kernel's
-    (:func:`nflag_book.execute.kernel_environment`)."""
-    env = {k: v for k, v in environ.items() if k not in _UNSET_AT_STARTUP}
-    env.update(_STARTUP)
-    return env
 
 
 # ---- the worker's side --------------------------------------------------------------
@@ -77,7 +73,9 @@ def startup_environment(environ: Mapping[str, str]) -> dict[str, str]:
 class WarmKernel:
     """A forked kernel, with the part of :class:`subprocess.Popen` jupyter_client uses.
 
-    It is the zygote's child, not the worker's: its end is seen through a pidfd.
+    It is the zygote's child, not the worker's: its end is seen through a pidfd, and
+    its exit status is not (``returncode`` is minus the signal this handle sent, else 0;
+    jupyter_client only asks whether it has one).
     """
 
     def __init__(self, pid: int) -> None:
@@ -95,7 +93,9 @@ class WarmKernel:
         if self.returncode is not None:
             return True
         assert self._fd is not None
-        if select.select([self._fd], [], [], timeout)[0]:
+        waiting = select.poll()
+        waiting.register(self._fd, select.POLLIN)
+        if waiting.poll(None if timeout is None else int(timeout * 1000)):
             os.close(self._fd)
             self._fd = None
             self.returncode = -self._signalled if self._signalled else 0
@@ -138,14 +138,20 @@ class _Zygote:
         self._replies = os.fdopen(reply_r, "r")
         self.pid = self._proc.pid
 
+    def alive(self) -> bool:
+        return self._proc.poll() is None
+
     def fork(self, argv: list[str], env: Mapping[str, str], cwd: str | None) -> int:
         assert self._proc.stdin is not None
         self._proc.stdin.write(json.dumps({"argv": argv, "env": dict(env), "cwd": cwd}) + "\n")
         self._proc.stdin.flush()
-        line = self._replies.readline()
+        waiting = select.poll()
+        waiting.register(self._replies.fileno(), select.POLLIN)
+        # Its first reply waits for its imports; papermill's start timeout is 120 s.
+        line = self._replies.readline() if waiting.poll(120_000) else ""
         if not line.strip().isdigit():
-            raise RuntimeError(f"the kernel zygote did not start a kernel (it said {line!r}; "
-                               f"exit status {self._proc.poll()})")
+            raise RuntimeError(f"the kernel zygote did not start a kernel in 120 s (it said "
+                               f"{line!r}; exit status {self._proc.poll()})")
         return int(line)
 
     def close(self) -> None:
@@ -165,18 +171,30 @@ class _Zygote:
 _ZYGOTE: tuple[tuple[Any, ...], _Zygote] | None = None
 
 
-def _startup_key(env: Mapping[str, str], cwd: str | None) -> tuple[Any, ...]:
-    """What a zygote fixes for its kernels: the variables read as an interpreter
-    starts (or as the preloaded modules import), the runner's mark, the directory."""
-    from nflag_book.cleanup import OWNER_ENV
+# What differs from one kernel of a build to the next (a chapter's own directories, the
+# kernel's parent); any other variable may be read as an interpreter starts or as a
+# preloaded module is imported (LANG, HOME, SYMPY_GROUND_TYPES, NPY_*, ...).
+_PER_KERNEL = ("NFLAG_FIGURES_DIR", "IPYTHONDIR", "JPY_PARENT_PID", "JPY_SESSION_NAME")
 
-    fixed = sorted((k, v) for k, v in env.items()
-                   if k.startswith("PYTHON") or k in _STARTUP or k == OWNER_ENV)
-    return (cwd, *fixed)
+
+def _startup_key(env: Mapping[str, str], cwd: str | None) -> tuple[Any, ...]:
+    """What a zygote fixes for its kernels: its directory and its environment, but
+    what differs from kernel to kernel."""
+    return (cwd, *sorted((k, v) for k, v in env.items() if k not in _PER_KERNEL))
+
+
+def _forkable(cmd: list[str], env: Mapping[str, str]) -> bool:
+    """Whether a zygote can give the kernel ``cmd`` and ``env`` ask for: this
+    interpreter's ipykernel launcher, and the startup values every zygote has."""
+    return (len(cmd) > 2 and cmd[1:3] == ["-m", "ipykernel_launcher"]
+            and os.path.realpath(cmd[0]) == os.path.realpath(sys.executable)
+            and all(env.get(k) == v for k, v in _STARTUP.items())
+            and not any(k in env for k in _UNSET_AT_STARTUP))
 
 
 def shutdown() -> None:
-    """Stop this process's zygote, if it has one (its kernels are not touched)."""
+    """Stop this process's zygote, if it has one (its kernels end within a second, by
+    ipykernel's parent poller)."""
     global _ZYGOTE
     if _ZYGOTE is not None:
         _ZYGOTE[1].close()
@@ -211,23 +229,47 @@ def launch(cmd: list[str], stdin: Any = None, stdout: Any = None, stderr: Any = 
     """
     global _ZYGOTE
     env = dict(os.environ if env is None else env)
-    startup = startup_environment(env)
-    key = _startup_key(startup, cwd)
-    if _ZYGOTE is None or _ZYGOTE[0] != key:
+    if not _forkable(cmd, env):
+        from jupyter_client.launcher import launch_kernel
+
+        return launch_kernel(cmd, stdin=stdin, stdout=stdout, stderr=stderr, env=env,
+                             independent=independent, cwd=cwd, **kw)
+    key = _startup_key(env, cwd)
+    if _ZYGOTE is None or _ZYGOTE[0] != key or not _ZYGOTE[1].alive():
         shutdown()
-        _ZYGOTE = (key, _Zygote(startup, cwd))
+        _ZYGOTE = (key, _Zygote(env, cwd))
     zygote = _ZYGOTE[1]
     if not independent:
         # The kernel's parent: ipykernel ends the kernel when its parent changes.
         env["JPY_PARENT_PID"] = str(zygote.pid)
-    argv = list(cmd[cmd.index("ipykernel_launcher") + 1:])
-    return WarmKernel(zygote.fork(argv, env, cwd))
+    argv = list(cmd[3:])
+    try:
+        return WarmKernel(zygote.fork(argv, env, cwd))
+    except BaseException:
+        shutdown()  # the next chapter gets a new zygote
+        raise
+
+
+def _forget_zygote() -> None:
+    global _ZYGOTE
+    _ZYGOTE = None  # a forked process's pipes to it are its parent's
+
+
+os.register_at_fork(after_in_child=_forget_zygote)
 
 
 def install() -> None:
-    """Make jupyter_client in this process start kernels with :func:`launch`."""
+    """Make jupyter_client in this process start kernels with :func:`launch`.
+
+    Where the system gives no pidfds (Linux before 5.3, some sandboxes), kernels are
+    started as jupyter_client starts them.
+    """
     import jupyter_client.provisioning.local_provisioner as local
 
+    try:
+        os.close(os.pidfd_open(os.getpid()))
+    except (AttributeError, OSError):
+        return
     local.launch_kernel = launch
 
 
@@ -241,6 +283,10 @@ def _serve(reply_fd: int) -> None:  # pragma: no cover - runs in the zygote
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     # Kernels are reaped as they end (the worker watches them through pidfds).
     signal.signal(signal.SIGCHLD, signal.SIG_IGN)
+    # As ipykernel_launcher, before any import: without the directory it started in
+    # (the kernels' working directory), so that no file there shadows a module.
+    if sys.path and sys.path[0] in ("", os.getcwd()):
+        del sys.path[0]
     for name in PRELOAD:
         importlib.import_module(name)
     replies = os.fdopen(reply_fd, "w")
@@ -281,9 +327,7 @@ def _become_kernel(argv: list[str], env: dict[str, str], cwd: str | None, ready:
         os.environ.update(env)
         for name in [m for m in sys.modules if m.split(".")[0] in ("nflag", "nflag_book")]:
             del sys.modules[name]
-        # As ipykernel_launcher: without the directory it was started from.
-        if sys.path and sys.path[0] in ("", os.getcwd()):
-            del sys.path[0]
+        _reseed()
         spec = importlib.util.find_spec("ipykernel_launcher")
         sys.argv = [spec.origin if spec and spec.origin else "ipykernel_launcher", *argv]
         from ipykernel import kernelapp
@@ -293,13 +337,28 @@ def _become_kernel(argv: list[str], env: dict[str, str], cwd: str | None, ready:
         kernelapp.launch_new_instance(argv=argv, parent_handle=parent)
         code = 0
     except SystemExit as exc:
-        code = exc.code if isinstance(exc.code, int) else 1
+        code = 0 if exc.code is None else exc.code if isinstance(exc.code, int) else 1
     except BaseException:
         import traceback
 
         traceback.print_exc()
     finally:
+        # Not the interpreter's exit: that would run the zygote's handlers and close its
+        # files too.  Builds kill their kernels; a kernel that ends itself flushes first.
+        for stream in (sys.stdout, sys.stderr):
+            with contextlib.suppress(Exception):
+                stream.flush()
         os._exit(code)
+
+
+def _reseed() -> None:  # pragma: no cover - runs in the kernel
+    """Give the kernel its own stream of SymPy's random numbers, as an import would
+    (Python's ``random`` and numpy reseed themselves after a fork)."""
+    sympy_random = sys.modules.get("sympy.core.random")
+    for name in ("rng", "_assumptions_rng"):
+        generator = getattr(sympy_random, name, None)
+        if generator is not None:
+            generator.seed()
 
 
 if __name__ == "__main__":
