@@ -16,7 +16,9 @@ time they are made, and 1.2 s stemming the words of the search index:
 
 :func:`setup`, a Sphinx extension, makes each once: figure numbering and figure
 references share one reading of each page's doctree a build (both only read it; the
-doctree a page is written from is read afresh, as Sphinx changes it), the plain-text backend is
+doctree a page is written from is read afresh, as Sphinx changes it; the other listeners
+of the numbering's event see the shared reading too, and none of the book's extensions
+changes a doctree there), the plain-text backend is
 registered with pybtex (``pybtex.plugin.register_plugin``: pybtex looks among what is
 registered before the entry points) as the class the entry points give, and the search
 index remembers stems across pages (a stem depends on the word alone).  The site is
