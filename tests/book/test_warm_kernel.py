@@ -33,6 +33,7 @@ _PROBE = textwrap.dedent("""
         "closed_form": closed_form.__file__,
         "blas_sum": float(np.ones(1001) @ np.linspace(0.1, 0.9, 1001)),
         "cmdline": open("/proc/self/cmdline", "rb").read().decode().split("\\0"),
+        "pid": os.getpid(), "sympy_loaded_before": "sympy" in sys.modules,
     }
     with open(os.environ["NFLAG_FIGURES_DIR"] + "-state.json", "w") as fh:
         json.dump(state, fh, sort_keys=True)
@@ -41,7 +42,8 @@ _PROBE = textwrap.dedent("""
     """)
 
 
-def _run(tmp_path, name: str, warm: bool, monkeypatch) -> tuple[dict, dict]:
+def _run(tmp_path, name: str, warm: bool, monkeypatch, keep: bool = False
+         ) -> tuple[dict, dict]:
     """Run the probe in a kernel, forked (warm) or started; its state and notebook."""
     import jupyter_client.provisioning.local_provisioner as local
     from jupyter_client import launcher
@@ -67,7 +69,8 @@ def _run(tmp_path, name: str, warm: bool, monkeypatch) -> tuple[dict, dict]:
     finally:
         os.environ.clear()
         os.environ.update(saved)
-        warm_kernel.shutdown()
+        if not keep:
+            warm_kernel.shutdown()
         monkeypatch.undo()
     assert outcome.ok, outcome.failure
     state = json.loads((tmp_path / name / "figures-state.json").read_text(encoding="utf-8"))
@@ -77,14 +80,24 @@ def _run(tmp_path, name: str, warm: bool, monkeypatch) -> tuple[dict, dict]:
 @pytest.mark.slow
 def test_a_forked_kernel_starts_as_a_started_one_and_computes_the_same(tmp_path,
                                                                         monkeypatch):
-    warm, warm_nb = _run(tmp_path, "warm", True, monkeypatch)
+    # A zygote's first kernel, and its second (forked once SciPy and SymPy are loaded).
+    first, first_nb = _run(tmp_path, "first", True, monkeypatch, keep=True)
+    second, second_nb = _run(tmp_path, "second", True, monkeypatch)
     started, started_nb = _run(tmp_path, "started", False, monkeypatch)
-    # One was forked from a zygote, the other started (a process's command line is the
-    # one it was exec-ed with), and nothing else tells them apart.
-    assert "nflag_book.warm_kernel" in warm.pop("cmdline")
+    # Two were forked from a zygote, one started (a process's command line is the one it
+    # was exec-ed with), and nothing else tells them apart.
+    assert "nflag_book.warm_kernel" in first.pop("cmdline") == second.pop("cmdline")
     assert "ipykernel_launcher" in " ".join(started.pop("cmdline"))
-    assert warm == started
-    assert warm_nb == started_nb  # outputs included, byte for byte once written
+    assert first["pid"] != second["pid"]
+    # The one thing a chapter could see: what is already imported (SymPy, here, which
+    # the probe does not import itself).
+    assert [s["sympy_loaded_before"] for s in (first, second, started)] == [
+        False, True, False]
+    for state in (first, second, started):
+        state.pop("pid")
+        state.pop("sympy_loaded_before")
+    assert first == second == started
+    assert first_nb == second_nb == started_nb  # outputs included
     # What the comparison rests on holds in both.
     assert started["own_session"] and started["backend"].endswith("backend_inline")
     assert started["hash"] == hash_with_seed_zero("nflag")

@@ -5,8 +5,9 @@ Every chapter runs in a kernel of its own.  Started as jupyter_client starts one
 kernel machinery, and most chapters another ~0.5 s importing numpy, scipy, SymPy and
 myst-nb's glue before their first line ran.  Instead, each of the runner's workers
 starts one *zygote* (``python -m nflag_book.warm_kernel``), which imports those once
-(:data:`PRELOAD`) and forks a kernel whenever the worker asks; :func:`install` puts
-:func:`launch` in the place of jupyter_client's ``launch_kernel`` in the worker.
+(:data:`PRELOAD`, :data:`PRELOAD_LATER`) and forks a kernel whenever the worker asks;
+:func:`install` puts :func:`launch` in the place of jupyter_client's ``launch_kernel``
+in the worker.
 
 The zygote starts with its first kernel's environment and working directory, so that
 what an interpreter reads only as it starts (the hash seed, one BLAS thread, no
@@ -19,7 +20,8 @@ what jupyter_client signals and kills), with the chapter's environment and worki
 directory, ``sys.argv`` and ``sys.path`` as the launcher leaves them, the signal
 handlers of a new interpreter, and no module of ``nflag`` or ``nflag_book`` imported (the
 modules a chapter imports, which its cache key covers, are those its own code
-imports).  matplotlib is not preloaded: it reads ``MPLBACKEND``, which ipykernel sets,
+imports); the preloaded modules are in ``sys.modules`` already, which a chapter could
+see but none looks at.  matplotlib is not preloaded: it reads ``MPLBACKEND``, which ipykernel sets,
 as it is imported.  The notebooks and figures of every chapter are byte for byte those
 of kernels started afresh (``tests/book/test_warm_kernel.py``).
 
@@ -44,20 +46,15 @@ import sys
 from collections.abc import Mapping
 from typing import Any
 
-__all__ = ["PRELOAD", "WarmKernel", "install", "launch", "shutdown"]
+__all__ = ["PRELOAD", "PRELOAD_LATER", "WarmKernel", "install", "launch", "shutdown"]
 
-#: Imported once by each worker's zygote.
-PRELOAD = (
-    "numpy",
-    "scipy.linalg",
-    "scipy.optimize",
-    "sympy",
-    "IPython",
-    "ipykernel.kernelapp",
-    "ipykernel.ipkernel",
-    "zmq",
-    "myst_nb.ext.glue",
-)
+#: Imported by each worker's zygote before its first kernel: what every chapter's
+#: kernel imports.
+PRELOAD = ("IPython", "ipykernel.kernelapp", "ipykernel.ipkernel", "zmq", "numpy",
+           "myst_nb.ext.glue")
+#: Imported before its second: what most chapters import.  Not before the first, as a
+#: worker that runs one chapter (the test suite's small books) would pay for nothing.
+PRELOAD_LATER = ("scipy.linalg", "scipy.optimize", "sympy")
 
 # What a zygote's kernels must have as their interpreter starts: the values
 # nflag_book.execute.kernel_environment gives every kernel.
@@ -290,7 +287,10 @@ def _serve(reply_fd: int) -> None:  # pragma: no cover - runs in the zygote
     for name in PRELOAD:
         importlib.import_module(name)
     replies = os.fdopen(reply_fd, "w")
-    for line in sys.stdin:
+    for served, line in enumerate(sys.stdin):
+        if served == 1:
+            for name in PRELOAD_LATER:
+                importlib.import_module(name)
         request = json.loads(line)
         replies.write(f"{_fork(request, reply_fd)}\n")
         replies.flush()
