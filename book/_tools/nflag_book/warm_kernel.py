@@ -52,8 +52,9 @@ __all__ = ["PRELOAD", "PRELOAD_LATER", "WarmKernel", "install", "launch", "shutd
 #: kernel imports.
 PRELOAD = ("IPython", "ipykernel.kernelapp", "ipykernel.ipkernel", "zmq", "numpy",
            "myst_nb.ext.glue")
-#: Imported before its second: what most chapters import.  Not before the first, as a
-#: worker that runs one chapter (the test suite's small books) would pay for nothing.
+#: Imported once its first kernel is forked, while that kernel runs: what most chapters
+#: import.  Not before, where a worker that runs one chapter (the test suite's small
+#: books) would wait for what it never uses.
 PRELOAD_LATER = ("scipy.linalg", "scipy.optimize", "sympy")
 
 # What a zygote's kernels must have as their interpreter starts: the values
@@ -288,12 +289,12 @@ def _serve(reply_fd: int) -> None:  # pragma: no cover - runs in the zygote
         importlib.import_module(name)
     replies = os.fdopen(reply_fd, "w")
     for served, line in enumerate(sys.stdin):
-        if served == 1:
-            for name in PRELOAD_LATER:
-                importlib.import_module(name)
         request = json.loads(line)
         replies.write(f"{_fork(request, reply_fd)}\n")
         replies.flush()
+        if served == 0:  # while the first kernel runs
+            for name in PRELOAD_LATER:
+                importlib.import_module(name)
 
 
 def _fork(request: dict[str, Any], reply_fd: int) -> int:  # pragma: no cover - zygote
