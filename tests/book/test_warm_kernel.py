@@ -80,7 +80,7 @@ def _run(tmp_path, name: str, warm: bool, monkeypatch, keep: bool = False
 @pytest.mark.slow
 def test_a_forked_kernel_starts_as_a_started_one_and_computes_the_same(tmp_path,
                                                                         monkeypatch):
-    # A zygote's first kernel, and its second (forked once SciPy and SymPy are loaded).
+    # A zygote's first kernel, and its second.
     first, first_nb = _run(tmp_path, "first", True, monkeypatch, keep=True)
     second, second_nb = _run(tmp_path, "second", True, monkeypatch)
     started, started_nb = _run(tmp_path, "started", False, monkeypatch)
@@ -92,7 +92,7 @@ def test_a_forked_kernel_starts_as_a_started_one_and_computes_the_same(tmp_path,
     # The one thing a chapter could see: what is already imported (SymPy, here, which
     # the probe does not import itself).
     assert [s["sympy_loaded_before"] for s in (first, second, started)] == [
-        False, True, False]
+        True, True, False]
     for state in (first, second, started):
         state.pop("pid")
         state.pop("sympy_loaded_before")

@@ -5,7 +5,7 @@ Every chapter runs in a kernel of its own.  Started as jupyter_client starts one
 kernel machinery, and most chapters another ~0.5 s importing numpy, scipy, SymPy and
 myst-nb's glue before their first line ran.  Instead, each of the runner's workers
 starts one *zygote* (``python -m nflag_book.warm_kernel``), which imports those once
-(:data:`PRELOAD`, :data:`PRELOAD_LATER`) and forks a kernel whenever the worker asks;
+(:data:`PRELOAD`) and forks a kernel whenever the worker asks;
 :func:`install` puts :func:`launch` in the place of jupyter_client's ``launch_kernel``
 in the worker.
 
@@ -46,16 +46,13 @@ import sys
 from collections.abc import Mapping
 from typing import Any
 
-__all__ = ["PRELOAD", "PRELOAD_LATER", "WarmKernel", "install", "launch", "shutdown"]
+__all__ = ["PRELOAD", "WarmKernel", "install", "launch", "shutdown"]
 
-#: Imported by each worker's zygote before its first kernel: what every chapter's
-#: kernel imports.
-PRELOAD = ("IPython", "ipykernel.kernelapp", "ipykernel.ipkernel", "zmq", "numpy",
-           "myst_nb.ext.glue")
-#: Imported once its first kernel is forked, while that kernel runs: what most chapters
-#: import.  Not before, where a worker that runs one chapter (the test suite's small
-#: books) would wait for what it never uses.
-PRELOAD_LATER = ("scipy.linalg", "scipy.optimize", "sympy")
+#: Imported by each worker's zygote before its first kernel.  (Importing SciPy and
+#: SymPy only once a worker has run one chapter spared the test suite's one-chapter
+#: books, but measured no better in the book's full build, in slow spells only.)
+PRELOAD = ("numpy", "scipy.linalg", "scipy.optimize", "sympy", "IPython",
+           "ipykernel.kernelapp", "ipykernel.ipkernel", "zmq", "myst_nb.ext.glue")
 
 # What a zygote's kernels must have as their interpreter starts: the values
 # nflag_book.execute.kernel_environment gives every kernel.
@@ -288,13 +285,10 @@ def _serve(reply_fd: int) -> None:  # pragma: no cover - runs in the zygote
     for name in PRELOAD:
         importlib.import_module(name)
     replies = os.fdopen(reply_fd, "w")
-    for served, line in enumerate(sys.stdin):
+    for line in sys.stdin:
         request = json.loads(line)
         replies.write(f"{_fork(request, reply_fd)}\n")
         replies.flush()
-        if served == 0:  # while the first kernel runs
-            for name in PRELOAD_LATER:
-                importlib.import_module(name)
 
 
 def _fork(request: dict[str, Any], reply_fd: int) -> int:  # pragma: no cover - zygote
