@@ -118,12 +118,18 @@ def worker_init(owner: int) -> None:
     # across exec, and the kernel this worker starts must receive SIGINT normally.
     signal.signal(signal.SIGINT, lambda signum, frame: None)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    with contextlib.suppress(OSError, AttributeError):
-        libc = ctypes.CDLL(None, use_errno=True)
-        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+    die_with_parent()
     # The runner may have died between fork and prctl; then nobody would kill us.
     if os.getppid() != owner:
         os._exit(1)
+
+
+def die_with_parent() -> None:
+    """Have the system SIGKILL this process when its parent ends (``PR_SET_PDEATHSIG``;
+    where there is no such call, nothing)."""
+    with contextlib.suppress(OSError, AttributeError):
+        libc = ctypes.CDLL(None, use_errno=True)
+        libc.prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
 
 
 def kernel_dir(owner: int) -> Path:

@@ -88,20 +88,23 @@ class Outcome:
     modules: list[str] = field(default_factory=list)
 
 
+#: Variables no kernel has: this machine sets PYTHONDONTWRITEBYTECODE, and a kernel that
+#: cannot cache bytecode re-compiles numpy/scipy/matplotlib imports on every start (2-3x
+#: slower); without MPLBACKEND a kernel has the inline backend, which glue needs to
+#: capture images.
+KERNEL_UNSET = ("PYTHONDONTWRITEBYTECODE", "MPLBACKEND")
+#: Values every kernel has: one BLAS thread (two kernels share two cores, and a fixed
+#: thread count keeps floating-point reductions, hence printed digits, reproducible)
+#: and a fixed hash seed.
+KERNEL_FIXED = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+                "PYTHONHASHSEED": "0"}
+
+
 def kernel_environment(base: dict[str, str], extra: dict[str, str]) -> dict[str, str]:
-    """The environment a chapter's kernel runs in."""
-    env = dict(base)
-    env.update(extra)
-    # This machine sets PYTHONDONTWRITEBYTECODE; a kernel that cannot cache bytecode
-    # re-compiles numpy/scipy/matplotlib imports on every start (2-3x slower).
-    env.pop("PYTHONDONTWRITEBYTECODE", None)
-    # Inline backend (the default in a kernel) is what glue needs to capture images.
-    env.pop("MPLBACKEND", None)
-    # One BLAS thread per kernel: two kernels share two cores, and a fixed thread
-    # count keeps floating-point reductions, hence printed digits, reproducible.
-    for var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
-        env[var] = "1"
-    env["PYTHONHASHSEED"] = "0"
+    """The environment a chapter's kernel runs in: ``base`` and ``extra``, without
+    :data:`KERNEL_UNSET`, with :data:`KERNEL_FIXED`."""
+    env = {k: v for k, v in {**base, **extra}.items() if k not in KERNEL_UNSET}
+    env.update(KERNEL_FIXED)
     return env
 
 

@@ -34,7 +34,6 @@ every kernel's ``/proc/<pid>/environ``, which is how the runner finds what to st
 from __future__ import annotations
 
 import contextlib
-import ctypes
 import importlib
 import importlib.util
 import json
@@ -54,12 +53,6 @@ __all__ = ["PRELOAD", "WarmKernel", "install", "launch", "shutdown"]
 PRELOAD = ("numpy", "scipy.linalg", "scipy.optimize", "sympy", "IPython",
            "ipykernel.kernelapp", "ipykernel.ipkernel", "zmq", "myst_nb.ext.glue")
 
-# What a zygote's kernels must have as their interpreter starts: the values
-# nflag_book.execute.kernel_environment gives every kernel.
-_STARTUP = {"PYTHONHASHSEED": "0", "OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
-            "MKL_NUM_THREADS": "1"}
-_UNSET_AT_STARTUP = ("MPLBACKEND", "PYTHONDONTWRITEBYTECODE")
-_PR_SET_PDEATHSIG = 1
 
 
 # ---- the worker's side --------------------------------------------------------------
@@ -181,10 +174,13 @@ def _startup_key(env: Mapping[str, str], cwd: str | None) -> tuple[Any, ...]:
 def _forkable(cmd: list[str], env: Mapping[str, str]) -> bool:
     """Whether a zygote can give the kernel ``cmd`` and ``env`` ask for: this
     interpreter's ipykernel launcher, and the startup values every zygote has."""
+    # Imported here: execute imports this module.
+    from nflag_book.execute import KERNEL_FIXED, KERNEL_UNSET
+
     return (len(cmd) > 2 and cmd[1:3] == ["-m", "ipykernel_launcher"]
             and os.path.realpath(cmd[0]) == os.path.realpath(sys.executable)
-            and all(env.get(k) == v for k, v in _STARTUP.items())
-            and not any(k in env for k in _UNSET_AT_STARTUP))
+            and all(env.get(k) == v for k, v in KERNEL_FIXED.items())
+            and not any(k in env for k in KERNEL_UNSET))
 
 
 def shutdown() -> None:
@@ -272,8 +268,9 @@ def install() -> None:
 
 
 def _serve(reply_fd: int) -> None:  # pragma: no cover - runs in the zygote
-    with contextlib.suppress(OSError, AttributeError):
-        ctypes.CDLL(None, use_errno=True).prctl(_PR_SET_PDEATHSIG, signal.SIGKILL)
+    from nflag_book.cleanup import die_with_parent
+
+    die_with_parent()
     # Ctrl-C reaches the worker's whole process group: the runner decides, not us.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     # Kernels are reaped as they end (the worker watches them through pidfds).
